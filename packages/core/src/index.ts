@@ -1,0 +1,75 @@
+/**
+ * `@kinema/core`: generic interpolation, lazy random-access streams and time, a TypeScript port of
+ * the Haskell library *Motion*. No DOM, no three.js, no run-time imports.
+ * @packageDocumentation
+ */
+export type { Interp, FlatLayout, AnyInterp, InterpValue, Vec2, Vec3, Vec4, Color4 } from './interp/interp.js';
+export {
+  interpF,
+  lerp,
+  roundHalfEven,
+  numberInterp,
+  integerInterp,
+  byteInterp,
+  bytePaperInterp,
+  vec2Interp,
+  vec3Interp,
+  vec4Interp,
+  color4Interp,
+  tupleInterp,
+  structInterp,
+  arrayInterp,
+  mapInterp,
+  smoothInterp,
+} from './interp/interp.js';
+export { type Rgba, oklabInterp, srgbToOklab, oklabToSrgb } from './interp/oklab.js';
+export { type Quat, qscale, qadd, qdot, qnormalize, qmul, quatFromAxisAngle, quatSlerp, quatSlerpShortest } from './quat/quat.js';
+export { baseWith, baseBy, baseTranslate, baseScale, baseRotate, baseDownSample } from './base/base.js';
+export type { Base, Frames, Stream, StreamValue, StreamExtras, Fill, NumericArray } from './stream/stream.js';
+export { makeStream, pointwise, frames, sample, take } from './stream/stream.js';
+export {
+  type WindowSegment,
+  constant,
+  constantValue,
+  linear,
+  bezier,
+  bezier as bézier,
+  catmullRom,
+  bSpline,
+  slidingWindow,
+  bezierAt,
+  catmullRomAt,
+  bSplineAt,
+} from './stream/generators.js';
+export {
+  zip,
+  map,
+  withBase,
+  repeat,
+  repeatDropped,
+  loop,
+  loopDropped,
+  seq,
+  reverse,
+  rock,
+  par,
+  unriffle,
+} from './stream/combinators.js';
+export { type Easing, type EasingName, type StepPosition, ease, easings, steps, cubicBezierEasing } from './stream/ease.js';
+export { type NumericStream, sampleInto } from './stream/sample-into.js';
+export type { Action, ActionStream, RunHandle, Time, Sequence } from './time/types.js';
+export {
+  type Scheduler,
+  type TimerTimeOptions,
+  type TimerHandle,
+  type Directive,
+  type CallbackHandle,
+  type CallbackTime,
+  withTime,
+  run,
+  parSequences,
+  instantaneous,
+  systemScheduler,
+  timerTime,
+  callbackTime,
+} from './time/time.js';

@@ -1,0 +1,279 @@
+/**
+ * `Interp<A>`: the paper's `class Interp a`, as explicit dictionaries.
+ *
+ * Laws (property-tested for every dictionary in `tests/unit/laws`):
+ * - endpoints: `interp(0, a, b)` equals `a` and `interp(1, a, b)` equals `b` (exactly for numbers
+ *   and vectors; rounding dictionaries round; `bytePaperInterp` swaps them, as in the paper);
+ * - identity: `interp(t, a, a)` equals `a` for every `t` (exactly for numbers and vectors);
+ * - extrapolation: `t` outside `[0, 1]` is allowed and extrapolates;
+ * - `interpInto(out, t, a, b)`, when present, writes the same value as `interp(t, a, b)` into
+ *   `out`, also when `out` is `a` or `b`.
+ * @module
+ */
+import { show } from '../errors.js';
+
+/**
+ * A dictionary that says how to interpolate values of type `A` (Haskell: `class Interp a`).
+ * `interp(0, a, b)` is `a`, `interp(1, a, b)` is `b`; other `t` blend or extrapolate.
+ * @example
+ * numberInterp.interp(0.5, 0, 5); // 2.5
+ */
+export interface Interp<A> {
+  /** The interpolation at parameter `t` from `a` (t = 0) to `b` (t = 1). */
+  readonly interp: (t: number, a: A, b: A) => A;
+  /**
+   * Optional allocation-free variant: writes `interp(t, a, b)` into `out` and returns it.
+   * `out` may be `a` or `b`. Only for mutable representations (arrays, objects).
+   */
+  readonly interpInto?: (out: A, t: number, a: A, b: A) => A;
+  /**
+   * Optional per-pair precomputation: `prepare(a, b)(t)` equals `interp(t, a, b)`, with the work
+   * that depends only on `a` and `b` (a slerp angle, a colour conversion) done once.
+   */
+  readonly prepare?: (a: A, b: A) => (t: number) => A;
+  /**
+   * Optional flat numeric layout: values are `size` numbers, interpolated independently and
+   * linearly (`out[k] = a[k] + (b[k] - a[k]) * t`). Generators use it for typed-array fast paths.
+   */
+  readonly flat?: FlatLayout<A>;
+}
+
+/** A flat numeric layout of a vector-like type (see {@link Interp.flat}). */
+export interface FlatLayout<A> {
+  /** Number of components. */
+  readonly size: number;
+  /** Writes the components of `value` into `out` from `offset`. */
+  readonly write: (value: A, out: { [k: number]: number }, offset: number) => void;
+  /** Reads a value from `size` components of `src` at `offset`. */
+  readonly read: (src: ArrayLike<number>, offset: number) => A;
+}
+
+/** Any dictionary, whatever its value type (used as a constraint by the dictionary builders). */
+export interface AnyInterp {
+  readonly interp: (t: number, a: never, b: never) => unknown;
+}
+
+/** The value type of a dictionary. */
+export type InterpValue<D> = D extends { readonly interp: (t: number, a: infer A, b: infer _B) => unknown } ? A : never;
+
+/**
+ * The paper's `interpF`: the same function with its arguments reordered, `interpF(I, a, b)(t)`.
+ * @example
+ * interpF(numberInterp, 0, 10)(0.25); // 2.5
+ */
+export function interpF<A>(I: Interp<A>, a: NoInfer<A>, b: NoInfer<A>): (t: number) => A {
+  return (t) => I.interp(t, a, b);
+}
+
+/** Linear interpolation exact at both ends and constant when `a === b` (decision 10). */
+export function lerp(t: number, a: number, b: number): number {
+  return t < 0.5 ? a + (b - a) * t : b - (b - a) * (1 - t);
+}
+
+/**
+ * Haskell's `round`: round half to even (banker's rounding). `roundHalfEven(2.5) === 2`.
+ * @example
+ * [0.5, 1.5, 2.5, -2.5].map(roundHalfEven); // [0, 2, 2, -2]
+ */
+export function roundHalfEven(v: number): number {
+  const f = Math.floor(v);
+  const d = v - f;
+  if (d < 0.5) return f;
+  if (d > 0.5) return f + 1;
+  return f % 2 === 0 ? f : f + 1;
+}
+
+const numberFlat: FlatLayout<number> = {
+  size: 1,
+  write: (v, out, o) => {
+    out[o] = v;
+  },
+  read: (src, o) => src[o] as number,
+};
+
+/**
+ * `Interp Double` (and `GLfloat`, `GLdouble`): linear, exact at both ends, extrapolating outside [0, 1].
+ * @example
+ * numberInterp.interp(0.5, 0, 5); // 2.5
+ */
+export const numberInterp: Interp<number> = { interp: lerp, flat: numberFlat };
+
+/**
+ * `Interp Integer`: the paper's formula `x + (y - x) * t`, rounded half to even once per call
+ * (so curves round at every de Casteljau level).
+ * @example
+ * integerInterp.interp(0.5, 1, 2); // 2
+ */
+export const integerInterp: Interp<number> = {
+  interp: (t, x, y) => roundHalfEven(x + (y - x) * t),
+};
+
+function mod256(n: number): number {
+  return ((n % 256) + 256) % 256;
+}
+
+/**
+ * `Interp Word8`, in the corrected orientation: `round(x * (1 - t) + y * t)` half to even,
+ * wrapping modulo 256 (decision 7).
+ * @example
+ * byteInterp.interp(0.25, 0, 255); // 64
+ */
+export const byteInterp: Interp<number> = {
+  interp: (t, x, y) => mod256(roundHalfEven(x * (1 - t) + y * t)),
+};
+
+/**
+ * The paper's `Interp Word8` with its swapped weights: `round(x * t + y * (1 - t))`, so
+ * `interp(0, x, y) === y`. Reproduces the paper's reversed Texture stripe.
+ * @example
+ * bytePaperInterp.interp(0.25, 0, 255); // 191
+ */
+export const bytePaperInterp: Interp<number> = {
+  interp: (t, x, y) => mod256(roundHalfEven(x * t + y * (1 - t))),
+};
+
+/** A 2-D vector `[x, y]`. */
+export type Vec2 = readonly [number, number];
+/** A 3-D vector or vertex `[x, y, z]` (the paper's `Vertex3`). */
+export type Vec3 = readonly [number, number, number];
+/** A 4-D vector `[x, y, z, w]`. */
+export type Vec4 = readonly [number, number, number, number];
+
+function vecInterp<V extends readonly number[]>(size: number): Interp<V> {
+  const interp = (t: number, a: V, b: V): V => {
+    const out = new Array<number>(size);
+    for (let k = 0; k < size; k++) out[k] = lerp(t, a[k] as number, b[k] as number);
+    return out as unknown as V;
+  };
+  const interpInto = (out: V, t: number, a: V, b: V): V => {
+    const o = out as unknown as number[];
+    for (let k = 0; k < size; k++) o[k] = lerp(t, a[k] as number, b[k] as number);
+    return out;
+  };
+  const flat: FlatLayout<V> = {
+    size,
+    write: (v, out, off) => {
+      for (let k = 0; k < size; k++) out[off + k] = v[k] as number;
+    },
+    read: (src, off) => Array.from({ length: size }, (_, k) => src[off + k] as number) as unknown as V,
+  };
+  return { interp, interpInto, flat };
+}
+
+/** Componentwise linear interpolation of `[x, y]`. */
+export const vec2Interp: Interp<Vec2> = vecInterp<Vec2>(2);
+/**
+ * Componentwise linear interpolation of `[x, y, z]` (the paper's `Vertex3` instance).
+ * @example
+ * vec3Interp.interp(0.5, [0, 0, 0], [2, 4, 6]); // [1, 2, 3]
+ */
+export const vec3Interp: Interp<Vec3> = vecInterp<Vec3>(3);
+/** Componentwise linear interpolation of `[x, y, z, w]`. */
+export const vec4Interp: Interp<Vec4> = vecInterp<Vec4>(4);
+
+/** An RGBA colour of components `C` (the paper's `Color4 a`). */
+export type Color4<C> = readonly [C, C, C, C];
+
+/**
+ * The paper's `instance Interp a => Interp (Color4 a)`: each of r, g, b, a with `inner`.
+ * @example
+ * color4Interp(byteInterp).interp(0.5, [255, 0, 0, 255], [0, 0, 255, 255]); // [128, 0, 128, 255]
+ */
+export function color4Interp<C>(inner: Interp<C>): Interp<Color4<C>> {
+  const f = inner.interp;
+  const dict: { interp: Interp<Color4<C>>['interp']; flat?: FlatLayout<Color4<C>> } = {
+    interp: (t, a, b) => [f(t, a[0], b[0]), f(t, a[1], b[1]), f(t, a[2], b[2]), f(t, a[3], b[3])],
+  };
+  if ((inner as Interp<unknown>) === numberInterp) dict.flat = vec4Interp.flat as unknown as FlatLayout<Color4<C>>;
+  return dict;
+}
+
+/**
+ * Tuples componentwise, one dictionary per position; the type is inferred from the dictionaries.
+ * @example
+ * tupleInterp(numberInterp, vec2Interp).interp(0.5, [0, [0, 0]], [2, [2, 4]]); // [1, [1, 2]]
+ */
+export function tupleInterp<const D extends readonly AnyInterp[]>(
+  ...dicts: D
+): Interp<{ readonly [K in keyof D]: InterpValue<D[K]> }> {
+  type T = { readonly [K in keyof D]: InterpValue<D[K]> };
+  const fs = dicts.map((d) => d.interp as unknown as (t: number, a: unknown, b: unknown) => unknown);
+  const n = fs.length;
+  return {
+    interp: (t: number, a: T, b: T): T => {
+      const aa = a as unknown as readonly unknown[];
+      const bb = b as unknown as readonly unknown[];
+      const out = new Array<unknown>(n);
+      for (let k = 0; k < n; k++) out[k] = (fs[k] as (t: number, a: unknown, b: unknown) => unknown)(t, aa[k], bb[k]);
+      return out as unknown as T;
+    },
+  };
+}
+
+/**
+ * Records field by field, one dictionary per key; the type is inferred from the dictionaries.
+ * @example
+ * const I = structInterp({ pos: vec3Interp, alpha: numberInterp }); // Interp<{ pos: Vec3; alpha: number }>
+ * I.interp(0.5, { pos: [0, 0, 0], alpha: 0 }, { pos: [2, 2, 2], alpha: 1 }); // { pos: [1, 1, 1], alpha: 0.5 }
+ */
+export function structInterp<const D extends { readonly [key: string]: AnyInterp }>(
+  dicts: D,
+): Interp<{ -readonly [K in keyof D]: InterpValue<D[K]> }> {
+  type T = { -readonly [K in keyof D]: InterpValue<D[K]> };
+  const keys = Object.keys(dicts);
+  const fs = keys.map((k) => (dicts[k] as AnyInterp).interp as unknown as (t: number, a: unknown, b: unknown) => unknown);
+  return {
+    interp: (t: number, a: T, b: T): T => {
+      const out: Record<string, unknown> = {};
+      const ar = a as Record<string, unknown>;
+      const br = b as Record<string, unknown>;
+      for (let k = 0; k < keys.length; k++) {
+        const key = keys[k] as string;
+        out[key] = (fs[k] as (t: number, a: unknown, b: unknown) => unknown)(t, ar[key], br[key]);
+      }
+      return out as T;
+    },
+  };
+}
+
+/**
+ * Arrays elementwise with one dictionary; both arrays must have the same length.
+ * @example
+ * arrayInterp(numberInterp).interp(0.5, [0, 10, 20], [2, 12, 22]); // [1, 11, 21]
+ */
+export function arrayInterp<A>(dict: Interp<A>): Interp<readonly A[]> {
+  const f = dict.interp;
+  return {
+    interp: (t, a, b) => {
+      if (a.length !== b.length) {
+        throw new RangeError(`arrayInterp: arrays must have the same length, got ${a.length} and ${b.length}`);
+      }
+      const out = new Array<A>(a.length);
+      for (let k = 0; k < a.length; k++) out[k] = f(t, a[k] as A, b[k] as A);
+      return out;
+    },
+  };
+}
+
+/**
+ * A dictionary for `B` through a representation `A` (the paper's `newtype` trick the other way
+ * round): `interp(t, x, y) = from(dict.interp(t, to(x), to(y)))`.
+ * @example
+ * const degrees = mapInterp(numberInterp, (d: { deg: number }) => d.deg, (deg) => ({ deg }));
+ * degrees.interp(0.5, { deg: 0 }, { deg: 90 }); // { deg: 45 }
+ */
+export function mapInterp<A, B>(dict: Interp<A>, to: (b: B) => A, from: (a: A) => B): Interp<B> {
+  if (typeof to !== 'function') throw new TypeError(`mapInterp: to must be a function, got ${show(to)}`);
+  if (typeof from !== 'function') throw new TypeError(`mapInterp: from must be a function, got ${show(from)}`);
+  const f = dict.interp;
+  return { interp: (t, x, y) => from(f(t, to(x), to(y))) };
+}
+
+/**
+ * The paper's `newtype Smooth` example: numbers eased by smoothstep `t * t * (3 - 2 * t)`.
+ * @example
+ * smoothInterp.interp(0.25, 0, 1); // 0.15625
+ */
+export const smoothInterp: Interp<number> = {
+  interp: (t, a, b) => lerp(t * t * (3 - 2 * t), a, b),
+};

@@ -1,0 +1,81 @@
+/**
+ * Perceptual colour interpolation: sRGB in, OKLab in the middle, sRGB out.
+ *
+ * Laws: endpoints exact (`interp(0, a, b)` is a copy of `a`, `interp(1, a, b)` of `b`); the
+ * sRGB ↔ OKLab round trip agrees to 1e-9; alpha is interpolated linearly.
+ * @module
+ */
+import { lerp, type Interp } from './interp.js';
+
+/** An sRGB colour with alpha, each component in 0..1: `[r, g, b, a]`. */
+export type Rgba = readonly [number, number, number, number];
+
+function toLinear(c: number): number {
+  const a = Math.abs(c);
+  const v = a <= 0.04045 ? a / 12.92 : ((a + 0.055) / 1.055) ** 2.4;
+  return c < 0 ? -v : v;
+}
+
+function fromLinear(c: number): number {
+  const a = Math.abs(c);
+  const v = a <= 0.0031308 ? a * 12.92 : 1.055 * a ** (1 / 2.4) - 0.055;
+  return c < 0 ? -v : v;
+}
+
+/**
+ * sRGB (0..1) to OKLab `[L, a, b]` (Björn Ottosson's matrices).
+ * @example
+ * srgbToOklab([1, 1, 1]); // ≈ [1, 0, 0]
+ */
+export function srgbToOklab(rgb: readonly [number, number, number] | Rgba): [number, number, number] {
+  const r = toLinear(rgb[0]);
+  const g = toLinear(rgb[1]);
+  const b = toLinear(rgb[2]);
+  const l = Math.cbrt(0.4122214708 * r + 0.5363325363 * g + 0.0514459929 * b);
+  const m = Math.cbrt(0.2119034982 * r + 0.6806995451 * g + 0.1073969566 * b);
+  const s = Math.cbrt(0.0883024619 * r + 0.2817188376 * g + 0.6299787005 * b);
+  return [
+    0.2104542553 * l + 0.793617785 * m - 0.0040720468 * s,
+    1.9779984951 * l - 2.428592205 * m + 0.4505937099 * s,
+    0.0259040371 * l + 0.7827717662 * m - 0.808675766 * s,
+  ];
+}
+
+/**
+ * OKLab `[L, a, b]` to sRGB (0..1, not clamped: out-of-gamut colours come back outside 0..1).
+ * @example
+ * oklabToSrgb([1, 0, 0]); // ≈ [1, 1, 1]
+ */
+export function oklabToSrgb(lab: readonly [number, number, number]): [number, number, number] {
+  const [L, A, B] = lab;
+  const l = (L + 0.3963377774 * A + 0.2158037573 * B) ** 3;
+  const m = (L - 0.1055613458 * A - 0.0638541728 * B) ** 3;
+  const s = (L - 0.0894841775 * A - 1.291485548 * B) ** 3;
+  return [
+    fromLinear(4.0767416621 * l - 3.3077115913 * m + 0.2309699292 * s),
+    fromLinear(-1.2684380046 * l + 2.6097574011 * m - 0.3413193965 * s),
+    fromLinear(-0.0041960863 * l - 0.7034186147 * m + 1.707614701 * s),
+  ];
+}
+
+function oklabAt(t: number, a: Rgba, b: Rgba, la: readonly number[], lb: readonly number[]): Rgba {
+  if (t === 0) return [a[0], a[1], a[2], a[3]];
+  if (t === 1) return [b[0], b[1], b[2], b[3]];
+  const rgb = oklabToSrgb([lerp(t, la[0] as number, lb[0] as number), lerp(t, la[1] as number, lb[1] as number), lerp(t, la[2] as number, lb[2] as number)]);
+  return [rgb[0], rgb[1], rgb[2], lerp(t, a[3], b[3])];
+}
+
+/**
+ * Interpolates sRGB colours `[r, g, b, a]` (0..1) through OKLab, which keeps perceived
+ * lightness even (no muddy midpoints); returns sRGB. `prepare` converts the endpoints once.
+ * @example
+ * oklabInterp.interp(0.5, [1, 0, 0, 1], [0, 0, 1, 1]); // ≈ [0.55, 0.27, 0.62, 1] (not the sRGB [0.5, 0, 0.5, 1])
+ */
+export const oklabInterp: Interp<Rgba> = {
+  interp: (t, a, b) => oklabAt(t, a, b, srgbToOklab(a), srgbToOklab(b)),
+  prepare: (a, b) => {
+    const la = srgbToOklab(a);
+    const lb = srgbToOklab(b);
+    return (t) => oklabAt(t, a, b, la, lb);
+  },
+};

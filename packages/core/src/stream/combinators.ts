@@ -1,0 +1,280 @@
+/**
+ * Stream combinators (paper §2.2.1), all lazy and random-access.
+ *
+ * | paper | here |
+ * | --- | --- |
+ * | `x +++ y` (pairing) | `zip(x, y)` |
+ * | `x >>> f` | `map(x, f)` |
+ * | `n *** x` | `repeat(x, n)` |
+ * | `n **** x` | `repeatDropped(x, n)` |
+ * | `inf x`, `infD x` | `loop(x)`, `loopDropped(x)` |
+ * | `x >>>> y` (riffle split) | `seq(x, y)` |
+ * | `(>><<) x` | `rock(x)` |
+ * | `rev x` | `reverse(x)` |
+ * | `x . baseFn` | `withBase(x, baseFn)` |
+ * | `s1 +=+ s2` | `par(s1, s2)` |
+ *
+ * Laws (property-tested): `reverse(reverse(x)) = x` on finite streams; `map(map(x, f), g) =
+ * map(x, v => g(f(v)))`; `length(zip(x, y)) = min`; `length(seq(x, y))` on `n` base values is
+ * `length(x on ceil(n/2)) + length(y on floor(n/2))`; `length(repeat(x, n)) = n * length(x)`;
+ * `length(repeatDropped(x, n)) = n * (length(x) - 1)`; `loop(x).at(i) = x.at(i mod length)`.
+ * @module
+ */
+import { checkFunction, checkInteger, show } from '../errors.js';
+import type { Action } from '../time/types.js';
+import { checkBase, checkStream, makeStream, type Base, type Frames, type Stream } from './stream.js';
+
+/**
+ * Pairs the frames of two streams, truncating to the shorter (the paper's pairing combinator).
+ * @example
+ * sample(zip(linear(numberInterp, 0, 4), linear(numberInterp, 10, 20)), baseWith(4)); // [[0, 10], [1, 12.5], …]
+ */
+export function zip<A, B>(x: Stream<A>, y: Stream<B>): Stream<readonly [A, B]> {
+  checkStream('zip', 'x', x);
+  checkStream('zip', 'y', y);
+  const px = x.point;
+  const py = y.point;
+  return makeStream(
+    (base) => {
+      const fx = x.frames(base);
+      const fy = y.frames(base);
+      return { length: Math.min(fx.length, fy.length), at: (i) => [fx.at(i), fy.at(i)] as const };
+    },
+    {
+      infinite: x.infinite && y.infinite,
+      ...(px && py ? { point: (t: number) => [px(t), py(t)] as const } : {}),
+    },
+  );
+}
+
+/**
+ * Applies `f` to every frame (the paper's `x >>> f`).
+ * @example
+ * sample(map(linear(numberInterp, 0, 4), (v) => 2 * v), baseWith(4)); // [0, 2, 4, 6, 8]
+ */
+export function map<A, B>(x: Stream<A>, f: (a: A) => B): Stream<B> {
+  checkStream('map', 'x', x);
+  checkFunction('map', 'f', f);
+  const px = x.point;
+  return makeStream(
+    (base) => {
+      const fx = x.frames(base);
+      return { length: fx.length, at: (i) => f(fx.at(i)) };
+    },
+    { infinite: x.infinite, ...(px ? { point: (t: number) => f(px(t)) } : {}) },
+  );
+}
+
+/**
+ * Feeds `x` the transformed base `f(base)` (the paper's composition `x . baseFn`).
+ * @example
+ * sample(withBase(linear(numberInterp, 0, 4), (b) => baseDownSample(b, 2)), baseWith(4)); // [0, 2, 4]
+ */
+export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A> {
+  checkStream('withBase', 'x', x);
+  checkFunction('withBase', 'f', f);
+  return makeStream(
+    (base) => {
+      const b = f(base);
+      checkBase('withBase', b);
+      return x.frames(b);
+    },
+    { infinite: x.infinite },
+  );
+}
+
+/**
+ * Repeats `x` `n` times (the paper's `n *** x`); `n = 0` gives no frames.
+ * @example
+ * sample(repeat(linear(numberInterp, 0, 4), 2), baseWith(4)); // [0, 1, 2, 3, 4, 0, 1, 2, 3, 4]
+ */
+export function repeat<A>(x: Stream<A>, n: number): Stream<A> {
+  checkStream('repeat', 'x', x);
+  checkInteger('repeat', 'n', n, 0);
+  return makeStream(
+    (base) => {
+      if (n === 0) return { length: 0, at: emptyAt('repeat') };
+      const fx = x.frames(base);
+      const L = fx.length;
+      if (L === Infinity) return fx;
+      return { length: n * L, at: (i) => fx.at(i % L) };
+    },
+    { infinite: x.infinite && n > 0 },
+  );
+}
+
+/**
+ * Repeats `x` `n` times, dropping the last frame of every repetition (the paper's `n **** x`;
+ * decision 2), for loops whose start and end frames are equal.
+ * @example
+ * sample(repeatDropped(linear(numberInterp, 0, 4), 2), baseWith(4)); // [0, 1, 2, 3, 0, 1, 2, 3]
+ */
+export function repeatDropped<A>(x: Stream<A>, n: number): Stream<A> {
+  checkStream('repeatDropped', 'x', x);
+  checkInteger('repeatDropped', 'n', n, 0);
+  refuseInfinite('repeatDropped', x);
+  return makeStream((base) => {
+    const fx = finiteFrames('repeatDropped', x, base);
+    const m = Math.max(0, fx.length - 1);
+    return { length: n * m, at: (i) => fx.at(i % m) };
+  });
+}
+
+/**
+ * Cycles `x` forever (the paper's `inf`). An empty pass throws a `RangeError` on first access.
+ * @example
+ * take(loop(linear(numberInterp, 0, 4)), baseWith(4), 7); // [0, 1, 2, 3, 4, 0, 1]
+ */
+export function loop<A>(x: Stream<A>): Stream<A> {
+  checkStream('loop', 'x', x);
+  return makeStream(
+    (base) => {
+      const fx = x.frames(base);
+      const L = fx.length;
+      if (L === Infinity) return fx;
+      if (L === 0) return { length: Infinity, at: emptyPass('loop', 0) };
+      return { length: Infinity, at: (i) => fx.at(i % L) };
+    },
+    { infinite: true },
+  );
+}
+
+/**
+ * Cycles `x` forever, dropping the last frame of each pass (the paper's `infD`): seamless when
+ * the first and last frames are equal. A pass of fewer than 2 frames throws a `RangeError` on
+ * first access.
+ * @example
+ * take(loopDropped(linear(numberInterp, 0, 4)), baseWith(4), 6); // [0, 1, 2, 3, 0, 1]
+ */
+export function loopDropped<A>(x: Stream<A>): Stream<A> {
+  checkStream('loopDropped', 'x', x);
+  refuseInfinite('loopDropped', x);
+  return makeStream(
+    (base) => {
+      const fx = finiteFrames('loopDropped', x, base);
+      const m = fx.length - 1;
+      if (m <= 0) return { length: Infinity, at: emptyPass('loopDropped', fx.length) };
+      return { length: Infinity, at: (i) => fx.at(i % m) };
+    },
+    { infinite: true },
+  );
+}
+
+/** Splits a base riffle-wise: even positions, then odd positions (`unriffle`). */
+export function unriffle(base: Base): [Base, Base] {
+  const n = base.length;
+  const even = new Array<number>((n + 1) >> 1);
+  const odd = new Array<number>(n >> 1);
+  for (let i = 0; i < n; i++) {
+    if ((i & 1) === 0) even[i >> 1] = base[i] as number;
+    else odd[i >> 1] = base[i] as number;
+  }
+  return [even, odd];
+}
+
+/**
+ * Sequencing by riffle split (the paper's `x >>>> y`): `x` runs on the base values at even
+ * positions, then `y` on those at odd positions. Both halves still span the base's range, so each
+ * runs its whole interpolation at half the frame rate. Not associative.
+ * @example
+ * sample(seq(linear(numberInterp, 0, 10), linear(numberInterp, 100, 200)), baseWith(4)); // [0, 5, 10, 125, 175]
+ */
+export function seq<A>(x: Stream<A>, y: Stream<A>): Stream<A> {
+  checkStream('seq', 'x', x);
+  checkStream('seq', 'y', y);
+  return makeStream(
+    (base) => {
+      const [b1, b2] = unriffle(base);
+      const fx = x.frames(b1);
+      const L = fx.length;
+      if (L === Infinity) return fx;
+      const fy = y.frames(b2);
+      return { length: L + fy.length, at: (i) => (i < L ? fx.at(i) : fy.at(i - L)) };
+    },
+    { infinite: x.infinite },
+  );
+}
+
+/**
+ * Reverses the frames of a finite stream (the paper's `rev`). A `RangeError` for an infinite one.
+ * @example
+ * sample(reverse(linear(numberInterp, 0, 4)), baseWith(4)); // [4, 3, 2, 1, 0]
+ */
+export function reverse<A>(x: Stream<A>): Stream<A> {
+  checkStream('reverse', 'x', x);
+  refuseInfinite('reverse', x);
+  return makeStream((base) => {
+    const fx = finiteFrames('reverse', x, base);
+    const last = fx.length - 1;
+    return { length: fx.length, at: (i) => fx.at(last - i) };
+  });
+}
+
+/**
+ * There and back (the paper's `(>><<) x = x >>>> rev x`): forward on the even positions of the
+ * base, backward on the odd ones, so `loop(rock(x))` is seamless.
+ * @example
+ * sample(rock(linear(numberInterp, 0, 4)), baseWith(4)); // [0, 2, 4, 3, 1]
+ */
+export function rock<A>(x: Stream<A>): Stream<A> {
+  checkStream('rock', 'x', x);
+  refuseInfinite('rock', x);
+  return seq(x, reverse(x));
+}
+
+/**
+ * Parallel action streams (the paper's `s1 +=+ s2`): at each frame, `s1`'s action runs before
+ * `s2`'s; truncates to the shorter stream.
+ * @example
+ * const log: string[] = [];
+ * const s = par(map(linear(numberInterp, 0, 1), (v) => () => log.push(`a${v}`)), map(linear(numberInterp, 0, 1), (v) => () => log.push(`b${v}`)));
+ * run(withTime(s, instantaneous), baseWith(1)); // log: a0 b0 a1 b1
+ */
+export function par(s1: Stream<Action>, s2: Stream<Action>): Stream<Action> {
+  checkStream('par', 's1', s1);
+  checkStream('par', 's2', s2);
+  return makeStream(
+    (base) => {
+      const f1 = s1.frames(base);
+      const f2 = s2.frames(base);
+      return {
+        length: Math.min(f1.length, f2.length),
+        at: (i) => {
+          const a = f1.at(i);
+          const b = f2.at(i);
+          return () => {
+            a();
+            b();
+          };
+        },
+      };
+    },
+    { infinite: s1.infinite && s2.infinite },
+  );
+}
+
+function refuseInfinite(fn: string, x: Stream<unknown>): void {
+  if (x.infinite) {
+    throw new RangeError(`${fn}: the stream is infinite (constant, loop or built from one), so it has no last frame`);
+  }
+}
+
+function finiteFrames<A>(fn: string, x: Stream<A>, base: Base): Frames<A> {
+  const fx = x.frames(base);
+  if (fx.length === Infinity) {
+    throw new RangeError(`${fn}: the stream is infinite on this base (${base.length} values), so it has no last frame`);
+  }
+  return fx;
+}
+
+function emptyAt(fn: string): (i: number) => never {
+  return (i) => {
+    throw new RangeError(`${fn}: the stream has no frames, got index ${show(i)}`);
+  };
+}
+
+function emptyPass(fn: string, length: number): (i: number) => never {
+  return () => {
+    throw new RangeError(`${fn}: one pass of the stream has ${length} frame(s) on this base, so there is nothing to cycle`);
+  };
+}

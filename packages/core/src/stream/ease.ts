@@ -1,0 +1,150 @@
+/**
+ * Easing as a stream combinator: `ease(x, easing)` feeds `x` the base `b.map(easing)`, so any
+ * stream (a curve, a slerp, a whole sequence of pointwise streams) can be eased.
+ *
+ * Laws: every easing maps 0 to 0 and 1 to 1 (`steps` with `'jump-start'`/`'jump-both'` and
+ * the CSS `'start'` jump excepted at 0); `ease(x, t => t)` equals `x`; `inOut` variants are
+ * symmetric: `e(1 - t) = 1 - e(t)`.
+ * @module
+ */
+import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
+import { checkStream, makeStream, type Stream } from './stream.js';
+
+/** A map from a base value (usually in [0, 1]) to a base value. */
+export type Easing = (t: number) => number;
+
+/**
+ * Remaps the base through `easing` before `x` sees it.
+ * @example
+ * sample(ease(linear(numberInterp, 0, 1), easings.quadIn), baseWith(2)); // [0, 0.25, 1]
+ */
+export function ease<A>(x: Stream<A>, easing: Easing): Stream<A> {
+  checkStream('ease', 'x', x);
+  checkFunction('ease', 'easing', easing);
+  const px = x.point;
+  return makeStream(
+    (base) => x.frames(base.map((t) => easing(t))),
+    { infinite: x.infinite, ...(px ? { point: (t: number) => px(easing(t)) } : {}) },
+  );
+}
+
+const inOf = (f: Easing): { in: Easing; out: Easing; inOut: Easing } => ({
+  in: f,
+  out: (t) => 1 - f(1 - t),
+  inOut: (t) => (t < 0.5 ? f(2 * t) / 2 : 1 - f(2 - 2 * t) / 2),
+});
+
+const C1 = 1.70158;
+const C3 = C1 + 1;
+const bounceOut: Easing = (t) => {
+  const n1 = 7.5625;
+  const d1 = 2.75;
+  if (t < 1 / d1) return n1 * t * t;
+  if (t < 2 / d1) return n1 * (t -= 1.5 / d1) * t + 0.75;
+  if (t < 2.5 / d1) return n1 * (t -= 2.25 / d1) * t + 0.9375;
+  return n1 * (t -= 2.625 / d1) * t + 0.984375;
+};
+
+const quad = inOf((t) => t * t);
+const cubic = inOf((t) => t * t * t);
+const quart = inOf((t) => t * t * t * t);
+const quint = inOf((t) => t * t * t * t * t);
+const sine = inOf((t) => 1 - Math.cos((t * Math.PI) / 2));
+const expo = inOf((t) => (t === 0 ? 0 : 2 ** (10 * t - 10)));
+const circ = inOf((t) => 1 - Math.sqrt(1 - t * t));
+const back = inOf((t) => C3 * t * t * t - C1 * t * t);
+const elastic = inOf((t) => (t === 0 ? 0 : t === 1 ? 1 : -(2 ** (10 * t - 10)) * Math.sin((t * 10 - 10.75) * ((2 * Math.PI) / 3))));
+const bounce = inOf((t) => 1 - bounceOut(1 - t));
+
+/**
+ * The usual easing set (Penner's, as in CSS and every tweening library), each in/out/inOut.
+ * @example
+ * easings.cubicOut(0.5); // 0.875
+ */
+export const easings = {
+  linear: ((t: number) => t) as Easing,
+  quadIn: quad.in, quadOut: quad.out, quadInOut: quad.inOut,
+  cubicIn: cubic.in, cubicOut: cubic.out, cubicInOut: cubic.inOut,
+  quartIn: quart.in, quartOut: quart.out, quartInOut: quart.inOut,
+  quintIn: quint.in, quintOut: quint.out, quintInOut: quint.inOut,
+  sineIn: sine.in, sineOut: sine.out, sineInOut: sine.inOut,
+  expoIn: expo.in, expoOut: expo.out, expoInOut: expo.inOut,
+  circIn: circ.in, circOut: circ.out, circInOut: circ.inOut,
+  backIn: back.in, backOut: back.out, backInOut: back.inOut,
+  elasticIn: elastic.in, elasticOut: elastic.out, elasticInOut: elastic.inOut,
+  bounceIn: bounce.in, bounceOut: bounce.out, bounceInOut: bounce.inOut,
+} as const satisfies Record<string, Easing>;
+
+/** The name of an easing in {@link easings}. */
+export type EasingName = keyof typeof easings;
+
+/** Where `steps` jumps, as CSS `steps(n, <jump>)`. */
+export type StepPosition = 'jump-start' | 'jump-end' | 'jump-none' | 'jump-both' | 'start' | 'end';
+
+/**
+ * CSS `steps(n, position)`: a staircase of `n` steps (default `'jump-end'`).
+ * @example
+ * [0, 0.3, 0.6, 1].map(steps(2)); // [0, 0, 0.5, 1]
+ */
+export function steps(n: number, position: StepPosition = 'jump-end'): Easing {
+  const pos = position === 'start' ? 'jump-start' : position === 'end' ? 'jump-end' : position;
+  if (!['jump-start', 'jump-end', 'jump-none', 'jump-both'].includes(pos)) {
+    throw new RangeError(`steps: position must be jump-start, jump-end, jump-none, jump-both, start or end, got ${show(position)}`);
+  }
+  checkInteger('steps', 'n', n, pos === 'jump-none' ? 2 : 1);
+  const jumps = pos === 'jump-both' ? n + 1 : pos === 'jump-none' ? n - 1 : n;
+  const startJump = pos === 'jump-start' || pos === 'jump-both';
+  return (t) => {
+    let step = Math.floor(t * n);
+    if (startJump) step += 1;
+    if (t >= 0 && step < 0) step = 0;
+    if (t <= 1 && step > jumps) step = jumps;
+    return step / jumps;
+  };
+}
+
+/**
+ * CSS `cubic-bezier(x1, y1, x2, y2)`: the timing curve through (0, 0), (x1, y1), (x2, y2),
+ * (1, 1), solved for x by Newton's method with a bisection fallback (error below 1e-7).
+ * `x1` and `x2` must lie in [0, 1], as CSS requires.
+ * @example
+ * cubicBezierEasing(0.25, 0.1, 0.25, 1)(0.5); // ≈ 0.8024 (CSS `ease`)
+ */
+export function cubicBezierEasing(x1: number, y1: number, x2: number, y2: number): Easing {
+  checkFinite('cubicBezierEasing', 'x1', x1);
+  checkFinite('cubicBezierEasing', 'y1', y1);
+  checkFinite('cubicBezierEasing', 'x2', x2);
+  checkFinite('cubicBezierEasing', 'y2', y2);
+  if (x1 < 0 || x1 > 1) throw new RangeError(`cubicBezierEasing: x1 must be in [0, 1], got ${show(x1)}`);
+  if (x2 < 0 || x2 > 1) throw new RangeError(`cubicBezierEasing: x2 must be in [0, 1], got ${show(x2)}`);
+  const cx = 3 * x1, bx = 3 * (x2 - x1) - cx, ax = 1 - cx - bx;
+  const cy = 3 * y1, by = 3 * (y2 - y1) - cy, ay = 1 - cy - by;
+  const X = (s: number) => ((ax * s + bx) * s + cx) * s;
+  const Y = (s: number) => ((ay * s + by) * s + cy) * s;
+  const dX = (s: number) => (3 * ax * s + 2 * bx) * s + cx;
+  const solve = (x: number): number => {
+    let s = x;
+    for (let i = 0; i < 8; i++) {
+      const e = X(s) - x;
+      if (Math.abs(e) < 1e-12) return s;
+      const d = dX(s);
+      if (Math.abs(d) < 1e-9) break;
+      s -= e / d;
+    }
+    let lo = 0, hi = 1;
+    s = x;
+    for (let i = 0; i < 60; i++) {
+      const v = X(s);
+      if (Math.abs(v - x) < 1e-12) return s;
+      if (v < x) lo = s;
+      else hi = s;
+      s = (lo + hi) / 2;
+    }
+    return s;
+  };
+  return (t) => {
+    if (t <= 0) return t === 0 ? 0 : (y1 / (x1 || 1)) * t;
+    if (t >= 1) return t === 1 ? 1 : 1 + ((1 - y2) / (1 - x2 || 1)) * (t - 1);
+    return Y(solve(t));
+  };
+}

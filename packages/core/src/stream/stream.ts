@@ -1,0 +1,184 @@
+/**
+ * Streams: the paper's `InterpStream a = Base -> [a]`, made lazy and random-access.
+ *
+ * A {@link Stream} applied to a {@link Base} gives {@link Frames}: `length` (possibly `Infinity`)
+ * and `at(i)`, which computes frame `i` without computing frames `0..i-1` and without
+ * materialising the list.
+ *
+ * Laws (tested with fast-check in `tests/unit/laws`):
+ * - `frames(x, b).at(i)` equals `sample(x, b)[i]` for every finite `x`, base `b` and `0 <= i < length`.
+ * - `take(x, b, n)` is the first `min(n, length)` frames.
+ * - A pointwise stream (one with `point`) has exactly one frame per base value:
+ *   `frames(x, b).at(i) = x.point(b[i])`.
+ * @module
+ */
+import { checkInteger, show } from '../errors.js';
+
+/** The parameter values a stream is sampled on (the paper's `type Base = [Double]`). */
+export type Base = readonly number[];
+
+/** The frames of a stream on one base: random access, `length` may be `Infinity`. */
+export interface Frames<A> {
+  /** Number of frames; `Infinity` for an infinite stream. */
+  readonly length: number;
+  /** Frame `i` (0-based), computed on demand. */
+  at(i: number): A;
+}
+
+/**
+ * A lazy, random-access stream of values of type `A` (the paper's `InterpStream a`).
+ *
+ * Build streams with the generators (`constant`, `linear`, `bezier`, …) and combinators
+ * (`zip`, `map`, `seq`, …); apply them with `frames`, `sample`, `take` or `run`.
+ */
+export interface Stream<A> {
+  /** Applies the stream to a base (no validation: use {@link frames} from user code). */
+  readonly frames: (base: Base) => Frames<A>;
+  /** `true` when the stream is infinite on every base (`constant`, `loop`, …). */
+  readonly infinite: boolean;
+  /**
+   * Present when the stream is pointwise: frame `i` on base `b` is `point(b[i])`, one frame per
+   * base value. Fast paths and plots use it.
+   */
+  readonly point?: (t: number) => A;
+  /**
+   * Present on numeric streams with a flat layout: writes `width` numbers per base value into
+   * `out`, starting at `offset`, frames `stride` apart. Used by {@link sampleInto}.
+   */
+  readonly fill?: Fill;
+  /** Number of numeric components per frame for {@link Stream.fill} (1 for scalars). */
+  readonly width?: number;
+}
+
+/** A bulk kernel writing a numeric stream sampled on `base` into a typed array. */
+export type Fill = (base: Base, out: NumericArray, offset: number, stride: number) => void;
+
+/** Typed (or plain) arrays that {@link sampleInto} can write into. */
+export type NumericArray =
+  | Float64Array
+  | Float32Array
+  | Int8Array
+  | Int16Array
+  | Int32Array
+  | Uint8Array
+  | Uint8ClampedArray
+  | Uint16Array
+  | Uint32Array
+  | number[];
+
+/** The element type of a stream. */
+export type StreamValue<S> = S extends Stream<infer A> ? A : never;
+
+/** Optional parts of a stream beyond `frames`. */
+export interface StreamExtras<A> {
+  readonly infinite?: boolean;
+  readonly point?: (t: number) => A;
+  readonly fill?: Fill;
+  readonly width?: number;
+}
+
+/**
+ * Makes a stream from its frames function (for user-defined generators and combinators).
+ * @example
+ * const squares = makeStream((b) => ({ length: b.length, at: (i) => b[i] * b[i] }));
+ * sample(squares, baseWith(2)); // [0, 0.25, 1]
+ */
+export function makeStream<A>(framesOf: (base: Base) => Frames<A>, extras: StreamExtras<A> = {}): Stream<A> {
+  const s: {
+    frames: (base: Base) => Frames<A>;
+    infinite: boolean;
+    point?: (t: number) => A;
+    fill?: Fill;
+    width?: number;
+  } = { frames: framesOf, infinite: extras.infinite ?? false };
+  if (extras.point) s.point = extras.point;
+  if (extras.fill) s.fill = extras.fill;
+  if (extras.width !== undefined) s.width = extras.width;
+  return s;
+}
+
+/**
+ * Makes a pointwise stream: one frame per base value, frame `i` is `f(base[i])`.
+ * Every generator except `constant` is pointwise.
+ * @example
+ * sample(pointwise((t) => 2 * t), baseWith(2)); // [0, 1, 2]
+ */
+export function pointwise<A>(f: (t: number) => A, extras: Omit<StreamExtras<A>, 'point' | 'infinite'> = {}): Stream<A> {
+  return makeStream((base) => ({ length: base.length, at: (i) => f(base[i] as number) }), { ...extras, point: f });
+}
+
+/** Throws a `RangeError` naming `fn` when a base is not an array of finite numbers. */
+export function checkBase(fn: string, base: unknown): asserts base is Base {
+  if (!Array.isArray(base)) throw new TypeError(`${fn}: the base must be an array of numbers, got ${show(base)}`);
+  for (let i = 0; i < base.length; i++) {
+    const v: unknown = base[i];
+    if (typeof v !== 'number' || !Number.isFinite(v)) {
+      throw new RangeError(`${fn}: base value ${i} must be a finite number, got ${show(v)}`);
+    }
+  }
+}
+
+/** Throws a `TypeError` naming `fn` unless `x` is a stream. */
+export function checkStream(fn: string, name: string, x: unknown): asserts x is Stream<unknown> {
+  if (typeof x !== 'object' || x === null || typeof (x as { frames?: unknown }).frames !== 'function') {
+    throw new TypeError(`${fn}: ${name} must be a stream, got ${show(x)}`);
+  }
+}
+
+function checkedFrames<A>(fn: string, inner: Frames<A>): Frames<A> {
+  const length = inner.length;
+  return {
+    length,
+    at(i: number): A {
+      if (!Number.isInteger(i) || i < 0 || i >= length) {
+        throw new RangeError(`${fn}: frame index must be an integer in [0, ${length}), got ${show(i)}`);
+      }
+      return inner.at(i);
+    },
+  };
+}
+
+/**
+ * Applies `x` to `base`, giving random-access frames. `at(i)` throws a `RangeError` for an index
+ * outside `[0, length)`.
+ * @example
+ * frames(linear(numberInterp, 0, 4), baseWith(4)).at(3); // 3
+ */
+export function frames<A>(x: Stream<A>, base: Base): Frames<A> {
+  checkStream('frames', 'x', x);
+  checkBase('frames', base);
+  return checkedFrames('frames', x.frames(base));
+}
+
+/**
+ * All frames of `x` on `base`, as an array. A `RangeError` if the stream is infinite on it.
+ * @example
+ * sample(linear(numberInterp, 0, 5), baseWith(10)); // [0, 0.5, 1, …, 5]
+ */
+export function sample<A>(x: Stream<A>, base: Base): A[] {
+  checkStream('sample', 'x', x);
+  checkBase('sample', base);
+  const f = x.frames(base);
+  if (f.length === Infinity) {
+    throw new RangeError('sample: the stream is infinite on this base; use take(x, base, n) or frames(x, base).at(i)');
+  }
+  const out = new Array<A>(f.length);
+  for (let i = 0; i < f.length; i++) out[i] = f.at(i);
+  return out;
+}
+
+/**
+ * The first `n` frames of `x` on `base` (fewer if the stream is shorter). Works on infinite streams.
+ * @example
+ * take(loop(linear(numberInterp, 0, 4)), baseWith(4), 7); // [0, 1, 2, 3, 4, 0, 1]
+ */
+export function take<A>(x: Stream<A>, base: Base, n: number): A[] {
+  checkStream('take', 'x', x);
+  checkBase('take', base);
+  checkInteger('take', 'n', n, 0);
+  const f = x.frames(base);
+  const m = Math.min(n, f.length);
+  const out = new Array<A>(m);
+  for (let i = 0; i < m; i++) out[i] = f.at(i);
+  return out;
+}

@@ -1,0 +1,23 @@
+import { defineConfig } from 'vitest/config';
+
+/**
+ * Two projects: `unit` (node: unit, property and type tests of core and webgl, demo values) and
+ * `e2e` (node-side puppeteer against the built playground in Debian Chromium).
+ */
+export default defineConfig({
+  resolve: { conditions: ['kinema-source'] },
+  ssr: { resolve: { conditions: ['kinema-source'] } },
+  test: {
+    projects: [
+      {
+        extends: true,
+        test: {
+          name: 'unit',
+          environment: 'node',
+          include: ['tests/unit/**/*.test.ts'],
+          typecheck: { enabled: true, include: ['tests/unit/**/*.test-d.ts'], tsconfig: 'tests/tsconfig.json' },
+        },
+      },
+    ],
+  },
+});
