@@ -48,13 +48,15 @@ export function srgbToOklab(rgb: readonly [number, number, number] | Rgba): [num
  */
 export function oklabToSrgb(lab: readonly [number, number, number]): [number, number, number] {
   const [L, A, B] = lab;
-  const l = (L + 0.3963377774 * A + 0.2158037573 * B) ** 3;
-  const m = (L - 0.1055613458 * A - 0.0638541728 * B) ** 3;
-  const s = (L - 0.0894841775 * A - 1.291485548 * B) ** 3;
+  // The exact (double) inverses of the forward matrices above: Ottosson's published inverses are
+  // rounded to about 1e-8, which alone breaks the 1e-9 round trip by up to 2e-6 in dark channels.
+  const l = (0.9999999984505199 * L + 0.39633779217376786 * A + 0.2158037580607588 * B) ** 3;
+  const m = (1.0000000088817607 * L - 0.10556134232365634 * A - 0.0638541747717059 * B) ** 3;
+  const s = (1.000000054672411 * L - 0.08948418209496577 * A - 1.291485537864092 * B) ** 3;
   return [
-    fromLinear(4.0767416621 * l - 3.3077115913 * m + 0.2309699292 * s),
-    fromLinear(-1.2684380046 * l + 2.6097574011 * m - 0.3413193965 * s),
-    fromLinear(-0.0041960863 * l - 0.7034186147 * m + 1.707614701 * s),
+    fromLinear(4.076741661347994 * l - 3.3077115904081933 * m + 0.23096992872942784 * s),
+    fromLinear(-1.268438004092176 * l + 2.6097574006633715 * m - 0.34131939631021946 * s),
+    fromLinear(-0.004196086541837046 * l - 0.7034186144594494 * m + 1.7076147009309446 * s),
   ];
 }
 
@@ -69,7 +71,7 @@ function oklabAt(t: number, a: Rgba, b: Rgba, la: readonly number[], lb: readonl
  * Interpolates sRGB colours `[r, g, b, a]` (0..1) through OKLab, which keeps perceived
  * lightness even (no muddy midpoints); returns sRGB. `prepare` converts the endpoints once.
  * @example
- * oklabInterp.interp(0.5, [1, 0, 0, 1], [0, 0, 1, 1]); // ≈ [0.55, 0.27, 0.62, 1] (not the sRGB [0.5, 0, 0.5, 1])
+ * oklabInterp.interp(0.5, [1, 0, 0, 1], [0, 0, 1, 1]); // ≈ [0.550, 0.326, 0.637, 1] (not the sRGB [0.5, 0, 0.5, 1])
  */
 export const oklabInterp: Interp<Rgba> = {
   interp: (t, a, b) => oklabAt(t, a, b, srgbToOklab(a), srgbToOklab(b)),
