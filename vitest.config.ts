@@ -18,6 +18,19 @@ export default defineConfig({
           typecheck: { enabled: true, include: ['tests/unit/**/*.test-d.ts'], tsconfig: 'tests/tsconfig.json' },
         },
       },
+      {
+        extends: true,
+        test: {
+          name: 'e2e',
+          environment: 'node',
+          include: ['tests/e2e/**/*.test.ts'],
+          globalSetup: ['tests/e2e/setup.ts'],
+          // One browser per file; files run one at a time (2 cores, software WebGL).
+          fileParallelism: false,
+          testTimeout: 60_000,
+          hookTimeout: 180_000,
+        },
+      },
     ],
   },
 });

@@ -1,0 +1,53 @@
+/**
+ * The gallery as the tests see it: the example slugs (one file per example in
+ * `playground/examples/`), the frames each is screenshotted at, and the runner's test hook.
+ */
+import { readdirSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+/** The examples folder. */
+export const EXAMPLES_DIR = fileURLToPath(new URL('../../playground/examples/', import.meta.url));
+
+/** Slugs of every gallery example: each `playground/examples/<slug>.ts` with a default export. */
+export function exampleSlugs(): string[] {
+  return readdirSync(EXAMPLES_DIR)
+    .filter((file) => file.endsWith('.ts') && !file.endsWith('.d.ts'))
+    .filter((file) => /^export default\b/m.test(readFileSync(EXAMPLES_DIR + file, 'utf8')))
+    .map((file) => file.slice(0, -3))
+    .sort();
+}
+
+/**
+ * Frames chosen for the paper demos (start, middle, late; static demos: one frame). Other
+ * examples get frames from their player's length (see `framesFor`).
+ */
+export const CHOSEN_FRAMES: Readonly<Record<string, readonly number[]>> = {
+  simple: [0],
+  'bez-curve': [0],
+  // 21 frames, 200 ms apart; the points accumulate.
+  'bez-curve-time': [0, 10, 20],
+  // A 30-frame cycle (infD): rotation 0°, 84°, 252°.
+  scene: [0, 7, 21],
+  'scene-interaction': [0, 7, 21],
+  // 101 frames played once.
+  'scene-q': [0, 50, 100],
+  // Z (46 frames), then Y (45), then X (45): one frame in each phase.
+  texture: [0, 60, 110],
+};
+
+/** Frames to screenshot for an example whose player has `length` frames (`null`: no player, a static demo). */
+export function framesFor(slug: string, length: number | null): readonly number[] {
+  const chosen = CHOSEN_FRAMES[slug];
+  if (chosen !== undefined) return chosen;
+  if (length === null || length <= 1) return [0];
+  if (!Number.isFinite(length)) return [0, 15, 45];
+  return [0, Math.floor(length / 2), length - 1];
+}
+
+/**
+ * The runner's test hook, `window.__kinemaRunner`, set after a program mounts: its stage and the
+ * scene and camera it shows.
+ */
+export interface RunnerHookShape {
+  readonly stage: { readonly player: { readonly length: number; readonly frame: number } | null };
+}
