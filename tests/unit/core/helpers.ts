@@ -16,10 +16,10 @@ export function close(a: number, b: number, tol = 1e-9): boolean {
 }
 
 /** Describes where `actual` first differs from `expected`, or returns `null` when they match. */
-export function mismatch(actual: unknown, expected: unknown, tol = 1e-9, path = '$'): string | null {
+export function mismatch(actual: unknown, expected: unknown, tol = 1e-9, path = '$', exactDyadic = true): string | null {
   if (typeof expected === 'number') {
     if (typeof actual !== 'number') return `${path}: expected number ${expected}, got ${String(actual)}`;
-    if (isDyadic(expected)) {
+    if (exactDyadic && isDyadic(expected)) {
       // -0 and 0 are the same value here: JSON cannot tell them apart.
       return actual === expected ? null : `${path}: expected exactly ${expected}, got ${actual}`;
     }
@@ -31,7 +31,7 @@ export function mismatch(actual: unknown, expected: unknown, tol = 1e-9, path = 
       return `${path}: expected length ${expected.length}, got ${actual.length} (${JSON.stringify(actual)})`;
     }
     for (let i = 0; i < expected.length; i++) {
-      const m = mismatch(actual[i], expected[i], tol, `${path}[${i}]`);
+      const m = mismatch(actual[i], expected[i], tol, `${path}[${i}]`, exactDyadic);
       if (m) return m;
     }
     return null;
@@ -42,7 +42,7 @@ export function mismatch(actual: unknown, expected: unknown, tol = 1e-9, path = 
     const ak = Object.keys(actual).sort();
     if (ek.join() !== ak.join()) return `${path}: expected keys ${ek.join()}, got ${ak.join()}`;
     for (const k of ek) {
-      const m = mismatch((actual as Record<string, unknown>)[k], (expected as Record<string, unknown>)[k], tol, `${path}.${k}`);
+      const m = mismatch((actual as Record<string, unknown>)[k], (expected as Record<string, unknown>)[k], tol, `${path}.${k}`, exactDyadic);
       if (m) return m;
     }
     return null;
@@ -68,4 +68,14 @@ export function expectRangeError(f: () => unknown, fn: string, shown?: string): 
   const msg = (caught as Error).message;
   expect(msg).toContain(fn);
   if (shown !== undefined) expect(msg).toContain(shown);
+}
+
+/**
+ * Asserts `actual` is within `tol` (relative, absolute below 1) of `expected`, dyadic or not: for
+ * values computed through non-dyadic intermediates, where decision 10 lets `numberInterp` differ
+ * from the paper formula in the last bits.
+ */
+export function expectApprox(actual: unknown, expected: unknown, tol = 1e-12): void {
+  const m = mismatch(actual, expected, tol, '$', false);
+  expect(m, m ?? '').toBeNull();
 }
