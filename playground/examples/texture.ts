@@ -70,14 +70,17 @@ const rot = (axis: Rot['axis'], deg: number): Rot => ({ axis, deg });
 /** `baseWith 180`. */
 export const base = baseWith(180);
 
-/** The paper's spin, with `displayInt m` as a parameter (`spin((r) => r)` gives the rotations themselves). */
-export function spin<B>(displayInt: (r: Rot) => B): Stream<B> {
-  return loopDropped(
-    seq(
-      withBase(map(linear(rotInterp, rot('z', 0), rot('z', 360)), displayInt), (b) => baseDownSample(b, 2)),
-      seq(map(linear(rotInterp, rot('y', 0), rot('y', 360)), displayInt), map(linear(rotInterp, rot('x', 0), rot('x', 360)), displayInt)),
-    ),
+/** One pass of the spin, with `displayInt m` as a parameter: Z (46 frames), then Y (45), then X (45). */
+export function spinPass<B>(displayInt: (r: Rot) => B): Stream<B> {
+  return seq(
+    withBase(map(linear(rotInterp, rot('z', 0), rot('z', 360)), displayInt), (b) => baseDownSample(b, 2)),
+    seq(map(linear(rotInterp, rot('y', 0), rot('y', 360)), displayInt), map(linear(rotInterp, rot('x', 0), rot('x', 360)), displayInt)),
   );
+}
+
+/** The paper's `infD (…)`: the pass looped, dropping its last frame (135 frames per cycle). */
+export function spin<B>(displayInt: (r: Rot) => B): Stream<B> {
+  return loopDropped(spinPass(displayInt));
 }
 
 /** The rotation of every frame (infinite: 135 frames per cycle). */
