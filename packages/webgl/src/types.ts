@@ -116,6 +116,11 @@ export interface StageOptions {
   readonly preserveDrawingBuffer?: boolean;
   /** Frame loop; default the renderer's `setAnimationLoop`. */
   readonly loop?: FrameLoop;
+  /**
+   * A renderer to draw with instead of creating one (the stage configures it, owns it and disposes
+   * it). Lets hosts share a renderer and lets Node tests inject a renderer-like object.
+   */
+  readonly renderer?: WebGLRenderer;
   /** Options passed to the stage's frame-loop time (loop and onRender are the stage's). */
   readonly time?: Omit<FrameTimeOptions, 'loop' | 'onRender'>;
   /** Where `stage.print` writes. Default: `console.log`. */

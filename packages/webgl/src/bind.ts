@@ -1,0 +1,224 @@
+/**
+ * Bindings: action streams that write a stream's values into three.js objects in place
+ * (`object.position.set(...)`, never `object.position = ...`).
+ *
+ * Allocation. When the stream is pointwise with a flat kernel (`linear`, `bezier`, `catmullRom`,
+ * `bSpline`, `slidingWindow` over a dictionary with a flat layout: core's `numberInterp`,
+ * `vec2Interp`/`vec3Interp`/`vec4Interp`, `color4Interp(numberInterp)`, and this package's
+ * `vector*Interp` and `colorInterp`), frame `i` is evaluated by that kernel on the one base
+ * value `base[i]` into a scratch buffer made once per run, and each frame's action is made once
+ * and reused: after the first pass over the frames, playing allocates nothing. Any other stream
+ * (quaternion slerps, OKLab colours, `map`ped or combined streams) allocates what its frame
+ * allocates (one value) plus one action closure per executed frame.
+ * @module
+ */
+import { makeStream, type Action, type ActionStream, type Fill, type Quat, type Rgba, type Stream, type Vec3 } from '@kinema/core';
+import { SRGBColorSpace, type Color, type Euler, type Object3D, type Quaternion, type Vector3 } from 'three';
+import { checkStream, show } from './errors.js';
+
+interface FlatWrite {
+  /** Whether a flat kernel of this many components can be written. */
+  readonly accepts: (width: number) => boolean;
+  /** Writes `width` components from `buf`. */
+  readonly write: (buf: Float64Array, width: number) => void;
+}
+
+function binding<V>(fn: string, stream: Stream<V>, write: (v: V) => void, flat: FlatWrite | undefined): ActionStream {
+  checkStream(fn, 'stream', stream);
+  const { point, fill, width } = stream;
+  const kernel: { fill: Fill; width: number } | null =
+    flat && point && fill && width !== undefined && flat.accepts(width) ? { fill, width } : null;
+  return makeStream<Action>(
+    (base) => {
+      if (kernel && flat) {
+        // Pointwise: frame i depends on base[i] only, so the kernel runs on a one-value base.
+        const n = base.length;
+        const one = [0];
+        const buf = new Float64Array(kernel.width);
+        const cache = new Array<Action | undefined>(n);
+        const at = (i: number): Action =>
+          (cache[i] ??= () => {
+            one[0] = base[i] as number;
+            kernel.fill(one, buf, 0, kernel.width);
+            flat.write(buf, kernel.width);
+          });
+        return { length: n, at };
+      }
+      const fx = stream.frames(base);
+      return { length: fx.length, at: (i) => () => write(fx.at(i)) };
+    },
+    { infinite: stream.infinite },
+  );
+}
+
+function isVector3(v: unknown): v is Vector3 {
+  return (v as { isVector3?: unknown }).isVector3 === true;
+}
+
+function vectorTarget(fn: string, object: unknown, key: 'position' | 'scale'): Vector3 {
+  const target = (object as Partial<Record<typeof key, unknown>> | null)?.[key];
+  if (!isVector3(target)) throw new TypeError(`${fn}: object must be a THREE.Object3D (with a Vector3 ${key}), got ${show(object)}`);
+  return target;
+}
+
+function vec3Binding(fn: string, stream: Stream<Vec3 | Vector3>, target: Vector3): ActionStream {
+  return binding<Vec3 | Vector3>(
+    fn,
+    stream,
+    (v) => {
+      if (isVector3(v)) target.copy(v);
+      else target.set(v[0], v[1], v[2]);
+    },
+    { accepts: (w) => w === 3, write: (b) => target.set(b[0] as number, b[1] as number, b[2] as number) },
+  );
+}
+
+/**
+ * Writes each frame's vector (`[x, y, z]` or a `THREE.Vector3`) into `object.position`, in place.
+ * @example
+ * run(withTime(bindPosition(linear(vec3Interp, [0, 0, 0], [1, 2, 3]), mesh), stage.time), baseWith(30));
+ */
+export function bindPosition(stream: Stream<Vec3 | Vector3>, object: Object3D): ActionStream {
+  return vec3Binding('bindPosition', stream, vectorTarget('bindPosition', object, 'position'));
+}
+
+/**
+ * Writes each frame's vector (`[x, y, z]` or a `THREE.Vector3`) into `object.scale`, in place.
+ * @example
+ * bindScale(linear(vec3Interp, [1, 1, 1], [2, 2, 2]), mesh);
+ */
+export function bindScale(stream: Stream<Vec3 | Vector3>, object: Object3D): ActionStream {
+  return vec3Binding('bindScale', stream, vectorTarget('bindScale', object, 'scale'));
+}
+
+function isQuaternion(v: unknown): v is Quaternion {
+  return (v as { isQuaternion?: unknown }).isQuaternion === true;
+}
+
+/**
+ * Writes each frame's rotation into `object.quaternion`, in place. A core `Quat` is
+ * `[w, x, y, z]` (the paper's order) and is written as `quaternion.set(x, y, z, w)`; a
+ * `THREE.Quaternion` is copied. three.js keeps `object.rotation` in sync.
+ * @example
+ * bindQuaternion(slidingWindow(quatSlerp, keyframes), mesh);
+ */
+export function bindQuaternion(stream: Stream<Quat | Quaternion>, object: Object3D): ActionStream {
+  const target = (object as { quaternion?: unknown } | null)?.quaternion;
+  if (!isQuaternion(target)) throw new TypeError(`bindQuaternion: object must be a THREE.Object3D (with a quaternion), got ${show(object)}`);
+  // No flat path: slerp streams have no flat kernel, and a flat one would not say its order.
+  return binding<Quat | Quaternion>(
+    'bindQuaternion',
+    stream,
+    (v) => {
+      if (isQuaternion(v)) target.copy(v);
+      else target.set(v[1], v[2], v[3], v[0]);
+    },
+    undefined,
+  );
+}
+
+function isEuler(v: unknown): v is Euler {
+  return (v as { isEuler?: unknown }).isEuler === true;
+}
+
+/**
+ * Writes each frame's Euler angles (radians `[x, y, z]`, keeping the object's rotation order, or a
+ * `THREE.Euler`, copied with its order) into `object.rotation`, in place.
+ * @example
+ * bindRotation(map(linear(numberInterp, 0, 2 * Math.PI), (a) => [0, a, 0] as const), mesh);
+ */
+export function bindRotation(stream: Stream<Vec3 | Euler>, object: Object3D): ActionStream {
+  const target = (object as { rotation?: unknown } | null)?.rotation;
+  if (!isEuler(target)) throw new TypeError(`bindRotation: object must be a THREE.Object3D (with an Euler rotation), got ${show(object)}`);
+  return binding<Vec3 | Euler>(
+    'bindRotation',
+    stream,
+    (v) => {
+      if (isEuler(v)) target.copy(v);
+      else target.set(v[0], v[1], v[2]);
+    },
+    { accepts: (w) => w === 3, write: (b) => target.set(b[0] as number, b[1] as number, b[2] as number) },
+  );
+}
+
+function isColor(v: unknown): v is Color {
+  return (v as { isColor?: unknown }).isColor === true;
+}
+
+/**
+ * Writes each frame's colour into `color`, in place: an `Rgba` (sRGB, 0..1; alpha ignored) with
+ * `setRGB(r, g, b, SRGBColorSpace)`, a `THREE.Color` with `copy`. Flat kernels of width 4 are
+ * sRGB `Rgba`; of width 3 (`colorInterp`'s layout) working-space `[r, g, b]`.
+ * @example
+ * bindColor(linear(oklabInterp, [1, 0, 0, 1], [0, 0, 1, 1]), material.color);
+ */
+export function bindColor(stream: Stream<Rgba | Color>, color: Color): ActionStream {
+  if (!isColor(color)) throw new TypeError(`bindColor: color must be a THREE.Color, got ${show(color)}`);
+  return binding<Rgba | Color>(
+    'bindColor',
+    stream,
+    (v) => {
+      if (isColor(v)) color.copy(v);
+      else color.setRGB(v[0], v[1], v[2], SRGBColorSpace);
+    },
+    {
+      accepts: (w) => w === 3 || w === 4,
+      write: (b, w) => {
+        if (w === 4) color.setRGB(b[0] as number, b[1] as number, b[2] as number, SRGBColorSpace);
+        else {
+          color.r = b[0] as number;
+          color.g = b[1] as number;
+          color.b = b[2] as number;
+        }
+      },
+    },
+  );
+}
+
+/** A uniform value `bindUniform` updates in place (`Vector2/3/4`, `Color`, `Quaternion`, `Matrix3/4`, …). */
+export interface CopyableValue<T> {
+  copy(value: T): unknown;
+  fromArray(array: ArrayLike<number>): unknown;
+}
+
+function isArrayLikeNumbers(v: unknown): v is ArrayLike<number> {
+  return Array.isArray(v) || ArrayBuffer.isView(v);
+}
+
+/**
+ * Writes each frame's value into `uniform.value`: numbers and booleans are assigned; objects
+ * (`Vector3`, `Color`, `Matrix4`, …) are updated in place, with `copy` for a value of their type
+ * and `fromArray` for a numeric array (three.js component order; a colour's are working-space).
+ * @example
+ * bindUniform(linear(numberInterp, 0, 1), material.uniforms.uProgress);
+ */
+export function bindUniform(stream: Stream<number>, uniform: { value: number }): ActionStream;
+export function bindUniform(stream: Stream<boolean>, uniform: { value: boolean }): ActionStream;
+export function bindUniform<T extends CopyableValue<T>>(stream: Stream<T | readonly number[]>, uniform: { value: T }): ActionStream;
+export function bindUniform(stream: Stream<unknown>, uniform: { value: unknown }): ActionStream {
+  if (typeof uniform !== 'object' || uniform === null || !('value' in uniform)) {
+    throw new TypeError(`bindUniform: uniform must be an object with a value ({ value }), got ${show(uniform)}`);
+  }
+  const u = uniform as { value: unknown };
+  const copyable = (x: unknown): x is CopyableValue<unknown> =>
+    typeof x === 'object' && x !== null && typeof (x as { copy?: unknown }).copy === 'function' && typeof (x as { fromArray?: unknown }).fromArray === 'function';
+  const initial = u.value;
+  const flat: FlatWrite | undefined =
+    typeof initial === 'number'
+      ? { accepts: (w) => w === 1, write: (b) => void (u.value = b[0]) }
+      : copyable(initial)
+        ? { accepts: () => true, write: (b) => void (u.value as CopyableValue<unknown>).fromArray(b) }
+        : undefined;
+  return binding<unknown>(
+    'bindUniform',
+    stream,
+    (v) => {
+      const cur = u.value;
+      if (copyable(cur) && typeof v === 'object' && v !== null) {
+        if (isArrayLikeNumbers(v)) cur.fromArray(v);
+        else cur.copy(v);
+      } else u.value = v;
+    },
+    flat,
+  );
+}

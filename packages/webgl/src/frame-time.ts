@@ -1,0 +1,407 @@
+/**
+ * The frame-loop time: `run(withTime(actions, frameTime({ loop })), base)` returns a {@link Player},
+ * a transport (play, pause, step, seek, speed, repeat, events) over the random-access frames.
+ *
+ * Model. The player keeps a continuous position `p` in frames; frame `k` covers `[k, k + 1)`.
+ * While playing, `p = p0 + (now - t0) * speed / frameMs` from an anchor `(p0, t0)` that is reset
+ * at each play, seek, speed change and return from a hidden tab, so speed changes are continuous
+ * and the frame shown at a given wall time does not depend on the display rate. Forward the frame
+ * is `floor(p)`; backward it is `ceil(p) - 1` (each frame is shown for its whole duration in both
+ * directions), both with a 1e-7 frame tolerance against floating-point error at boundaries.
+ *
+ * - `'fixed-rate'` (`frameMs = 1000 / fps`): on a display frame where the index changed, the
+ *   frame's action runs, then `onRender`, then the `'frame'` event.
+ * - `'callback'` (`frameMs = period`, the paper's Callback, spec §8.4): every display frame runs
+ *   the current frame (Execute) and renders; the index advances once per `period` ms (Advance).
+ *
+ * At the end of a finite stream, `repeat` wraps (`k mod length`); otherwise the player holds the
+ * last frame (frame 0 backward), stops and emits `'end'` once. Infinite streams never end forward.
+ *
+ * Each `frameTime` owns its loop and has at most one live run: a new run disposes the previous
+ * player (as the paper's Callback replaces its state). Two `frameTime`s never share state.
+ * @module
+ */
+import type { Action, Frames } from '@kinema/core';
+import type { FrameLoop, FrameTime, FrameTimeOptions, HiddenPolicy, Player, PlayerEvents, VisibilitySource } from './types.js';
+import { checkInteger, checkNumber, show } from './errors.js';
+import { documentVisibility } from './loops.js';
+
+/** Tolerance (in frames) against floating-point error at frame boundaries. */
+const EPS = 1e-7;
+
+interface Config {
+  readonly loop: FrameLoop;
+  readonly mode: 'fixed-rate' | 'callback';
+  readonly frameMs: number;
+  readonly repeat: boolean;
+  readonly speed: number;
+  readonly autoplay: boolean;
+  readonly hidden: HiddenPolicy;
+  readonly maxStep: number;
+  readonly visibility: VisibilitySource | undefined;
+  readonly reducedMotion: boolean | (() => boolean);
+  readonly reducedMotionFrame: number;
+  readonly onRender: (() => void) | undefined;
+}
+
+function mod(k: number, n: number): number {
+  return ((k % n) + n) % n;
+}
+
+function checkBoolean(fn: string, name: string, x: unknown): void {
+  if (typeof x !== 'boolean') throw new TypeError(`${fn}: ${name} must be a boolean, got ${show(x)}`);
+}
+
+function readConfig(options: FrameTimeOptions): Config {
+  const fn = 'frameTime';
+  if (typeof options !== 'object' || options === null) throw new TypeError(`${fn}: options must be an object with a loop, got ${show(options)}`);
+  const { loop } = options;
+  if (typeof loop !== 'object' || loop === null || typeof loop.start !== 'function' || typeof loop.stop !== 'function') {
+    throw new TypeError(`${fn}: loop must be a FrameLoop ({ start(callback), stop() }), got ${show(loop)}`);
+  }
+  const mode = options.mode ?? 'fixed-rate';
+  if (mode !== 'fixed-rate' && mode !== 'callback') throw new RangeError(`${fn}: mode must be 'fixed-rate' or 'callback', got ${show(mode)}`);
+  const fps = options.fps ?? 30;
+  checkNumber(fn, 'fps', fps, { value: 0, strict: true });
+  const period = options.period ?? 1000 / 30;
+  checkNumber(fn, 'period', period, { value: 0, strict: true });
+  const repeat = options.repeat ?? false;
+  checkBoolean(fn, 'repeat', repeat);
+  const speed = options.speed ?? 1;
+  checkNumber(fn, 'speed', speed);
+  const autoplay = options.autoplay ?? true;
+  checkBoolean(fn, 'autoplay', autoplay);
+  const hidden = options.hidden ?? 'pause';
+  if (hidden !== 'pause' && hidden !== 'catch-up' && hidden !== 'clamp') {
+    throw new RangeError(`${fn}: hidden must be 'pause', 'catch-up' or 'clamp', got ${show(hidden)}`);
+  }
+  const maxStep = options.maxStep ?? 100;
+  checkNumber(fn, 'maxStep', maxStep, { value: 0, strict: true });
+  const visibility = options.visibility;
+  if (visibility !== undefined && (typeof visibility !== 'object' || visibility === null || typeof visibility.onChange !== 'function')) {
+    throw new TypeError(`${fn}: visibility must be a VisibilitySource ({ hidden, onChange(fn) }), got ${show(visibility)}`);
+  }
+  const reducedMotion = options.reducedMotion ?? false;
+  if (typeof reducedMotion !== 'boolean' && typeof reducedMotion !== 'function') {
+    throw new TypeError(`${fn}: reducedMotion must be a boolean or a function, got ${show(reducedMotion)}`);
+  }
+  const reducedMotionFrame = options.reducedMotionFrame ?? 0;
+  checkInteger(fn, 'reducedMotionFrame', reducedMotionFrame, 0);
+  const onRender = options.onRender;
+  if (onRender !== undefined && typeof onRender !== 'function') throw new TypeError(`${fn}: onRender must be a function, got ${show(onRender)}`);
+  return {
+    loop,
+    mode,
+    frameMs: mode === 'callback' ? period : 1000 / fps,
+    repeat,
+    speed,
+    autoplay,
+    hidden,
+    maxStep,
+    // The default source looks at `document` now (a call, never at import); none in Node.
+    visibility: visibility ?? (hidden === 'clamp' ? undefined : documentVisibility()),
+    reducedMotion,
+    reducedMotionFrame,
+    onRender,
+  };
+}
+
+function checkFrames(actions: unknown): asserts actions is Frames<Action> {
+  const a = actions as { length?: unknown; at?: unknown } | null;
+  const ok =
+    typeof a === 'object' &&
+    a !== null &&
+    typeof a.at === 'function' &&
+    typeof a.length === 'number' &&
+    a.length >= 0 &&
+    (Number.isInteger(a.length) || a.length === Infinity);
+  if (!ok) throw new TypeError(`frameTime.start: actions must be Frames ({ length, at(i) }), got ${show(actions)}`);
+}
+
+/**
+ * A frame-loop time with its own state, driven by `options.loop` (a renderer's animation loop,
+ * `requestAnimationFrame`, or a fake loop in tests). Its runs return a {@link Player}.
+ * @example
+ * const time = frameTime({ loop: rafLoop(), fps: 30, repeat: true });
+ * const player = run(withTime(map(linear(numberInterp, 0, 360), (a) => () => { mesh.rotation.y = a * Math.PI / 180; }), time), baseWith(30));
+ * player.seek(15);
+ */
+export function frameTime(options: FrameTimeOptions): FrameTime {
+  const cfg = readConfig(options);
+  let current: Player | null = null;
+  return {
+    start(actions) {
+      checkFrames(actions);
+      // One loop per time, so one live run: the new run replaces the old (spec §8.4).
+      current?.dispose();
+      const player = createPlayer(actions, cfg, () => {
+        if (current === player) current = null;
+      });
+      current = player;
+      return player;
+    },
+  };
+}
+
+function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => void): Player {
+  const { loop, mode, frameMs, hidden: policy, maxStep, visibility, onRender } = cfg;
+  const length = actions.length;
+  const finite = length !== Infinity;
+  let frames: Frames<Action> | null = actions;
+
+  let index = 0;
+  /** Continuous position in frames; `null` while sitting at the start of `index`'s interval. */
+  let pos: number | null = null;
+  let anchorPos = 0;
+  let anchorWall: number | null = null;
+  let lastWall = 0;
+  let speed = cfg.speed;
+  let dir = speed < 0 ? -1 : 1;
+  let repeat = cfg.repeat;
+  let playing = false;
+  let looping = false;
+  let suspended = false; // hidden tab under 'pause'
+  let hiddenNow = false; // hidden tab under 'catch-up'
+  let ended = false;
+  let disposed = false;
+  let generation = 0; // bumped by transport calls, so a tick notices re-entrant changes
+
+  const frameListeners = new Set<PlayerEvents['frame']>();
+  const endListeners = new Set<PlayerEvents['end']>();
+  let resolveDone!: () => void;
+  const done = new Promise<void>((r) => (resolveDone = r));
+  let unsubscribe: (() => void) | null = null;
+
+  const present = (k: number): void => {
+    index = k;
+    (frames as Frames<Action>).at(k)();
+    onRender?.();
+    for (const fn of frameListeners) fn(k);
+  };
+
+  const indexOf = (p: number): number => (dir >= 0 ? Math.floor(p + EPS) : Math.ceil(p - EPS) - 1);
+
+  const stopLoop = (): void => {
+    anchorWall = null;
+    if (looping) {
+      looping = false;
+      loop.stop();
+    }
+  };
+
+  const startLoop = (): void => {
+    if (looping || !playing || suspended || disposed) return;
+    looping = true;
+    anchorWall = null;
+    loop.start(tick);
+  };
+
+  const finishEnd = (): void => {
+    playing = false;
+    ended = true;
+    pos = null;
+    stopLoop();
+    for (const fn of endListeners) fn();
+    resolveDone();
+  };
+
+  function tick(now: number): void {
+    if (disposed || !playing || suspended || typeof now !== 'number' || !Number.isFinite(now)) return;
+    if (anchorWall === null) {
+      // First display frame after play, seek or a return: the anchor is here, no time has passed.
+      anchorPos = pos ?? (dir >= 0 ? index : index + 1);
+      pos = anchorPos;
+      anchorWall = now;
+      lastWall = now;
+      if (mode === 'callback' && !hiddenNow) present(index);
+      return;
+    }
+    const dt = now - lastWall;
+    if (dt < 0) anchorWall += dt; // a clock going backwards never moves the animation backwards
+    else if (policy === 'clamp' && dt > maxStep) anchorWall += dt - maxStep;
+    lastWall = now;
+    if (hiddenNow) return; // 'catch-up': time counts, nothing is drawn until the page is back
+    const p = anchorPos + (now - anchorWall) * (speed / frameMs);
+    pos = p;
+    let k = indexOf(p);
+    let reachedEnd = false;
+    if (k >= length) {
+      if (repeat) k = mod(k, length);
+      else {
+        k = length - 1;
+        reachedEnd = true;
+      }
+    } else if (k < 0) {
+      if (repeat && finite) k = mod(k, length);
+      else {
+        k = 0;
+        reachedEnd = true;
+      }
+    }
+    const gen = generation;
+    if (mode === 'callback' || k !== index) present(k);
+    if (disposed || gen !== generation) return;
+    if (reachedEnd) finishEnd();
+  }
+
+  const checkFrame = (fn: string, k: unknown): number => {
+    if (typeof k !== 'number' || !Number.isInteger(k) || k < 0 || k >= length) {
+      throw new RangeError(`${fn}: frame must be an integer in [0, ${length}), got ${show(k)}`);
+    }
+    return k;
+  };
+
+  const player: Player = {
+    done,
+    get running() {
+      return !disposed && !ended;
+    },
+    get frame() {
+      return index;
+    },
+    get time() {
+      return (index * frameMs) / 1000;
+    },
+    get length() {
+      return length;
+    },
+    get fps() {
+      return 1000 / frameMs;
+    },
+    get playing() {
+      return playing;
+    },
+    get speed() {
+      return speed;
+    },
+    set speed(v: number) {
+      checkNumber('Player.speed', 'speed', v);
+      if (playing && anchorWall !== null && pos !== null) {
+        // Re-anchor at the last display frame so the position is continuous.
+        anchorPos = pos;
+        anchorWall = lastWall;
+      }
+      speed = v;
+      if (v !== 0) dir = v < 0 ? -1 : 1;
+    },
+    get repeat() {
+      return repeat;
+    },
+    set repeat(v: boolean) {
+      checkBoolean('Player.repeat', 'repeat', v);
+      repeat = v;
+    },
+    play() {
+      if (disposed || length === 0 || playing) return;
+      generation++;
+      if (ended && finite && !repeat) {
+        // Played to the end: play again from the start in the current direction.
+        if (speed >= 0 && index === length - 1) {
+          pos = null;
+          present(0);
+        } else if (speed < 0 && index === 0) {
+          pos = null;
+          present(length - 1);
+        }
+      }
+      if (disposed) return;
+      ended = false;
+      playing = true;
+      startLoop();
+    },
+    pause() {
+      if (!playing) return;
+      generation++;
+      playing = false;
+      stopLoop();
+    },
+    step(n = 1) {
+      if (disposed) return;
+      checkInteger('Player.step', 'n', n);
+      if (length === 0) return;
+      player.pause();
+      generation++;
+      let k = index + n;
+      if (finite) k = repeat ? mod(k, length) : Math.min(length - 1, Math.max(0, k));
+      else k = Math.max(0, k);
+      ended = false;
+      pos = null;
+      present(k);
+    },
+    seek(frame) {
+      if (disposed) return;
+      const k = checkFrame('Player.seek', frame);
+      generation++;
+      ended = false;
+      pos = null;
+      anchorWall = null; // if playing, the next display frame re-anchors here
+      present(k);
+    },
+    render() {
+      if (disposed || length === 0) return;
+      present(index);
+    },
+    on(event, fn) {
+      if (event !== 'frame' && event !== 'end') throw new RangeError(`Player.on: event must be 'frame' or 'end', got ${show(event)}`);
+      if (typeof fn !== 'function') throw new TypeError(`Player.on: the listener must be a function, got ${show(fn)}`);
+      if (disposed) return () => {};
+      const set = (event === 'frame' ? frameListeners : endListeners) as Set<unknown>;
+      set.add(fn);
+      return () => {
+        set.delete(fn);
+      };
+    },
+    dispose() {
+      if (disposed) return;
+      disposed = true;
+      generation++;
+      playing = false;
+      stopLoop();
+      unsubscribe?.();
+      unsubscribe = null;
+      frameListeners.clear();
+      endListeners.clear();
+      frames = null;
+      resolveDone();
+      onDisposed();
+    },
+    stop() {
+      player.dispose();
+    },
+  };
+
+  if (visibility && policy !== 'clamp') {
+    const sync = (): void => {
+      const h = visibility.hidden === true;
+      if (policy === 'pause') {
+        if (h && !suspended) {
+          suspended = true;
+          stopLoop(); // `pos` keeps the last position: the return resumes from it
+        } else if (!h && suspended) {
+          suspended = false;
+          startLoop();
+        }
+      } else hiddenNow = h;
+    };
+    sync();
+    unsubscribe = visibility.onChange(sync);
+  }
+
+  if (length === 0) {
+    ended = true;
+    resolveDone();
+    return player;
+  }
+  const reduced = typeof cfg.reducedMotion === 'function' ? cfg.reducedMotion() === true : cfg.reducedMotion;
+  if (reduced) {
+    present(finite ? Math.min(cfg.reducedMotionFrame, length - 1) : cfg.reducedMotionFrame);
+  } else {
+    // A backward player starts on its last frame; otherwise frame 0 is shown at once.
+    present(speed < 0 && finite ? length - 1 : 0);
+    if (cfg.autoplay && !disposed) {
+      playing = true;
+      startLoop();
+    }
+  }
+  return player;
+}

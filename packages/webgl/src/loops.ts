@@ -1,0 +1,129 @@
+/**
+ * Display-frame sources and page state: `rafLoop`, `rendererLoop`, `documentVisibility`,
+ * `prefersReducedMotion`. Nothing here touches a DOM global at import time: globals are looked up
+ * when a function is called, so the module is safe to import in Node and during SSR.
+ * @module
+ */
+import type { FrameLoop, VisibilitySource } from './types.js';
+import { show } from './errors.js';
+
+/** The part of `window` that {@link rafLoop} uses. */
+export interface AnimationFrameHost {
+  requestAnimationFrame(callback: (timeMs: number) => void): number;
+  cancelAnimationFrame(handle: number): void;
+}
+
+/** The part of `WebGLRenderer` that {@link rendererLoop} uses. */
+export interface AnimationLoopHost {
+  setAnimationLoop(callback: ((timeMs: number) => void) | null): void;
+}
+
+/**
+ * A frame loop on `requestAnimationFrame` (of `win`, default the global one, looked up now).
+ * The next frame is requested before the callback runs, so a throwing callback does not stop the
+ * loop and `stop()` inside the callback cancels it.
+ * @example
+ * const loop = rafLoop(); loop.start((t) => console.log(t)); loop.stop();
+ */
+export function rafLoop(win?: AnimationFrameHost): FrameLoop {
+  const host = (win ?? (globalThis as Partial<AnimationFrameHost>)) as Partial<AnimationFrameHost>;
+  if (typeof host.requestAnimationFrame !== 'function' || typeof host.cancelAnimationFrame !== 'function') {
+    throw new TypeError(`rafLoop: no requestAnimationFrame/cancelAnimationFrame on ${win === undefined ? 'the global object' : show(win)}`);
+  }
+  const w = host as AnimationFrameHost;
+  let handle: number | null = null;
+  let callback: ((timeMs: number) => void) | null = null;
+  const frame = (timeMs: number): void => {
+    handle = w.requestAnimationFrame(frame);
+    callback?.(timeMs);
+  };
+  return {
+    start(cb) {
+      if (typeof cb !== 'function') throw new TypeError(`rafLoop.start: callback must be a function, got ${show(cb)}`);
+      callback = cb;
+      if (handle === null) handle = w.requestAnimationFrame(frame);
+    },
+    stop() {
+      callback = null;
+      if (handle !== null) {
+        w.cancelAnimationFrame(handle);
+        handle = null;
+      }
+    },
+  };
+}
+
+/**
+ * A frame loop on `renderer.setAnimationLoop` (three.js's own loop, which also drives WebXR).
+ * @example
+ * const loop = rendererLoop(renderer); loop.start((t) => renderer.render(scene, camera));
+ */
+export function rendererLoop(renderer: AnimationLoopHost): FrameLoop {
+  if (typeof renderer !== 'object' || renderer === null || typeof renderer.setAnimationLoop !== 'function') {
+    throw new TypeError(`rendererLoop: renderer must have setAnimationLoop, got ${show(renderer)}`);
+  }
+  let running = false;
+  return {
+    start(cb) {
+      if (typeof cb !== 'function') throw new TypeError(`rendererLoop.start: callback must be a function, got ${show(cb)}`);
+      running = true;
+      renderer.setAnimationLoop((timeMs: number) => cb(timeMs));
+    },
+    stop() {
+      if (!running) return;
+      running = false;
+      renderer.setAnimationLoop(null);
+    },
+  };
+}
+
+/** The part of `document` that {@link documentVisibility} uses. */
+export interface VisibilityDocument {
+  readonly visibilityState: string;
+  addEventListener(type: 'visibilitychange', listener: () => void): void;
+  removeEventListener(type: 'visibilitychange', listener: () => void): void;
+}
+
+/**
+ * The page's visibility (`document.visibilityState`, `visibilitychange`), looked up when called.
+ * Without a document (Node, SSR) the page is never hidden and `onChange` never fires.
+ * @example
+ * const v = documentVisibility(); const off = v.onChange(() => console.log(v.hidden)); off();
+ */
+export function documentVisibility(doc?: VisibilityDocument): VisibilitySource {
+  const d = doc ?? (globalThis as { document?: VisibilityDocument }).document;
+  if (!d || typeof d.addEventListener !== 'function') {
+    return { hidden: false, onChange: () => () => {} };
+  }
+  return {
+    get hidden() {
+      return d.visibilityState === 'hidden';
+    },
+    onChange(fn) {
+      if (typeof fn !== 'function') throw new TypeError(`documentVisibility.onChange: fn must be a function, got ${show(fn)}`);
+      const listener = (): void => fn();
+      d.addEventListener('visibilitychange', listener);
+      return () => d.removeEventListener('visibilitychange', listener);
+    },
+  };
+}
+
+/** The part of `window` that {@link prefersReducedMotion} uses. */
+export interface MediaQueryHost {
+  matchMedia(query: string): { readonly matches: boolean };
+}
+
+/**
+ * A reduced-motion query for `FrameTimeOptions.reducedMotion`: the returned function reads
+ * `matchMedia('(prefers-reduced-motion: reduce)')` of `win` (default the global window) each time
+ * it is called, and is `false` where there is no `matchMedia`.
+ * @example
+ * frameTime({ loop: rafLoop(), reducedMotion: prefersReducedMotion() });
+ */
+export function prefersReducedMotion(win?: MediaQueryHost): () => boolean {
+  return () => {
+    const w = (win ?? (globalThis as Partial<MediaQueryHost>)) as Partial<MediaQueryHost>;
+    if (typeof w.matchMedia !== 'function') return false;
+    return w.matchMedia('(prefers-reduced-motion: reduce)').matches === true;
+  };
+}
