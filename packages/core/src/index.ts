@@ -57,6 +57,9 @@ export {
 } from './stream/combinators.js';
 export { type Easing, type EasingName, type StepPosition, ease, easings, steps, cubicBezierEasing } from './stream/ease.js';
 export { type NumericStream, sampleInto } from './stream/sample-into.js';
+export { type Timeline, type Binding, type BindingOptions, createTimeline } from './fast/timeline.js';
+export { slerpFill } from './fast/slerp.js';
+export { byteColorFill } from './fast/bytes.js';
 export type { Action, ActionStream, RunHandle, Time, Sequence } from './time/types.js';
 export {
   type Scheduler,

@@ -11,6 +11,8 @@
  * @module
  */
 import { show } from '../errors.js';
+import type { Fill } from '../stream/stream.js';
+import { byteColorFill } from '../fast/bytes.js';
 
 /**
  * A dictionary that says how to interpolate values of type `A` (Haskell: `class Interp a`).
@@ -36,6 +38,12 @@ export interface Interp<A> {
    * linearly (`out[k] = a[k] + (b[k] - a[k]) * t`). Generators use it for typed-array fast paths.
    */
   readonly flat?: FlatLayout<A>;
+  /**
+   * Optional bulk kernel for `linear(I, a, b)`: `prepareFill(a, b)` gives a {@link Fill} that
+   * writes `interp(t, a, b)` for every base value as `width` numbers, with the per-pair work (a
+   * slerp angle) done once. `sampleInto` uses it; it must write exactly what `interp` gives.
+   */
+  readonly prepareFill?: (a: A, b: A) => { readonly width: number; readonly fill: Fill };
 }
 
 /** A flat numeric layout of a vector-like type (see {@link Interp.flat}). */
@@ -181,10 +189,12 @@ export type Color4<C> = readonly [C, C, C, C];
  */
 export function color4Interp<C>(inner: Interp<C>): Interp<Color4<C>> {
   const f = inner.interp;
-  const dict: { interp: Interp<Color4<C>>['interp']; flat?: FlatLayout<Color4<C>> } = {
+  const dict: { interp: Interp<Color4<C>>['interp']; flat?: FlatLayout<Color4<C>>; prepareFill?: NonNullable<Interp<Color4<C>>['prepareFill']> } = {
     interp: (t, a, b) => [f(t, a[0], b[0]), f(t, a[1], b[1]), f(t, a[2], b[2]), f(t, a[3], b[3])],
   };
   if ((inner as Interp<unknown>) === numberInterp) dict.flat = vec4Interp.flat as unknown as FlatLayout<Color4<C>>;
+  // Byte colours (textures, ImageData) get a bulk kernel with byteInterp's exact rounding.
+  if ((inner as Interp<unknown>) === byteInterp) dict.prepareFill = byteColorFill as unknown as NonNullable<Interp<Color4<C>>['prepareFill']>;
   return dict;
 }
 

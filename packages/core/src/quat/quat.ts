@@ -9,6 +9,7 @@
  */
 import { show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
+import { slerpFill } from '../fast/slerp.js';
 
 /** A quaternion `[w, x, y, z]` (the paper's `Quat (w, x, y, z)`). */
 export type Quat = readonly [number, number, number, number];
@@ -127,6 +128,7 @@ function slerpPair(a: Quat, b: Quat, shortest: boolean): (u: number) => Quat {
 export const quatSlerp: Interp<Quat> = {
   interp: (t, a, b) => slerpPair(a, b, false)(t),
   prepare: (a, b) => slerpPair(a, b, false),
+  prepareFill: (a, b) => slerpFill(a, b, false),
 };
 
 /**
@@ -138,4 +140,5 @@ export const quatSlerp: Interp<Quat> = {
 export const quatSlerpShortest: Interp<Quat> = {
   interp: (t, a, b) => slerpPair(a, b, true)(t),
   prepare: (a, b) => slerpPair(a, b, true),
+  prepareFill: (a, b) => slerpFill(a, b, true),
 };

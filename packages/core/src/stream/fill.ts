@@ -1,8 +1,20 @@
 /**
- * Typed-array kernels for numeric generators (used by `sampleInto`). Present only when the
- * dictionary has a flat layout (`numberInterp`, `vec2Interp`, `vec3Interp`, `vec4Interp`,
- * `color4Interp(numberInterp)`): the curve is then evaluated per component with the same
- * arithmetic as the generic path's pyramids, on flat scratch arrays, allocation-free.
+ * Typed-array kernels for numeric generators (used by `sampleInto`). Present when the dictionary
+ * has a flat layout (`numberInterp`, `vec2Interp`, `vec3Interp`, `vec4Interp`,
+ * `color4Interp(numberInterp)`) or a bulk kernel of its own (`Interp.prepareFill`: quaternion
+ * slerp, byte colours).
+ *
+ * How the kernels are fast: the factory converts the control points once into per-component
+ * power-basis coefficients (Bernstein, Catmull-Rom or B-spline matrix times the points), so a
+ * sample costs one Horner evaluation per component; each width has its own monomorphic loop that
+ * writes a whole frame at a time; the base is validated inside the same loop (no separate pass).
+ *
+ * Agreement with the generic path (`sample`, which runs the dictionary's pyramids): `linear` is
+ * bit-exact (same formula, same branches); the cubic curves agree within about 1e-15 relative to
+ * the magnitude of the control points (Horner and de Casteljau round differently). Endpoints stay
+ * exact: the four-point curves use the expansion around t = 0 for t < 0.5 and the expansion around
+ * t = 1 (in 1 - t) otherwise, as `lerp` does, so `bezier` gives exactly `c1` at 0 and `c4` at 1,
+ * and `catmullRom` exactly `p1` and `p2`.
  * @module
  */
 import type { Interp } from '../interp/interp.js';
@@ -11,91 +23,325 @@ import type { Base, Fill, NumericArray } from './stream.js';
 /** Fill extras for a stream (spread into `pointwise`). */
 export type FillExtras = { fill?: Fill; width?: number };
 
-/** The linear kernel, for dictionaries with a flat layout. */
-export function linearFill<A>(I: Interp<A>, a: A, b: A): FillExtras {
+/** What a kernel reads its parameter values from: a base, or a `Float64Array` of them. */
+export type BaseLike = Base | Float64Array;
+
+/**
+ * A kernel that validates the base as it goes: it returns `-1` when every base value was a finite
+ * number, else the index of the first one that was not (frames before it have been written).
+ */
+export type CheckedFill = (base: BaseLike, out: NumericArray, offset: number, stride: number) => number;
+
+const checked = new WeakSet<object>();
+
+/** Marks `fill` as validating its base (see {@link CheckedFill}); returns it. */
+export function markChecked(fill: CheckedFill): Fill {
+  checked.add(fill);
+  return fill as Fill;
+}
+
+/** The kernel as a {@link CheckedFill} when it validates its base itself, else `undefined`. */
+export function checkedFill(fill: Fill): CheckedFill | undefined {
+  return checked.has(fill) ? (fill as unknown as CheckedFill) : undefined;
+}
+
+/** Component-major flat values of `points` (`V[k * n + j]` is component `k` of point `j`). */
+function flatten<A>(I: Interp<A>, points: readonly A[]): { V: Float64Array; w: number } {
   const flat = I.flat;
-  if (!flat) return {};
+  if (!flat) throw new TypeError('flatten: the dictionary has no flat layout');
   const w = flat.size;
-  const fa = new Float64Array(w);
-  const fb = new Float64Array(w);
-  flat.write(a, fa, 0);
-  flat.write(b, fb, 0);
-  const fill: Fill = (base: Base, out: NumericArray, offset: number, stride: number) => {
-    const n = base.length;
-    for (let k = 0; k < w; k++) {
-      const x = fa[k] as number;
-      const d = (fb[k] as number) - x;
-      const y = fb[k] as number;
-      let o = offset + k;
-      for (let i = 0; i < n; i++, o += stride) {
-        const t = base[i] as number;
-        out[o] = t < 0.5 ? x + d * t : y - d * (1 - t);
-      }
-    }
-  };
+  const n = points.length;
+  const V = new Float64Array(w * n);
+  const tmp = new Float64Array(w);
+  for (let j = 0; j < n; j++) {
+    flat.write(points[j] as A, tmp, 0);
+    for (let k = 0; k < w; k++) V[k * n + j] = tmp[k] as number;
+  }
+  return { V, w };
+}
+
+// ---------------------------------------------------------------------------------------------
+// linear: C = [a0, b0, d0, a1, b1, d1, …] with d = b - a; exactly `lerp` per component.
+
+/** The linear kernel, for dictionaries with a flat layout or their own `prepareFill`. */
+export function linearFill<A>(I: Interp<A>, a: A, b: A): FillExtras {
+  if (I.prepareFill) {
+    const k = I.prepareFill(a, b);
+    return { fill: k.fill, width: k.width };
+  }
+  if (!I.flat) return {};
+  const { V, w } = flatten(I, [a, b]);
+  const C = new Float64Array(3 * w);
+  for (let k = 0; k < w; k++) {
+    const x = V[2 * k] as number;
+    const y = V[2 * k + 1] as number;
+    C[3 * k] = x;
+    C[3 * k + 1] = y;
+    C[3 * k + 2] = y - x;
+  }
+  const kernel = w === 1 ? lin1 : w === 2 ? lin2 : w === 3 ? lin3 : w === 4 ? lin4 : linN;
+  const fill = markChecked((base, out, offset, stride) => kernel(base, out, offset, stride, C, w));
   return { fill, width: w };
 }
 
+function lin1(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+  const a = C[0] as number, b = C[1] as number, d = C[2] as number;
+  const n = base.length;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    out[o] = t < 0.5 ? a + d * t : b - d * (1 - t);
+  }
+  return -1;
+}
+
+function lin2(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+  const a0 = C[0] as number, b0 = C[1] as number, d0 = C[2] as number;
+  const a1 = C[3] as number, b1 = C[4] as number, d1 = C[5] as number;
+  const n = base.length;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    if (t < 0.5) {
+      out[o] = a0 + d0 * t;
+      out[o + 1] = a1 + d1 * t;
+    } else {
+      const s = 1 - t;
+      out[o] = b0 - d0 * s;
+      out[o + 1] = b1 - d1 * s;
+    }
+  }
+  return -1;
+}
+
+function lin3(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+  const a0 = C[0] as number, b0 = C[1] as number, d0 = C[2] as number;
+  const a1 = C[3] as number, b1 = C[4] as number, d1 = C[5] as number;
+  const a2 = C[6] as number, b2 = C[7] as number, d2 = C[8] as number;
+  const n = base.length;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    if (t < 0.5) {
+      out[o] = a0 + d0 * t;
+      out[o + 1] = a1 + d1 * t;
+      out[o + 2] = a2 + d2 * t;
+    } else {
+      const s = 1 - t;
+      out[o] = b0 - d0 * s;
+      out[o + 1] = b1 - d1 * s;
+      out[o + 2] = b2 - d2 * s;
+    }
+  }
+  return -1;
+}
+
+function lin4(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+  const a0 = C[0] as number, b0 = C[1] as number, d0 = C[2] as number;
+  const a1 = C[3] as number, b1 = C[4] as number, d1 = C[5] as number;
+  const a2 = C[6] as number, b2 = C[7] as number, d2 = C[8] as number;
+  const a3 = C[9] as number, b3 = C[10] as number, d3 = C[11] as number;
+  const n = base.length;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    if (t < 0.5) {
+      out[o] = a0 + d0 * t;
+      out[o + 1] = a1 + d1 * t;
+      out[o + 2] = a2 + d2 * t;
+      out[o + 3] = a3 + d3 * t;
+    } else {
+      const s = 1 - t;
+      out[o] = b0 - d0 * s;
+      out[o + 1] = b1 - d1 * s;
+      out[o + 2] = b2 - d2 * s;
+      out[o + 3] = b3 - d3 * s;
+    }
+  }
+  return -1;
+}
+
+function linN(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array, w: number): number {
+  const n = base.length;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    for (let k = 0; k < w; k++) {
+      const a = C[3 * k] as number, b = C[3 * k + 1] as number, d = C[3 * k + 2] as number;
+      out[o + k] = t < 0.5 ? a + d * t : b - d * (1 - t);
+    }
+  }
+  return -1;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cubic curves in power basis.
+
 type CurveKind = 'bezier' | 'catmullRom' | 'bSpline' | 'windowBSpline' | 'windowCatmullRom';
+type Segment = 'bezier' | 'catmullRom' | 'bSpline';
 
-function l(t: number, a: number, b: number): number {
-  return t < 0.5 ? a + (b - a) * t : b - (b - a) * (1 - t);
-}
-
-function bez(t: number, c1: number, c2: number, c3: number, c4: number): number {
-  const p12 = l(t, c1, c2);
-  const p23 = l(t, c2, c3);
-  const p34 = l(t, c3, c4);
-  return l(t, l(t, p12, p23), l(t, p23, p34));
-}
-
-function cr(t: number, p0: number, p1: number, p2: number, p3: number): number {
-  const a1 = l(t + 1, p0, p1);
-  const a2 = l(t, p1, p2);
-  const a3 = l(t - 1, p2, p3);
-  return l(t, l((t + 1) / 2, a1, a2), l(t / 2, a2, a3));
-}
-
-function bsp(t: number, p0: number, p1: number, p2: number, p3: number): number {
-  const d1 = l((t + 2) / 3, p0, p1);
-  const d2 = l((t + 1) / 3, p1, p2);
-  const d3 = l(t / 3, p2, p3);
-  return l(t, l((t + 1) / 2, d1, d2), l(t / 2, d2, d3));
+/**
+ * Power-basis coefficients `[c0, c1, c2, c3]` of one cubic segment over `p0..p3`, written into
+ * `C` at `at`: the segment is `c0 + t (c1 + t (c2 + t c3))` for t in [0, 1].
+ */
+function coefficients(seg: Segment, p0: number, p1: number, p2: number, p3: number, C: Float64Array, at: number): void {
+  if (seg === 'bezier') {
+    C[at] = p0;
+    C[at + 1] = 3 * (p1 - p0);
+    C[at + 2] = 3 * (p2 - 2 * p1 + p0);
+    C[at + 3] = p3 - p0 + 3 * (p1 - p2);
+  } else if (seg === 'catmullRom') {
+    // Uniform Catmull-Rom from p1 to p2, tangents (p2 - p0) / 2 and (p3 - p1) / 2.
+    C[at] = p1;
+    C[at + 1] = 0.5 * (p2 - p0);
+    C[at + 2] = p0 - 2.5 * p1 + 2 * p2 - 0.5 * p3;
+    C[at + 3] = 0.5 * (p3 - p0) + 1.5 * (p1 - p2);
+  } else {
+    // Uniform cubic B-spline: ((p0 + 4 p1 + p2) + 3 (p2 - p0) t + 3 (p0 - 2 p1 + p2) t² + (p3 - p0 + 3 (p1 - p2)) t³) / 6.
+    C[at] = (p0 + 4 * p1 + p2) / 6;
+    C[at + 1] = 0.5 * (p2 - p0);
+    C[at + 2] = 0.5 * (p0 + p2) - p1;
+    C[at + 3] = (p3 - p0 + 3 * (p1 - p2)) / 6;
+  }
 }
 
 /** The curve kernel (four points, or a sliding window over many), for flat dictionaries. */
 export function curveFill<A>(kind: CurveKind, I: Interp<A>, points: readonly A[]): FillExtras {
-  const flat = I.flat;
-  if (!flat) return {};
-  const w = flat.size;
+  if (!I.flat) return {};
+  const { V, w } = flatten(I, points);
   const n = points.length;
-  // Component-major control points: P[k * n + j] is component k of point j.
-  const P = new Float64Array(w * n);
-  const tmp = new Float64Array(w);
-  for (let j = 0; j < n; j++) {
-    flat.write(points[j] as A, tmp, 0);
-    for (let k = 0; k < w; k++) P[k * n + j] = tmp[k] as number;
-  }
-  const seg = kind === 'bezier' ? bez : kind === 'catmullRom' || kind === 'windowCatmullRom' ? cr : bsp;
-  const windowed = kind === 'windowBSpline' || kind === 'windowCatmullRom';
-  const segments = n - 3;
-  const fill: Fill = (base: Base, out: NumericArray, offset: number, stride: number) => {
-    const m = base.length;
-    for (let k = 0; k < w; k++) {
-      const row = k * n;
-      let o = offset + k;
-      if (!windowed) {
-        const a = P[row] as number, b = P[row + 1] as number, c = P[row + 2] as number, d = P[row + 3] as number;
-        for (let i = 0; i < m; i++, o += stride) out[o] = seg(base[i] as number, a, b, c, d);
-      } else {
-        for (let i = 0; i < m; i++, o += stride) {
-          const s = (base[i] as number) * segments;
-          const j = Math.min(segments - 1, Math.max(0, Math.floor(s)));
-          const r = row + j;
-          out[o] = seg(s - j, P[r] as number, P[r + 1] as number, P[r + 2] as number, P[r + 3] as number);
-        }
+  if (kind === 'windowBSpline' || kind === 'windowCatmullRom') {
+    // Segment-major table: T[(j * w + k) * 4 + m] is coefficient m of component k of segment j.
+    const seg: Segment = kind === 'windowBSpline' ? 'bSpline' : 'catmullRom';
+    const segments = n - 3;
+    const T = new Float64Array(segments * w * 4);
+    for (let j = 0; j < segments; j++) {
+      for (let k = 0; k < w; k++) {
+        const r = k * n + j;
+        coefficients(seg, V[r] as number, V[r + 1] as number, V[r + 2] as number, V[r + 3] as number, T, (j * w + k) * 4);
       }
     }
-  };
+    const kernel = w === 1 ? win1 : w === 3 ? win3 : winN;
+    const fill = markChecked((base, out, offset, stride) => kernel(base, out, offset, stride, T, segments, w));
+    return { fill, width: w };
+  }
+  // Four points: per component k, C[8k..8k+3] expand around t = 0 and C[8k+4..8k+7] around
+  // t = 1 in s = 1 - t (the same curve over the reversed points), for exact endpoints.
+  const seg = kind as Segment;
+  const C = new Float64Array(8 * w);
+  for (let k = 0; k < w; k++) {
+    const r = k * n;
+    const p0 = V[r] as number, p1 = V[r + 1] as number, p2 = V[r + 2] as number, p3 = V[r + 3] as number;
+    coefficients(seg, p0, p1, p2, p3, C, 8 * k);
+    coefficients(seg, p3, p2, p1, p0, C, 8 * k + 4);
+  }
+  const kernel = w === 1 ? cub1 : w === 3 ? cub3 : cubN;
+  const fill = markChecked((base, out, offset, stride) => kernel(base, out, offset, stride, C, w));
   return { fill, width: w };
+}
+
+function cub1(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+  const a0 = C[0] as number, a1 = C[1] as number, a2 = C[2] as number, a3 = C[3] as number;
+  const b0 = C[4] as number, b1 = C[5] as number, b2 = C[6] as number, b3 = C[7] as number;
+  const n = base.length;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    if (t < 0.5) out[o] = a0 + t * (a1 + t * (a2 + t * a3));
+    else {
+      const s = 1 - t;
+      out[o] = b0 + s * (b1 + s * (b2 + s * b3));
+    }
+  }
+  return -1;
+}
+
+function cub3(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+  const x0 = C[0] as number, x1 = C[1] as number, x2 = C[2] as number, x3 = C[3] as number;
+  const X0 = C[4] as number, X1 = C[5] as number, X2 = C[6] as number, X3 = C[7] as number;
+  const y0 = C[8] as number, y1 = C[9] as number, y2 = C[10] as number, y3 = C[11] as number;
+  const Y0 = C[12] as number, Y1 = C[13] as number, Y2 = C[14] as number, Y3 = C[15] as number;
+  const z0 = C[16] as number, z1 = C[17] as number, z2 = C[18] as number, z3 = C[19] as number;
+  const Z0 = C[20] as number, Z1 = C[21] as number, Z2 = C[22] as number, Z3 = C[23] as number;
+  const n = base.length;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    if (t < 0.5) {
+      out[o] = x0 + t * (x1 + t * (x2 + t * x3));
+      out[o + 1] = y0 + t * (y1 + t * (y2 + t * y3));
+      out[o + 2] = z0 + t * (z1 + t * (z2 + t * z3));
+    } else {
+      const s = 1 - t;
+      out[o] = X0 + s * (X1 + s * (X2 + s * X3));
+      out[o + 1] = Y0 + s * (Y1 + s * (Y2 + s * Y3));
+      out[o + 2] = Z0 + s * (Z1 + s * (Z2 + s * Z3));
+    }
+  }
+  return -1;
+}
+
+function cubN(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array, w: number): number {
+  const n = base.length;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    const lo = t < 0.5;
+    const u = lo ? t : 1 - t;
+    for (let k = 0, c = lo ? 0 : 4; k < w; k++, c += 8) {
+      out[o + k] = (C[c] as number) + u * ((C[c + 1] as number) + u * ((C[c + 2] as number) + u * (C[c + 3] as number)));
+    }
+  }
+  return -1;
+}
+
+function win1(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Float64Array, segments: number): number {
+  const n = base.length;
+  const last = segments - 1;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    const s = t * segments;
+    let j = Math.floor(s);
+    j = j < 0 ? 0 : j > last ? last : j;
+    const u = s - j;
+    const c = 4 * j;
+    out[o] = (T[c] as number) + u * ((T[c + 1] as number) + u * ((T[c + 2] as number) + u * (T[c + 3] as number)));
+  }
+  return -1;
+}
+
+function win3(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Float64Array, segments: number): number {
+  const n = base.length;
+  const last = segments - 1;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    const s = t * segments;
+    let j = Math.floor(s);
+    j = j < 0 ? 0 : j > last ? last : j;
+    const u = s - j;
+    const c = 12 * j;
+    out[o] = (T[c] as number) + u * ((T[c + 1] as number) + u * ((T[c + 2] as number) + u * (T[c + 3] as number)));
+    out[o + 1] = (T[c + 4] as number) + u * ((T[c + 5] as number) + u * ((T[c + 6] as number) + u * (T[c + 7] as number)));
+    out[o + 2] = (T[c + 8] as number) + u * ((T[c + 9] as number) + u * ((T[c + 10] as number) + u * (T[c + 11] as number)));
+  }
+  return -1;
+}
+
+function winN(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Float64Array, segments: number, w: number): number {
+  const n = base.length;
+  const last = segments - 1;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    if (typeof t !== 'number' || t - t !== 0) return i;
+    const s = t * segments;
+    let j = Math.floor(s);
+    j = j < 0 ? 0 : j > last ? last : j;
+    const u = s - j;
+    for (let k = 0, c = 4 * w * j; k < w; k++, c += 4) {
+      out[o + k] = (T[c] as number) + u * ((T[c + 1] as number) + u * ((T[c + 2] as number) + u * (T[c + 3] as number)));
+    }
+  }
+  return -1;
 }

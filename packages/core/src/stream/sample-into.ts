@@ -3,11 +3,16 @@
  *
  * Law: `sampleInto(x, b, out, stride)` writes the same numbers as `sample(x, b)` flattened
  * (component `k` of frame `i` at `offset + i * stride + k`). Streams built by `linear`, `bezier`,
- * `catmullRom`, `bSpline` and `slidingWindow` over a flat dictionary take an allocation-free
- * kernel; any other stream of numbers or numeric tuples takes the generic path.
+ * `catmullRom`, `bSpline` and `slidingWindow` over a flat dictionary, and `linear` over a
+ * dictionary with a bulk kernel (`quatSlerp`, `quatSlerpShortest`, `color4Interp(byteInterp)`),
+ * take an allocation-free kernel: `linear` and the quaternion and byte kernels write exactly what
+ * `sample` gives; the cubic curves agree within about 1e-15 relative to the size of their control
+ * points (power basis instead of de Casteljau, see `stream/fill.ts`). Any other stream of numbers
+ * or numeric tuples takes the generic path (`frames(x, b).at(i)`, copied).
  * @module
  */
 import { checkInteger, show } from '../errors.js';
+import { checkedFill } from './fill.js';
 import { checkBase, checkStream, type Base, type NumericArray, type Stream } from './stream.js';
 
 /** Streams whose frames are numbers or fixed-size numeric tuples. */
@@ -16,12 +21,20 @@ export type NumericStream = Stream<number> | Stream<ArrayLike<number>>;
 /**
  * Writes every frame of a numeric stream on `base` into `out`: frame `i`, component `k` at
  * `offset + i * stride + k`. `stride` defaults to the number of components. Returns `out`.
+ *
+ * `base` may also be a `Float64Array` of base values (same meaning as the array of them), which
+ * the kernels read without a conversion. Sampling through a kernel allocates nothing per frame.
+ * A base value that is not a finite number throws a `RangeError` naming its index (a kernel
+ * checks while it samples, so the frames before it may already be written).
  * @example
  * sampleInto(linear(vec3Interp, [0, 0, 0], [1, 2, 3]), baseWith(2), new Float32Array(9)); // [0,0,0, .5,1,1.5, 1,2,3]
  */
-export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base, out: T, stride?: number, offset = 0): T {
+export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base | Float64Array, out: T, stride?: number, offset = 0): T {
   checkStream('sampleInto', 'x', x);
-  checkBase('sampleInto', base);
+  const typed = base instanceof Float64Array;
+  if (!typed && !Array.isArray(base)) {
+    throw new TypeError(`sampleInto: the base must be an array of numbers or a Float64Array, got ${show(base)}`);
+  }
   checkInteger('sampleInto', 'offset', offset, 0);
   const s = x as Stream<number | ArrayLike<number>>;
   const n = base.length;
@@ -29,10 +42,21 @@ export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base,
     const st = stride ?? s.width;
     checkInteger('sampleInto', 'stride', st, s.width);
     need(out, n, st, s.width, offset);
-    s.fill(base, out, offset, st);
+    const kernel = checkedFill(s.fill);
+    if (kernel) {
+      // The kernel validates as it samples (one pass instead of two); on a bad value, report it.
+      const bad = kernel(base, out, offset, st);
+      if (bad >= 0) badBase(base, bad);
+    } else {
+      const b = typed ? Array.from(base) : base;
+      checkBase('sampleInto', b);
+      s.fill(b, out, offset, st);
+    }
     return out;
   }
-  const f = s.frames(base);
+  const b = typed ? Array.from(base) : base;
+  checkBase('sampleInto', b);
+  const f = s.frames(b);
   if (f.length === Infinity) throw new RangeError('sampleInto: the stream is infinite on this base');
   const m = f.length;
   if (m === 0) return out;
@@ -50,6 +74,10 @@ export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base,
     }
   }
   return out;
+}
+
+function badBase(base: Base | Float64Array, i: number): never {
+  throw new RangeError(`sampleInto: base value ${i} must be a finite number, got ${show(base[i])}`);
 }
 
 function need(out: NumericArray, frames: number, stride: number, width: number, offset: number): void {

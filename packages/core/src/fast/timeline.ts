@@ -1,0 +1,212 @@
+/**
+ * A driver for many concurrent animations: bind pointwise streams to properties of plain objects
+ * (or three.js `position`s, materials, …), then `seek(t)` writes every bound value for time `t`
+ * (seconds), like a paused tween timeline. Built for thousands of bindings per frame: a seek
+ * allocates nothing when the streams are scalar, or numeric tuples with a kernel (`linear`,
+ * `bezier`, `catmullRom`, `bSpline`, `slidingWindow` over a flat dictionary, `linear` over
+ * `quatSlerp`).
+ *
+ * Timing: a binding with `start` s0 and `duration` d shows its stream at base value
+ * `u = clamp((t - s0) * (1 / d), 0, 1)` (then eased, if it has an easing): before its start it holds
+ * the first value, after its end the last. Stagger by giving bindings different starts.
+ *
+ * Laws (tested): after `seek(t)`, `target[key]` equals `frames(x, [u]).at(0)` for each binding
+ * (a tuple stream with a kernel agrees within about 1e-15 relative, as `sampleInto` does);
+ * bindings are written in the order they were added; a removed binding is never written again.
+ * @module
+ */
+import { checkFinite, checkFunction, show } from '../errors.js';
+import type { Easing } from '../stream/ease.js';
+import { checkStream, type Fill, type Stream } from '../stream/stream.js';
+
+/** Timing of one binding (see {@link Timeline.add}). */
+export interface BindingOptions {
+  /** Time in seconds at which the binding starts (default 0). Stagger with `start: i * each`. */
+  readonly start?: number;
+  /** Seconds from base value 0 to base value 1 (default 1, must be > 0). */
+  readonly duration?: number;
+  /** Optional easing of the base value (`easings.cubicOut`, `cubicBezierEasing(…)`, …). */
+  readonly ease?: Easing;
+}
+
+/** A binding made by {@link Timeline.add}: pass it to {@link Timeline.remove}. */
+export interface Binding {
+  /** Start time in seconds. */
+  readonly start: number;
+  /** Duration in seconds. */
+  readonly duration: number;
+  /** `start + duration`. */
+  readonly end: number;
+  /** The property or properties written. */
+  readonly keys: readonly string[];
+  /** `true` until the binding is removed from its timeline. */
+  readonly bound: boolean;
+}
+
+/** Many (stream, target, key) bindings driven together by time (see {@link createTimeline}). */
+export interface Timeline {
+  /**
+   * Binds a pointwise stream to `target[key]` (a number stream), or to `target[keys[k]]` for each
+   * component `k` of a numeric tuple stream (`['x', 'y', 'z']` for a `Vec3` stream). Throws when
+   * the stream is not pointwise or its value does not fit the keys.
+   */
+  add(stream: Stream<number>, target: object, key: string, options?: BindingOptions): Binding;
+  add(stream: Stream<ArrayLike<number>>, target: object, keys: readonly string[], options?: BindingOptions): Binding;
+  /** Removes a binding (the others keep their order); returns `false` if it was not in this timeline. */
+  remove(binding: Binding): boolean;
+  /** Removes every binding. */
+  clear(): void;
+  /** Writes every binding's value at time `t` (seconds); allocation-free for kernel streams. */
+  seek(t: number): void;
+  /** The time of the latest {@link Timeline.seek} (0 before any). */
+  readonly time: number;
+  /** The latest end of any binding, in seconds (0 when empty). */
+  readonly duration: number;
+  /** Number of bindings. */
+  readonly size: number;
+}
+
+type Target = Record<string, unknown>;
+
+/** One binding; every instance has the same shape so the seek loop stays monomorphic. */
+class Slot implements Binding {
+  index: number;
+  readonly inv: number;
+  readonly end: number;
+  constructor(
+    readonly start: number,
+    readonly duration: number,
+    readonly ease: Easing | null,
+    readonly point: (t: number) => unknown,
+    readonly fill: Fill | null,
+    readonly width: number,
+    readonly target: Target,
+    readonly key: string,
+    readonly keys: readonly string[],
+    index: number,
+  ) {
+    this.index = index;
+    this.inv = 1 / duration;
+    this.end = start + duration;
+  }
+  get bound(): boolean {
+    return this.index >= 0;
+  }
+}
+
+/**
+ * Creates an empty timeline of bindings.
+ * @example
+ * const tl = createTimeline();
+ * const dots = Array.from({ length: 1000 }, () => ({ x: 0 }));
+ * dots.forEach((d, i) => tl.add(linear(numberInterp, 0, 100), d, 'x', { start: i * 0.002, duration: 1 }));
+ * tl.seek(0.5); // dots[0].x === 50, dots[500].x === 0 (it starts at 1 s)
+ */
+export function createTimeline(): Timeline {
+  const slots: Slot[] = [];
+  // One-value base and scratch frame for tuple kernels: reused, so seeking allocates nothing.
+  const one: number[] = [0];
+  let scratch = new Float64Array(4);
+  let time = 0;
+
+  function add(stream: Stream<number> | Stream<ArrayLike<number>>, target: object, keyOrKeys: string | readonly string[], options: BindingOptions = {}): Binding {
+    checkStream('Timeline.add', 'stream', stream);
+    const s = stream as Stream<number | ArrayLike<number>>;
+    if (typeof target !== 'object' || target === null) {
+      throw new TypeError(`Timeline.add: target must be an object, got ${show(target)}`);
+    }
+    const point = s.point;
+    if (!point) {
+      throw new TypeError('Timeline.add: the stream must be pointwise (made by linear, bezier, … or map, zip, ease of them); seq, loop and other whole-base combinators have no value per time');
+    }
+    const start = options.start ?? 0;
+    const duration = options.duration ?? 1;
+    checkFinite('Timeline.add', 'options.start', start);
+    checkFinite('Timeline.add', 'options.duration', duration);
+    if (!(duration > 0)) throw new RangeError(`Timeline.add: options.duration must be > 0, got ${show(duration)}`);
+    const ease = options.ease ?? null;
+    if (ease !== null) checkFunction('Timeline.add', 'options.ease', ease);
+    const probe = point(0);
+    let fill: Fill | null = null;
+    let width = 0;
+    let keys: readonly string[];
+    let key = '';
+    if (typeof keyOrKeys === 'string') {
+      if (typeof probe !== 'number') throw new TypeError(`Timeline.add: a single key needs a number stream, got a frame ${show(probe)}`);
+      key = keyOrKeys;
+      keys = [key];
+    } else {
+      if (!Array.isArray(keyOrKeys) || keyOrKeys.length === 0 || keyOrKeys.some((k) => typeof k !== 'string')) {
+        throw new TypeError(`Timeline.add: key must be a string or a non-empty array of strings, got ${show(keyOrKeys)}`);
+      }
+      if (typeof probe === 'number' || probe === null || typeof probe !== 'object' || probe.length !== keyOrKeys.length) {
+        throw new TypeError(`Timeline.add: keys ${show(keyOrKeys)} need frames of ${keyOrKeys.length} numbers, got ${show(probe)}`);
+      }
+      keys = keyOrKeys.slice();
+      width = keys.length;
+      if (s.fill && s.width === width) fill = s.fill;
+      if (width > scratch.length) scratch = new Float64Array(width);
+    }
+    const slot = new Slot(start, duration, ease, point, fill, width, target as Target, key, keys, slots.length);
+    slots.push(slot);
+    return slot;
+  }
+
+  function remove(binding: Binding): boolean {
+    if (!(binding instanceof Slot)) return false;
+    const i = binding.index;
+    if (i < 0 || slots[i] !== binding) return false;
+    // Keep the order of the others: a splice is O(n) but removal is rare next to seeking.
+    slots.splice(i, 1);
+    for (let j = i; j < slots.length; j++) (slots[j] as Slot).index = j;
+    binding.index = -1;
+    return true;
+  }
+
+  function clear(): void {
+    for (const s of slots) s.index = -1;
+    slots.length = 0;
+  }
+
+  function seek(t: number): void {
+    checkFinite('Timeline.seek', 't', t);
+    time = t;
+    const n = slots.length;
+    for (let i = 0; i < n; i++) {
+      const s = slots[i] as Slot;
+      let u = (t - s.start) * s.inv;
+      u = u <= 0 ? 0 : u >= 1 ? 1 : u;
+      if (s.ease !== null) u = s.ease(u);
+      if (s.width === 0) {
+        s.target[s.key] = s.point(u);
+      } else if (s.fill !== null) {
+        one[0] = u;
+        s.fill(one, scratch, 0, s.width);
+        const keys = s.keys;
+        for (let k = 0; k < s.width; k++) s.target[keys[k] as string] = scratch[k];
+      } else {
+        const v = s.point(u) as ArrayLike<number>;
+        const keys = s.keys;
+        for (let k = 0; k < s.width; k++) s.target[keys[k] as string] = v[k];
+      }
+    }
+  }
+
+  return {
+    add: add as Timeline['add'],
+    remove,
+    clear,
+    seek,
+    get time() {
+      return time;
+    },
+    get duration() {
+      let d = 0;
+      for (const s of slots) if (s.end > d) d = s.end;
+      return d;
+    },
+    get size() {
+      return slots.length;
+    },
+  };
+}
