@@ -143,8 +143,10 @@ export function cubicBezierEasing(x1: number, y1: number, x2: number, y2: number
     return s;
   };
   return (t) => {
-    if (t <= 0) return t === 0 ? 0 : (y1 / (x1 || 1)) * t;
-    if (t >= 1) return t === 1 ? 1 : 1 + ((1 - y2) / (1 - x2 || 1)) * (t - 1);
+    // Outside [0, 1], CSS extends the curve along the end tangent: through P1 (else P2) at the start,
+    // through P2 (else P1) at the end, flat when both control points sit on the end's x.
+    if (t <= 0) return t === 0 ? 0 : (x1 > 0 ? y1 / x1 : x2 > 0 ? y2 / x2 : 0) * t;
+    if (t >= 1) return t === 1 ? 1 : 1 + (x2 < 1 ? (1 - y2) / (1 - x2) : x1 < 1 ? (1 - y1) / (1 - x1) : 0) * (t - 1);
     return Y(solve(t));
   };
 }

@@ -1,0 +1,188 @@
+/**
+ * Easing: the named easings (endpoints, symmetry, known values), CSS `steps()` for every jump
+ * position, CSS `cubic-bezier()` against an independent bisection on the parametric curve
+ * (including the CSS rules for extending the curve outside [0, 1]), and `ease` as a base remap.
+ */
+import { describe, expect, test } from 'vitest';
+import fc from 'fast-check';
+import {
+  baseTranslate,
+  baseWith,
+  cubicBezierEasing,
+  ease,
+  easings,
+  linear,
+  numberInterp,
+  sample,
+  seq,
+  steps,
+  type EasingName,
+  type StepPosition,
+} from '@kinema/core';
+import { expectApprox, expectRangeError } from './helpers.js';
+
+const names = Object.keys(easings) as EasingName[];
+const unit = fc.double({ min: 0, max: 1, noNaN: true });
+
+describe('easings', () => {
+  test('the set has every family in, out and inOut', () => {
+    for (const fam of ['quad', 'cubic', 'quart', 'quint', 'sine', 'expo', 'circ', 'back', 'elastic', 'bounce']) {
+      for (const v of ['In', 'Out', 'InOut']) expect(names).toContain(`${fam}${v}`);
+    }
+    expect(names).toContain('linear');
+  });
+
+  test.each(names)('%s maps 0 to 0 and 1 to 1', (name) => {
+    const e = easings[name];
+    expect(Math.abs(e(0))).toBeLessThanOrEqual(1e-12);
+    expect(Math.abs(e(1) - 1)).toBeLessThanOrEqual(1e-12);
+  });
+
+  test.each(names.filter((n) => n.endsWith('InOut')))('%s is symmetric: e(1 - t) = 1 - e(t)', (name) => {
+    const e = easings[name];
+    // Only where 1 - t is exact: expo and elastic jump at 0 (Penner's e(0) = 0 special case), so
+    // t = 5e-324 with 1 - t rounding to 1 would test the rounding, not the easing.
+    const exact = unit.filter((t) => 1 - (1 - t) === t);
+    fc.assert(fc.property(exact, (t) => Math.abs(e(1 - t) - (1 - e(t))) <= 1e-12));
+    expect(Math.abs(e(0.5) - 0.5)).toBeLessThanOrEqual(1e-12);
+  });
+
+  test.each(names.filter((n) => n.endsWith('Out') && !n.endsWith('InOut')))('%s is the mirror of its In', (name) => {
+    const out = easings[name];
+    const inn = easings[name.replace(/Out$/, 'In') as EasingName];
+    fc.assert(fc.property(unit, (t) => Math.abs(out(t) - (1 - inn(1 - t))) <= 1e-12));
+  });
+
+  test('known values (Penner / easings.net formulas)', () => {
+    const c1 = 1.70158;
+    const c3 = c1 + 1;
+    const cases: readonly (readonly [EasingName, number, number])[] = [
+      ['linear', 0.3, 0.3],
+      ['quadIn', 0.5, 0.25],
+      ['quadOut', 0.5, 0.75],
+      ['quadInOut', 0.25, 0.125],
+      ['cubicIn', 0.5, 0.125],
+      ['cubicOut', 0.5, 0.875],
+      ['cubicInOut', 0.25, 0.0625],
+      ['quartIn', 0.5, 0.0625],
+      ['quintIn', 0.5, 0.03125],
+      ['quintOut', 0.5, 0.96875],
+      ['sineIn', 0.5, 1 - Math.cos(Math.PI / 4)],
+      ['sineInOut', 0.25, -(Math.cos(Math.PI * 0.25) - 1) / 2],
+      ['expoIn', 0.5, 2 ** -5],
+      ['expoOut', 0.5, 1 - 2 ** -5],
+      ['circIn', 0.5, 1 - Math.sqrt(0.75)],
+      ['backIn', 0.5, c3 * 0.125 - c1 * 0.25],
+      ['backOut', 0.5, 1 + c3 * (-0.5) ** 3 + c1 * 0.25],
+      ['elasticOut', 0.5, 2 ** -5 * Math.sin((5 - 0.75) * ((2 * Math.PI) / 3)) + 1],
+      ['elasticIn', 0.25, -(2 ** (2.5 - 10)) * Math.sin((2.5 - 10.75) * ((2 * Math.PI) / 3))],
+      ['bounceOut', 0.5, 0.765625],
+      ['bounceOut', 0.2, 7.5625 * 0.04],
+      ['bounceOut', 0.9, 7.5625 * (0.9 - 2.25 / 2.75) ** 2 + 0.9375],
+      ['bounceIn', 0.5, 1 - 0.765625],
+    ];
+    for (const [name, t, v] of cases) expect(Math.abs(easings[name](t) - v), `${name}(${t})`).toBeLessThanOrEqual(1e-12);
+  });
+});
+
+describe('steps (CSS steps())', () => {
+  const ts = [0, 0.1, 0.24, 0.25, 0.3, 0.5, 0.74, 0.75, 0.99, 1];
+  const table: Record<StepPosition, readonly number[]> = {
+    'jump-end': [0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1],
+    end: [0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1],
+    'jump-start': [0.25, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1],
+    start: [0.25, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1],
+    'jump-none': [0, 0, 0, 1 / 3, 1 / 3, 2 / 3, 2 / 3, 1, 1, 1],
+    'jump-both': [0.2, 0.2, 0.2, 0.4, 0.4, 0.6, 0.6, 0.8, 0.8, 1],
+  };
+  test.each(Object.keys(table) as StepPosition[])('steps(4, %s)', (pos) => {
+    expect(ts.map(steps(4, pos))).toEqual(table[pos]);
+  });
+  test('the default is jump-end; other counts', () => {
+    expect([0, 0.3, 0.6, 1].map(steps(2))).toEqual([0, 0, 0.5, 1]);
+    expect([0, 0.5, 0.99, 1].map(steps(1))).toEqual([0, 0, 0, 1]);
+    expect([0, 0.49, 0.5, 1].map(steps(1, 'jump-start'))).toEqual([1, 1, 1, 1]);
+    expect([0, 0.49, 0.5, 1].map(steps(1, 'jump-both'))).toEqual([0.5, 0.5, 0.5, 1]);
+    expect([0, 0.49, 0.5, 1].map(steps(2, 'jump-none'))).toEqual([0, 0, 1, 1]);
+  });
+  test('bad arguments throw a RangeError naming steps and the value', () => {
+    expectRangeError(() => steps(0), 'steps', '0');
+    expectRangeError(() => steps(2.5), 'steps', '2.5');
+    expectRangeError(() => steps(1, 'jump-none'), 'steps', '1');
+    expectRangeError(() => steps(3, 'middle' as StepPosition), 'steps', 'middle');
+  });
+});
+
+describe('cubicBezierEasing (CSS cubic-bezier())', () => {
+  /** Independent reference: Bernstein form, x(s) bisected 200 times on [0, 1], then y(s). */
+  function reference(x1: number, y1: number, x2: number, y2: number, x: number): number {
+    const bern = (p1: number, p2: number, s: number) => 3 * (1 - s) ** 2 * s * p1 + 3 * (1 - s) * s * s * p2 + s ** 3;
+    let lo = 0;
+    let hi = 1;
+    for (let i = 0; i < 200; i++) {
+      const mid = (lo + hi) / 2;
+      if (bern(x1, x2, mid) < x) lo = mid;
+      else hi = mid;
+    }
+    return bern(y1, y2, (lo + hi) / 2);
+  }
+  const curves: Record<string, readonly [number, number, number, number]> = {
+    ease: [0.25, 0.1, 0.25, 1],
+    'ease-in': [0.42, 0, 1, 1],
+    'ease-out': [0, 0, 0.58, 1],
+    'ease-in-out': [0.42, 0, 0.58, 1],
+    linear: [0, 0, 1, 1],
+    'back (y outside [0, 1])': [0.68, -0.55, 0.265, 1.55],
+    'x1 = x2 = 1': [1, 0, 1, 1],
+  };
+  test.each(Object.keys(curves))('%s within 1e-6 of the reference on [0, 1]', (name) => {
+    const [x1, y1, x2, y2] = curves[name]!;
+    const e = cubicBezierEasing(x1, y1, x2, y2);
+    expect(e(0)).toBe(0);
+    expect(e(1)).toBe(1);
+    for (let i = 0; i <= 1000; i++) {
+      const t = i / 1000;
+      expect(Math.abs(e(t) - reference(x1, y1, x2, y2, t)), `${name} at ${t}`).toBeLessThanOrEqual(1e-6);
+    }
+    fc.assert(fc.property(unit, (t) => Math.abs(e(t) - reference(x1, y1, x2, y2, t)) <= 1e-6), { numRuns: 200 });
+  });
+  test('ease(0.5) is about 0.8024 (CSS ease)', () => {
+    expect(Math.abs(cubicBezierEasing(0.25, 0.1, 0.25, 1)(0.5) - 0.8024033877399112)).toBeLessThan(1e-6);
+  });
+  test('outside [0, 1] the curve continues along the CSS end tangents', () => {
+    // t < 0: through P1 if x1 > 0, else through P2 if x2 > 0, else 0.
+    expectApprox(cubicBezierEasing(0.25, 0.1, 0.25, 1)(-0.5), (0.1 / 0.25) * -0.5);
+    expectApprox(cubicBezierEasing(0, 0, 0.58, 1)(-0.5), (1 / 0.58) * -0.5);
+    expect(cubicBezierEasing(0, 0.5, 0, 1)(-0.5) === 0).toBe(true);
+    // t > 1: through P2 if x2 < 1, else through P1 if x1 < 1, else 1.
+    expectApprox(cubicBezierEasing(0.25, 0.1, 0.25, 1)(1.5), 1);
+    expectApprox(cubicBezierEasing(0.42, 0, 1, 1)(1.5), 1 + (1 / 0.58) * 0.5);
+    expectApprox(cubicBezierEasing(0.68, -0.55, 0.265, 1.55)(2), 1 + ((1 - 1.55) / (1 - 0.265)) * 1);
+    expect(cubicBezierEasing(1, 0, 1, 0.5)(1.5)).toBe(1);
+  });
+  test('x1 or x2 outside [0, 1], or non-finite, throws a RangeError naming it', () => {
+    expectRangeError(() => cubicBezierEasing(-0.1, 0, 1, 1), 'cubicBezierEasing', '-0.1');
+    expectRangeError(() => cubicBezierEasing(0, 0, 1.5, 1), 'cubicBezierEasing', '1.5');
+    expectRangeError(() => cubicBezierEasing(0, NaN, 1, 1), 'cubicBezierEasing', 'NaN');
+    expect(() => cubicBezierEasing(0, -5, 1, 7)).not.toThrow();
+  });
+});
+
+describe('ease(x, e) remaps the base', () => {
+  const x = linear(numberInterp, 0, 1);
+  test('pointwise streams', () => {
+    expect(sample(ease(x, easings.quadIn), baseWith(2))).toEqual([0, 0.25, 1]);
+    expect(sample(ease(linear(numberInterp, 10, 20), easings.cubicOut), baseWith(2))).toEqual([10, 18.75, 20]);
+    expect(sample(ease(x, (t) => t), baseWith(7))).toEqual(sample(x, baseWith(7)));
+    expect(sample(ease(x, steps(2)), baseTranslate(baseWith(4), 0))).toEqual([0, 0, 0.5, 0.5, 1]);
+  });
+  test('a whole sequence: the eased base is riffled', () => {
+    const s = seq(linear(numberInterp, 0, 10), linear(numberInterp, 100, 200));
+    const b = baseWith(4);
+    expect(sample(ease(s, easings.quadIn), b)).toEqual(sample(s, b.map(easings.quadIn)));
+    expect(sample(ease(s, easings.quadIn), b)).toEqual([0, 2.5, 10, 100 + 100 * 0.0625, 100 + 100 * 0.5625]);
+  });
+  test('a non-function easing throws a TypeError naming ease', () => {
+    expect(() => ease(x, 2 as unknown as (t: number) => number)).toThrow(/ease/);
+  });
+});
