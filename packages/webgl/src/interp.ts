@@ -242,7 +242,7 @@ export const colorInterp: Interp<Color> = {
 };
 
 // An allocation-free copy of core's srgbToOklab / oklabToSrgb (same constants, same operation
-// order, so the values agree exactly; a test checks this), for `colorOklabInterp.interpInto`.
+// order; a test checks they agree to 1e-12), for `colorOklabInterp.interpInto`.
 function toLinear(c: number): number {
   const a = Math.abs(c);
   const v = a <= 0.04045 ? a / 12.92 : ((a + 0.055) / 1.055) ** 2.4;
@@ -270,12 +270,13 @@ export function srgbToOklabInto(out: Float64Array | number[], r0: number, g0: nu
 
 /** Writes sRGB `[r, g, b]` (not clamped) of the OKLab colour `(L, A, B)` into `out`. */
 export function oklabToSrgbInto(out: Float64Array | number[], L: number, A: number, B: number): void {
-  const l = (L + 0.3963377774 * A + 0.2158037573 * B) ** 3;
-  const m = (L - 0.1055613458 * A - 0.0638541728 * B) ** 3;
-  const s = (L - 0.0894841775 * A - 1.291485548 * B) ** 3;
-  out[0] = fromLinear(4.0767416621 * l - 3.3077115913 * m + 0.2309699292 * s);
-  out[1] = fromLinear(-1.2684380046 * l + 2.6097574011 * m - 0.3413193965 * s);
-  out[2] = fromLinear(-0.0041960863 * l - 0.7034186147 * m + 1.707614701 * s);
+  // Core's exact double inverses of the forward matrices (not Ottosson's rounded ones).
+  const l = (0.9999999984505199 * L + 0.39633779217376786 * A + 0.2158037580607588 * B) ** 3;
+  const m = (1.0000000088817607 * L - 0.10556134232365634 * A - 0.0638541747717059 * B) ** 3;
+  const s = (1.000000054672411 * L - 0.08948418209496577 * A - 1.291485537864092 * B) ** 3;
+  out[0] = fromLinear(4.076741661347994 * l - 3.3077115904081933 * m + 0.23096992872942784 * s);
+  out[1] = fromLinear(-1.268438004092176 * l + 2.6097574006633715 * m - 0.34131939631021946 * s);
+  out[2] = fromLinear(-0.004196086541837046 * l - 0.7034186144594494 * m + 1.7076147009309446 * s);
 }
 
 const rgbA = { r: 0, g: 0, b: 0 };
