@@ -1,10 +1,10 @@
 /**
  * A stage without WebGL for running gallery examples in node: it records what the example shows,
- * prints and plots, and its time returns a player whose `seek(k)` executes frame k, as the real
- * frame-loop player does (without a clock).
+ * prints and plots; its time is @kinema/webgl's real frame-loop time on a loop driven by hand,
+ * paused, so `player.seek(k)` executes frame k.
  */
-import type { Action, Base, Frames, Stream } from '@kinema/core';
-import type { FrameTime, Player, PlayerEvents, Stage } from '@kinema/webgl';
+import type { Base, Stream } from '@kinema/core';
+import { frameTime, type FrameLoop, type Player, type Stage } from '@kinema/webgl';
 import type { Camera, Scene, WebGLRenderer } from 'three';
 
 /** A canvas stand-in: an EventTarget with a size. */
@@ -42,66 +42,18 @@ export class FakeCanvas extends EventTarget {
   }
 }
 
-/** A player over frames, driven by hand. */
-export class FakePlayer implements Player {
-  frame = 0;
-  speed = 1;
-  repeat = false;
-  playing = false;
-  running = true;
-  readonly fps: number;
-  readonly done: Promise<void>;
-  private resolve!: () => void;
-  private readonly listeners = new Set<(f: number) => void>();
-  constructor(
-    readonly frames: Frames<Action>,
-    fps: number,
-    private readonly onRender: () => void,
-  ) {
-    this.fps = fps;
-    this.done = new Promise<void>((r) => (this.resolve = r));
-    if (frames.length > 0) this.seek(0);
-  }
-  get length(): number {
-    return this.frames.length;
-  }
-  get time(): number {
-    return this.frame / this.fps;
-  }
-  play(): void {
-    this.playing = true;
-  }
-  pause(): void {
-    this.playing = false;
-  }
-  step(n = 1): void {
-    this.playing = false;
-    this.seek(Math.min(Math.max(this.frame + n, 0), this.length - 1));
-  }
-  seek(k: number): void {
-    if (!Number.isInteger(k) || k < 0 || k >= this.length) throw new RangeError(`FakePlayer.seek: bad frame ${k}`);
-    this.frame = k;
-    this.render();
-  }
-  render(): void {
-    this.frames.at(this.frame)();
-    this.onRender();
-    for (const fn of this.listeners) fn(this.frame);
-  }
-  on<E extends keyof PlayerEvents>(event: E, fn: PlayerEvents[E]): () => void {
-    if (event !== 'frame') return () => {};
-    const f = fn as (n: number) => void;
-    this.listeners.add(f);
-    return () => this.listeners.delete(f);
+/** A frame loop that ticks only when a test calls `tick(ms)`. */
+export class ManualLoop implements FrameLoop {
+  private callback: ((timeMs: number) => void) | null = null;
+  start(callback: (timeMs: number) => void): void {
+    this.callback = callback;
   }
   stop(): void {
-    this.dispose();
+    this.callback = null;
   }
-  dispose(): void {
-    if (!this.running) return;
-    this.running = false;
-    this.listeners.clear();
-    this.resolve();
+  /** Delivers one display frame at `timeMs`. */
+  tick(timeMs: number): void {
+    this.callback?.(timeMs);
   }
 }
 
@@ -112,7 +64,7 @@ export interface FakeStage extends Stage {
   readonly plots: Map<string, { stream: Stream<unknown>; base: Base | undefined }>;
   readonly shown: { scene: Scene; camera: Camera } | null;
   readonly renders: number;
-  readonly fakePlayer: FakePlayer | null;
+  readonly loop: ManualLoop;
 }
 
 /** Makes a fake stage of the given size and fps. */
@@ -122,14 +74,12 @@ export function fakeStage(width = 640, height = 400, fps = 30): FakeStage {
   const plots = new Map<string, { stream: Stream<unknown>; base: Base | undefined }>();
   let shown: { scene: Scene; camera: Camera } | null = null;
   let renders = 0;
-  let player: FakePlayer | null = null;
-  const onRender = () => {
-    renders += 1;
-  };
-  const time: FrameTime = {
+  const loop = new ManualLoop();
+  const base = frameTime({ loop, fps, autoplay: false, onRender: () => (renders += 1) });
+  let player: Player | null = null;
+  const time: typeof base = {
     start(actions) {
-      player?.dispose();
-      player = new FakePlayer(actions, fps, onRender);
+      player = base.start(actions);
       return player;
     },
   };
@@ -143,9 +93,7 @@ export function fakeStage(width = 640, height = 400, fps = 30): FakeStage {
     get player() {
       return player;
     },
-    get fakePlayer() {
-      return player;
-    },
+    loop,
     printed,
     plots,
     get shown() {

@@ -116,7 +116,7 @@ describe('gallery', () => {
         const b = fakeStage();
         const ra = mod.default(a);
         mod.default(b);
-        const player = a.fakePlayer;
+        const player = a.player;
         if (!player) {
           // A static example: it ran at once and returned a settled handle.
           expect((ra as { running: boolean }).running).toBe(false);
@@ -126,7 +126,7 @@ describe('gallery', () => {
         expect(ra).toBe(player);
         const last = Number.isFinite(player.length) ? player.length - 1 : 150;
         const k = Math.min(17, last);
-        b.fakePlayer!.seek(k);
+        b.player!.seek(k);
         const direct = snapshot(b);
         for (const j of [last, 0, Math.floor(last / 2)]) player.seek(j);
         player.seek(k);

@@ -19,7 +19,7 @@ describe('OKLab vs sRGB ramps', () => {
 
   it('the sRGB middle of black → white is 0.5 grey; in OKLab lightness is linear in t', () => {
     const bw = ramps(2);
-    expectClose(sample(bw.srgb, base)[0] as number[], [0, 0, 0, 1]);
+    expectClose(sample(bw.srgb, base)[0]!, [0, 0, 0, 1]);
     expectClose(bw.srgb.point!(0.5), [0.5, 0.5, 0.5, 1], 1e-12);
     for (let p = 0; p < pairs.length; p++) {
       const [a, b] = pairs[p]!;
