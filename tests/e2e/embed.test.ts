@@ -42,7 +42,8 @@ describe('embedding with an import map', () => {
   it('plays a sequence on its own canvas from the dist builds', async () => {
     const { page, errors } = await openPage(browser, 800, 400);
     await gotoReady(page, `${base}tests/e2e/embed/index.html`);
-    expect(await onEmbed(page, (e) => [e.player.playing, e.player.length])).toEqual([true, Infinity]);
+    // Infinity does not survive serialisation: compare its string.
+    expect(await onEmbed(page, (e) => [e.player.playing, String(e.player.length)])).toEqual([true, 'Infinity']);
     // The frame loop really advances the player.
     await page.waitForFunction('window.embed.player.frame >= 5', { timeout: 20_000, polling: 50 });
 

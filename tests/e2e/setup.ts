@@ -11,7 +11,7 @@ import { createServer, type Server } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { build, preview } from 'vite';
+import { build, preview, type PreviewServer } from 'vite';
 import type { TestProject } from 'vitest/node';
 
 const root = resolve(fileURLToPath(new URL('../..', import.meta.url)));
@@ -81,20 +81,26 @@ async function startStatic(): Promise<{ server: Server; url: string }> {
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
   buildPackages();
 
-  const playground = join(root, 'playground');
-  const configFile = join(playground, 'vite.config.ts');
-  const common = { root: playground, configFile: existsSync(configFile) ? configFile : false, logLevel: 'warn' } as const;
-  await build({ ...common, base: './' });
-  const server = await preview({ ...common, preview: { host: '127.0.0.1', port: 0, strictPort: false, open: false } });
-  const address = server.httpServer.address();
-  if (address === null || typeof address === 'string') throw new Error('e2e setup: vite preview has no port');
-  project.provide('playgroundUrl', `http://127.0.0.1:${address.port}/`);
+  // `E2E_PLAYGROUND=0` skips the playground (e.g. to run only the embedding test quickly).
+  let server: PreviewServer | null = null;
+  if (process.env.E2E_PLAYGROUND !== '0') {
+    const playground = join(root, 'playground');
+    const configFile = join(playground, 'vite.config.ts');
+    const common = { root: playground, configFile: existsSync(configFile) ? configFile : false, logLevel: 'warn' } as const;
+    await build({ ...common, base: './' });
+    server = await preview({ ...common, preview: { host: '127.0.0.1', port: 0, strictPort: false, open: false } });
+    const address = server.httpServer.address();
+    if (address === null || typeof address === 'string') throw new Error('e2e setup: vite preview has no port');
+    project.provide('playgroundUrl', `http://127.0.0.1:${address.port}/`);
+  } else {
+    project.provide('playgroundUrl', '');
+  }
 
   const files = await startStatic();
   project.provide('staticUrl', files.url);
 
   return async () => {
-    await server.close();
+    await server?.close();
     await new Promise<void>((ok) => files.server.close(() => ok()));
   };
 }
