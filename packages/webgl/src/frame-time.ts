@@ -33,6 +33,7 @@ interface Config {
   readonly loop: FrameLoop;
   readonly mode: 'fixed-rate' | 'callback';
   readonly frameMs: number;
+  readonly fps: number;
   readonly repeat: boolean;
   readonly speed: number;
   readonly autoplay: boolean;
@@ -93,6 +94,7 @@ function readConfig(options: FrameTimeOptions): Config {
     loop,
     mode,
     frameMs: mode === 'callback' ? period : 1000 / fps,
+    fps: mode === 'callback' ? 1000 / period : fps,
     repeat,
     speed,
     autoplay,
@@ -260,13 +262,13 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
       return index;
     },
     get time() {
-      return (index * frameMs) / 1000;
+      return index / cfg.fps;
     },
     get length() {
       return length;
     },
     get fps() {
-      return 1000 / frameMs;
+      return cfg.fps;
     },
     get playing() {
       return playing;
