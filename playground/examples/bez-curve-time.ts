@@ -22,7 +22,6 @@ import {
   bezier,
   bSpline,
   catmullRom,
-  frames,
   integerInterp,
   linear,
   map,
@@ -32,9 +31,10 @@ import {
   zip,
   type Action,
   type ActionStream,
+  type Stream,
   type Vec3,
 } from '@kinema/core';
-import type { Player, Stage } from '@kinema/webgl';
+import { curveGeometry, type Player, type Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 
 /** Gallery entry. */
@@ -58,8 +58,13 @@ export const c2: Vec3 = [-2, 4, 0];
 export const c3: Vec3 = [2, -4, 0];
 export const c4: Vec3 = [4, 4, 0];
 
+/** The three curves. */
+export const bez = bezier(vec3Interp, c1, c2, c3, c4);
+export const bsp = bSpline(vec3Interp, c1, c2, c3, c4);
+export const cr = catmullRom(vec3Interp, c1, c2, c3, c4);
+
 /** `(bezier +++ bSpline) +++ catmullRom`, as in BezCurve. */
-export const triples = zip(zip(bezier(vec3Interp, c1, c2, c3, c4), bSpline(vec3Interp, c1, c2, c3, c4)), catmullRom(vec3Interp, c1, c2, c3, c4));
+export const triples = zip(zip(bez, bsp), cr);
 
 /** The frame number 0..20 as a stream, so each point knows its slot in the geometry. */
 export const slot = linear(integerInterp, 0, steps);
@@ -85,11 +90,9 @@ export function frameActions(rpRed: PointsTarget, rpYel: PointsTarget, rpBlu: Po
 }
 
 /** A points object of one colour, pre-filled with its whole curve and revealed with a draw range. */
-function colouredPoints(color: number, curve: (i: number) => Vec3, count: number): PointsTarget & { points: THREE.Points } {
-  const positions = new Float32Array(count * 3);
-  for (let i = 0; i < count; i++) positions.set(curve(i), i * 3);
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+function colouredPoints(color: number, curve: Stream<Vec3>): PointsTarget & { points: THREE.Points } {
+  const geometry = curveGeometry(curve, base);
+  const positions = (geometry.getAttribute('position') as THREE.BufferAttribute).array as Float32Array;
   geometry.setDrawRange(0, 0);
   const points = new THREE.Points(geometry, new THREE.PointsMaterial({ color, size: 5, sizeAttenuation: false }));
   return {
@@ -111,11 +114,9 @@ export default function bezCurveTime(stage: Stage): Player {
   const camera = new THREE.OrthographicCamera(-halfH * aspect, halfH * aspect, halfH, -halfH, 0.1, 100);
   camera.position.set(0, 0, 10);
 
-  const all = frames(triples, base);
-  const n = all.length;
-  const rpRed = colouredPoints(red, (i) => all.at(i)[0][0], n);
-  const rpYel = colouredPoints(yellow, (i) => all.at(i)[0][1], n);
-  const rpBlu = colouredPoints(blue, (i) => all.at(i)[1], n);
+  const rpRed = colouredPoints(red, bez);
+  const rpYel = colouredPoints(yellow, bsp);
+  const rpBlu = colouredPoints(blue, cr);
   rpRed.points.name = 'bezier';
   rpYel.points.name = 'bSpline';
   rpBlu.points.name = 'catmullRom';

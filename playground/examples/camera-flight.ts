@@ -5,7 +5,8 @@
  *
  *   position    = slidingWindow vec3Interp path 'catmullRom'     -- passes through every key point
  *   orientation = slidingWindow quatSlerpShortest keys 'bSpline' -- a C2-smooth spline of rotations
- *   baseWith 480 =>>>= (loopDropped (position +++ orientation >>> fly) &&& stage.time)
+ *   baseWith 480 =>>>= ((loopDropped position >>> bindPosition camera)
+ *                       +=+ (loopDropped orientation >>> bindQuaternion camera)) &&& stage.time
  *
  * A B-spline of quaternions, built from nothing but slerp (de Boor's algorithm with `interp` at
  * every level), gives a turn with no kinks where the keys meet: something a keyframe slerp
@@ -16,11 +17,11 @@ import {
   baseWith,
   loopDropped,
   map,
+  par,
   qmul,
   quatFromAxisAngle,
   quatSlerpShortest,
   run,
-  sample,
   slidingWindow,
   vec3Interp,
   withTime,
@@ -28,7 +29,7 @@ import {
   type Quat,
   type Vec3,
 } from '@kinema/core';
-import type { Player, Stage } from '@kinema/webgl';
+import { bindPosition, bindQuaternion, curveLine, type Player, type Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 
 /** Gallery entry. */
@@ -105,9 +106,8 @@ function buildWorld(scene: THREE.Scene): void {
   const centre = new THREE.Mesh(new THREE.IcosahedronGeometry(1.3, 1), new THREE.MeshStandardMaterial({ color: 0xf4f1de, flatShading: true }));
   centre.position.y = 2;
   scene.add(centre);
-  // The path itself, as a thin line, sampled from the same stream.
-  const track = new THREE.BufferGeometry().setFromPoints(sample(position, baseWith(400)).map((p) => new THREE.Vector3(...p)));
-  scene.add(new THREE.Line(track, new THREE.LineBasicMaterial({ color: 0xffffff })));
+  // The path itself, as a thin line sampled from the same stream.
+  scene.add(curveLine(position, baseWith(400), new THREE.LineBasicMaterial({ color: 0xffffff })));
 }
 
 /** Runs the demo; returns the player. */
@@ -118,14 +118,11 @@ export default function cameraFlight(stage: Stage): Player {
   camera.name = 'flying camera';
   stage.show(scene, camera);
 
-  // Frame actions write position and orientation in place (three.js stores x, y, z, w; Kinema w, x, y, z).
-  const fly = ([p, [w, x, y, z]]: readonly [Vec3, Quat]) => () => {
-    camera.position.set(p[0], p[1], p[2]);
-    camera.quaternion.set(x, y, z, w);
-  };
+  // The bindings write each frame's position and orientation into the camera, in place.
+  const fly = par(bindPosition(loopDropped(position), camera), bindQuaternion(loopDropped(orientation), camera));
 
   stage.plot('height', map(position, (p) => p[1]), base);
   stage.plot('orientation w', map(orientation, (q) => q[0]), base);
   stage.plot('orientation y', map(orientation, (q) => q[2]), base);
-  return run(withTime(map(flight, fly), stage.time), base);
+  return run(withTime(fly, stage.time), base);
 }

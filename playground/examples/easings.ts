@@ -3,14 +3,14 @@
  * `b.map(e)`, so any stream (a line, a curve, a slerp, a whole sequence) can be eased. Here
  * every easing of `easings` moves one dot from left to right and back:
  *
- *   for each easing e:  loop (rock (ease (linear (-4) 4) e) >>> moveDot)
+ *   for each easing e:  bindPosition (loop (rock (ease (linear (-4) 4) e)) >>> onRow) dot
  *   baseWith 120 =>>>= (all dots in parallel) &&& stage.time
  *
  * `rock` plays the eased motion forward on the even frames and backward on the odd ones, so the
  * return trip is the same easing in reverse and `loop` is seamless.
  */
-import { baseWith, ease, easings, linear, loop, map, numberInterp, par, rock, run, withTime, type Action, type EasingName, type Stream } from '@kinema/core';
-import type { Player, Stage } from '@kinema/webgl';
+import { baseWith, ease, easings, linear, loop, map, numberInterp, par, rock, run, withTime, type EasingName, type Stream } from '@kinema/core';
+import { bindPosition, type Player, type Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 
 /** Gallery entry. */
@@ -52,8 +52,9 @@ export default function easingsDemo(stage: Stage): Player {
 
   const dotGeometry = new THREE.CircleGeometry(0.11, 20);
   const trackMaterial = new THREE.LineBasicMaterial({ color: 0x3a3f4b });
+  const rowY = (i: number) => ((names.length - 1) / 2 - i) * rowH;
   const dots = names.map((name, i) => {
-    const y = ((names.length - 1) / 2 - i) * rowH;
+    const y = rowY(i);
     const track = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(left, y, 0), new THREE.Vector3(right, y, 0)]);
     scene.add(new THREE.Line(track, trackMaterial));
     // Rows of one family (quad, cubic, …) share a hue; in / out / inOut vary the lightness.
@@ -66,11 +67,8 @@ export default function easingsDemo(stage: Stage): Player {
   });
   stage.show(scene, camera);
 
-  const moves = names.map((name, i) =>
-    map(motion(name), (x): Action => () => {
-      (dots[i] as THREE.Mesh).position.x = x;
-    }),
-  );
+  // Each dot's position, written in place every frame by a binding.
+  const moves = names.map((name, i) => bindPosition(map(motion(name), (x) => [x, rowY(i), 0.1] as const), dots[i] as THREE.Mesh));
   for (const name of ['cubicInOut', 'backOut', 'elasticOut', 'bounceOut'] as const) stage.plot(name, eased(name), base);
   return run(withTime(moves.reduce((a, b) => par(a, b)), stage.time), base);
 }

@@ -3,12 +3,12 @@
  * rock combinator. Easing the base with sineInOut turns the straight line into simple harmonic
  * motion, θ(t) = -A cos(πt), and looping the rock swings forever:
  *
- *   baseWith 60 =>>>= (loop (rock (ease (linear (-A) A) sineInOut)) >>> swing) &&& stage.time
+ *   baseWith 60 =>>>= bindRotation (loop (rock (ease (linear (-A) A) sineInOut))) arm &&& stage.time
  *
  * 61 frames per period: at 30 fps about 2 s, the period of a one-metre "seconds pendulum".
  */
 import { baseWith, ease, easings, linear, loop, map, numberInterp, rock, run, withTime } from '@kinema/core';
-import type { Player, Stage } from '@kinema/webgl';
+import { bindRotation, type Player, type Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 
 /** Gallery entry. */
@@ -73,10 +73,8 @@ export default function pendulum(stage: Stage): Player {
   scene.add(arm);
   stage.show(scene, camera);
 
-  // Swinging is one rotation about the pivot, set (not added) for each frame.
-  const swing = (degrees: number) => () => {
-    arm.rotation.z = THREE.MathUtils.degToRad(degrees);
-  };
+  // Swinging is one rotation about the pivot (Euler angles in radians), written for each frame.
+  const swing = bindRotation(map(angle, (degrees) => [0, 0, THREE.MathUtils.degToRad(degrees)] as const), arm);
   stage.plot('angle', rock(halfSwing), base);
-  return run(withTime(map(angle, swing), stage.time), base);
+  return run(withTime(swing, stage.time), base);
 }

@@ -13,7 +13,6 @@
 import {
   baseRotate,
   baseWith,
-  frames,
   integerInterp,
   linear,
   loopDropped,
@@ -30,7 +29,7 @@ import {
   type Stream,
   type Vec3,
 } from '@kinema/core';
-import type { Player, Stage } from '@kinema/webgl';
+import { fillTextureData, type Player, type Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 
 /** Gallery entry. */
@@ -75,8 +74,7 @@ export function wave(y: number): number {
 /** Writes frame `k` of the texture into `out` (size * size * 4 bytes). */
 export function paintTexture(k: number, out: Uint8Array): Uint8Array {
   for (let y = 0; y < size; y++) {
-    const row = frames(palette, baseRotate(ring, k + wave(y)));
-    for (let x = 0; x < size; x++) out.set(row.at(x), (y * size + x) * 4);
+    fillTextureData(palette, baseRotate(ring, k + wave(y)), out.subarray(y * size * 4, (y + 1) * size * 4));
   }
   return out;
 }

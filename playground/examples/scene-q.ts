@@ -16,8 +16,8 @@
  * The model therefore turns by about 45–53°, not 90°. 101 frames, played once, then the last
  * frame is held.
  */
-import { baseWith, map, quatSlerp, run, slidingWindow, withTime, type Quat } from '@kinema/core';
-import type { Player, Stage } from '@kinema/webgl';
+import { baseWith, map, quatFromAxisAngle, quatSlerp, run, slidingWindow, withTime, type Quat } from '@kinema/core';
+import { bindQuaternion, type Player, type Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 
 /** Gallery entry. */
@@ -56,6 +56,12 @@ export function qRotateAxisAngle(q: Quat): { axis: [number, number, number]; ang
   return { axis: [x / n, y / n, z / n], angle: w };
 }
 
+/** `qRotate` as a proper rotation quaternion `[w, x, y, z]`, ready for `bindQuaternion`. */
+export function qRotate(q: Quat): Quat {
+  const { axis, angle } = qRotateAxisAngle(q);
+  return quatFromAxisAngle(axis, angle);
+}
+
 /** Builds the model: a torus knot with coloured axes, so every turn is visible. */
 function buildModel(): THREE.Group {
   const model = new THREE.Group();
@@ -86,13 +92,9 @@ export default function sceneQ(stage: Stage): Player {
   camera.lookAt(0, 0, 0);
   stage.show(scene, camera);
 
-  const axis = new THREE.Vector3();
-  // `displayInt` = qRotate, then draw: the rotation replaces the previous frame's (idempotent).
-  const displayInt = (q: Quat) => () => {
-    const r = qRotateAxisAngle(q);
-    model.quaternion.setFromAxisAngle(axis.set(...r.axis), r.angle);
-  };
+  // `displayInt` = qRotate, then draw: each frame writes the model's rotation in place.
+  const displayInt = bindQuaternion(map(orientation, qRotate), model);
 
   stage.plot('angle (degrees)', map(orientation, (q) => THREE.MathUtils.radToDeg(qRotateAxisAngle(q).angle)), base);
-  return run(withTime(map(orientation, displayInt), stage.time), base);
+  return run(withTime(displayInt, stage.time), base);
 }

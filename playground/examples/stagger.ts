@@ -28,7 +28,7 @@ import {
   type Rgba,
   type Stream,
 } from '@kinema/core';
-import type { Player, Stage } from '@kinema/webgl';
+import { bindColor, bindScale, type Player, type Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 
 /** Gallery entry. */
@@ -95,14 +95,15 @@ export default function stagger(stage: Stage): Player {
   });
   stage.show(scene, camera);
 
-  // Height sets the scale and the colour (an OKLab blend), both idempotent.
-  const setHeight = (i: number) => (h: number) => () => {
-    const column = columns[i] as THREE.Mesh;
-    column.scale.y = 0.1 + 2.5 * Math.max(0, h);
-    const [r, g, b] = oklabInterp.interp(Math.min(1, Math.max(0, h)), low, high);
-    (column.material as THREE.MeshStandardMaterial).color.setRGB(r, g, b, THREE.SRGBColorSpace);
-  };
-  const actions = columns.map((_, i) => map(height(i), setHeight(i))).reduce((a, b) => par(a, b));
+  // Each column's height drives its scale and its colour (an OKLab blend), through two bindings.
+  const actions = columns
+    .map((column, i) => {
+      const h = height(i);
+      const scale = bindScale(map(h, (v) => [1, 0.1 + 2.5 * Math.max(0, v), 1] as const), column);
+      const colour = bindColor(map(h, (v) => oklabInterp.interp(Math.min(1, Math.max(0, v)), low, high)), (column.material as THREE.MeshStandardMaterial).color);
+      return par(scale, colour);
+    })
+    .reduce((a, b) => par(a, b));
 
   stage.plot('centre column', staggered(44, easings.backOut), base);
   stage.plot('corner column', staggered(0, easings.backOut), base);

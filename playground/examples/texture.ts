@@ -26,7 +26,6 @@ import {
   bezier,
   byteInterp,
   color4Interp,
-  frames,
   linear,
   loopDropped,
   map,
@@ -39,7 +38,7 @@ import {
   type Interp,
   type Stream,
 } from '@kinema/core';
-import type { Player, Stage } from '@kinema/webgl';
+import { fillDataTexture, fillTextureData, type Player, type Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 import { TeapotGeometry } from 'three/addons/geometries/TeapotGeometry.js';
 
@@ -109,12 +108,9 @@ export function stripeOf(bytes: Interp<number> = byteInterp): Stream<Color4<numb
 /** The stripe in the corrected byte orientation: red → blue. */
 export const stripe = stripeOf();
 
-/** The texels: the first 32 colours of the stripe, RGBA bytes (32 * 4). */
+/** The texels: the first 32 colours of the stripe, RGBA bytes (32 * 4), as OpenGL reads them. */
 export function stripeTexels(bytes: Interp<number> = byteInterp): Uint8Array {
-  const colours = frames(stripeOf(bytes), stripeBase);
-  const out = new Uint8Array(stripeWidth * 4);
-  for (let i = 0; i < stripeWidth; i++) out.set(colours.at(i), i * 4);
-  return out;
+  return fillTextureData(stripeOf(bytes), stripeBase, new Uint8Array(stripeWidth * 4), stripeWidth);
 }
 
 const axes = { x: new THREE.Vector3(1, 0, 0), y: new THREE.Vector3(0, 1, 0), z: new THREE.Vector3(0, 0, 1) } as const;
@@ -141,8 +137,8 @@ export default function texture(stage: Stage): Player {
   light.position.set(1, 2, 3);
   scene.add(light);
 
-  const map1d = new THREE.DataTexture(stripeTexels(), stripeWidth, 1, THREE.RGBAFormat);
-  map1d.colorSpace = THREE.SRGBColorSpace;
+  // `withStripeImage`: the stripe stream written into a 32 × 1 texture (sRGB bytes).
+  const map1d = fillDataTexture(stripe, stripeBase, { width: stripeWidth });
   map1d.wrapS = THREE.RepeatWrapping;
   map1d.magFilter = THREE.LinearFilter;
   map1d.needsUpdate = true;
