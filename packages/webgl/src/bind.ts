@@ -52,7 +52,7 @@ function binding<V>(fn: string, stream: Stream<V>, write: (v: V) => void, flat: 
 }
 
 function isVector3(v: unknown): v is Vector3 {
-  return (v as { isVector3?: unknown }).isVector3 === true;
+  return typeof v === 'object' && v !== null && (v as { isVector3?: unknown }).isVector3 === true;
 }
 
 function vectorTarget(fn: string, object: unknown, key: 'position' | 'scale'): Vector3 {
@@ -92,7 +92,7 @@ export function bindScale(stream: Stream<Vec3 | Vector3>, object: Object3D): Act
 }
 
 function isQuaternion(v: unknown): v is Quaternion {
-  return (v as { isQuaternion?: unknown }).isQuaternion === true;
+  return typeof v === 'object' && v !== null && (v as { isQuaternion?: unknown }).isQuaternion === true;
 }
 
 /**
@@ -118,7 +118,7 @@ export function bindQuaternion(stream: Stream<Quat | Quaternion>, object: Object
 }
 
 function isEuler(v: unknown): v is Euler {
-  return (v as { isEuler?: unknown }).isEuler === true;
+  return typeof v === 'object' && v !== null && (v as { isEuler?: unknown }).isEuler === true;
 }
 
 /**
@@ -142,7 +142,7 @@ export function bindRotation(stream: Stream<Vec3 | Euler>, object: Object3D): Ac
 }
 
 function isColor(v: unknown): v is Color {
-  return (v as { isColor?: unknown }).isColor === true;
+  return typeof v === 'object' && v !== null && (v as { isColor?: unknown }).isColor === true;
 }
 
 /**

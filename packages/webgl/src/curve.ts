@@ -2,7 +2,8 @@
  * Curves as geometry (the paper's BezCurve draws points with OpenGL evaluators; here a stream
  * sampled on a base fills a `position` attribute, one vertex per frame).
  *
- * Law: vertex `i` of `curveGeometry(x, b)` is `sample(x, b)[i]` (as 32-bit floats).
+ * Law: vertex `i` of `curveGeometry(x, b)` is `sample(x, b)[i]` as 32-bit floats (core's cubic
+ * kernels agree with `sample` to about 1e-15, so a vertex may differ by one float32 rounding step).
  * @module
  */
 import { sampleInto, type Base, type NumericStream, type Stream, type Vec3 } from '@kinema/core';
