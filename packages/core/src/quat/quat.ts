@@ -110,10 +110,15 @@ function slerpPair(a: Quat, b: Quat, shortest: boolean): (u: number) => Quat {
       return [c * p[0] + s * perp[0], c * p[1] + s * perp[1], c * p[2] + s * perp[2], c * p[3] + s * perp[3]];
     };
   }
+  // With an obtuse angle, acos near -1 is ill-conditioned: sin θ, and so both weights, can be off
+  // by eps / (1 + dot) (a 1e-3 length error a few 1e-7 rad from antipodal). Their ratio stays
+  // accurate, so renormalising puts the result back on the unit sphere; the endpoints stay exact.
+  const renormalise = d < 0;
   return (u) => {
     const wa = Math.sin((1 - u) * theta) / st;
     const wb = Math.sin(u * theta) / st;
-    return [wa * p[0] + wb * q[0], wa * p[1] + wb * q[1], wa * p[2] + wb * q[2], wa * p[3] + wb * q[3]];
+    const r: Quat = [wa * p[0] + wb * q[0], wa * p[1] + wb * q[1], wa * p[2] + wb * q[2], wa * p[3] + wb * q[3]];
+    return renormalise && u !== 0 && u !== 1 ? qnormalize(r) : r;
   };
 }
 
