@@ -194,7 +194,7 @@ function isArrayLikeNumbers(v: unknown): v is ArrayLike<number> {
  */
 export function bindUniform(stream: Stream<number>, uniform: { value: number }): ActionStream;
 export function bindUniform(stream: Stream<boolean>, uniform: { value: boolean }): ActionStream;
-export function bindUniform<T extends CopyableValue<T>>(stream: Stream<T | readonly number[]>, uniform: { value: T }): ActionStream;
+export function bindUniform<T extends CopyableValue<T>>(stream: Stream<NoInfer<T> | readonly number[]>, uniform: { value: T }): ActionStream;
 export function bindUniform(stream: Stream<unknown>, uniform: { value: unknown }): ActionStream {
   if (typeof uniform !== 'object' || uniform === null || !('value' in uniform)) {
     throw new TypeError(`bindUniform: uniform must be an object with a value ({ value }), got ${show(uniform)}`);

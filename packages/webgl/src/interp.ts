@@ -104,10 +104,12 @@ interface SlerpPair {
   kind: number;
   theta: number;
   st: number;
+  /** Obtuse angle: renormalise inner points (the weights share an error of eps / (1 + dot)). */
+  renorm: boolean;
 }
 
 function newPair(): SlerpPair {
-  return { pw: 1, px: 0, py: 0, pz: 0, qw: 1, qx: 0, qy: 0, qz: 0, kind: NLERP, theta: 0, st: 0 };
+  return { pw: 1, px: 0, py: 0, pz: 0, qw: 1, qx: 0, qy: 0, qz: 0, kind: NLERP, theta: 0, st: 0, renorm: false };
 }
 
 function quatShow(q: Quaternion): string {
@@ -141,6 +143,7 @@ function setupPair(s: SlerpPair, fn: string, a: Quaternion, b: Quaternion, short
   s.theta = Math.acos(d);
   s.st = Math.sin(s.theta);
   s.kind = s.st < 1e-9 ? (d > 0 ? NLERP : ANTIPODAL) : SLERP;
+  s.renorm = d < 0;
   return s;
 }
 
@@ -149,7 +152,14 @@ function evalPair(out: Quaternion, s: SlerpPair, u: number): Quaternion {
   if (s.kind === SLERP) {
     const wa = Math.sin((1 - u) * s.theta) / s.st;
     const wb = Math.sin(u * s.theta) / s.st;
-    return out.set(wa * px + wb * qx, wa * py + wb * qy, wa * pz + wb * qz, wa * pw + wb * qw);
+    const w = wa * pw + wb * qw;
+    const x = wa * px + wb * qx;
+    const y = wa * py + wb * qy;
+    const z = wa * pz + wb * qz;
+    if (!s.renorm || u === 0 || u === 1) return out.set(x, y, z, w);
+    // acos near -1 is ill-conditioned; the weights' ratio is accurate, so renormalise (as core does).
+    const n = Math.sqrt(w * w + x * x + y * y + z * z);
+    return out.set(x / n, y / n, z / n, w / n);
   }
   if (s.kind === NLERP) {
     // Identical or parallel inputs: normalised lerp.
