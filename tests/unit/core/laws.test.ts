@@ -129,7 +129,7 @@ const dicts: readonly DictCase[] = [
   dictCase('quatSlerpShortest', quatSlerpShortest, quat, 'normalised', 'normalised'),
   dictCase('tupleInterp(numberInterp, vec3Interp, byteInterp)', tupleInterp(numberInterp, vec3Interp, byteInterp), fc.tuple(finiteDouble, vec3, byte), 'exact', 'exact'),
   dictCase('structInterp({ pos, alpha, c })', structInterp({ pos: vec3Interp, alpha: numberInterp, c: integerInterp }), fc.record({ pos: vec3, alpha: unitParam, c: integer }), 'exact', 'exact'),
-  dictCase('arrayInterp(vec2Interp)', arrayInterp(vec2Interp), fc.constant(null), 'exact', 'exact'),
+  dictCase('arrayInterp(vec2Interp)', arrayInterp(vec2Interp), fc.array(vec2, { maxLength: 4 }), 'exact', 'exact'),
   dictCase('mapInterp(numberInterp, deg)', degrees, finiteDouble.map((deg) => ({ deg })), 'exact', 'exact'),
 ];
 
@@ -172,8 +172,7 @@ describe.each(dicts)('dictionary laws: $name', (c) => {
 
   test('identity: interp(t, a, a)', () => {
     fc.assert(
-      fc.property(c.value, c.name.startsWith('oklab') ? unitParam : t3, (a0, t) => {
-        const a = c.name.startsWith('arrayInterp') ? [[1, 2], [3, 4]] : a0;
+      fc.property(c.value, c.name.startsWith('oklab') ? unitParam : t3, (a, t) => {
         const r = I.interp(t, a, clone(a));
         if (c.identity === 'exact') expect(same(r, a)).toBe(true);
         else if (c.identity === 'approx') expect(near(r, a, 1e-9)).toBe(true);

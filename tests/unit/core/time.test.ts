@@ -234,6 +234,7 @@ describe('callbackTime (section 8.4, decision 9)', () => {
     expect(h1.running).toBe(false);
     expect(h2.running).toBe(true);
     expect(h1.frame).toBe(1);
+    return h1.done; // the replaced run is finished
   });
 
   test('two callback times are independent (no module-level state)', () => {
