@@ -49,13 +49,13 @@ const angleOf = (i: number) => (2 * Math.PI * i) / keyCount;
 /** The key positions: a wavy ring around the centre. */
 export const keyPoints: readonly Vec3[] = heights.map((h, i) => [radius * Math.cos(angleOf(i)), h, radius * Math.sin(angleOf(i))]);
 
-/** The key orientation at key i: heading along the ring and a little inwards, pitched down, banked alternately. */
+/** The key orientation at key i: heading along the ring, turned towards the centre, pitched down, banked alternately. */
 export function keyOrientation(i: number): Quat {
   const a = angleOf(i);
-  // Direction of travel (counter-clockwise seen from above) turned 25° towards the centre.
+  // Direction of travel (counter-clockwise seen from above) turned 50° towards the centre.
   const tangent: Vec3 = [-Math.sin(a), 0, Math.cos(a)];
   const inward: Vec3 = [-Math.cos(a), 0, -Math.sin(a)];
-  const k = THREE.MathUtils.degToRad(25);
+  const k = THREE.MathUtils.degToRad(50);
   const d: Vec3 = [tangent[0] * Math.cos(k) + inward[0] * Math.sin(k), 0, tangent[2] * Math.cos(k) + inward[2] * Math.sin(k)];
   // A camera looks down -z: the yaw that turns -z onto d.
   const yaw = Math.atan2(-d[0], -d[2]);

@@ -48,7 +48,7 @@ export default function easingsDemo(stage: Stage): Player {
   const aspect = stage.width / stage.height;
   const halfH = Math.max((names.length * rowH) / 2 + 0.3, 5.2 / aspect);
   const camera = new THREE.OrthographicCamera(-halfH * aspect, halfH * aspect, halfH, -halfH, 0.1, 10);
-  camera.position.set(0.6, 0, 5);
+  camera.position.set(0, 0, 5);
 
   const dotGeometry = new THREE.CircleGeometry(0.11, 20);
   const trackMaterial = new THREE.LineBasicMaterial({ color: 0x3a3f4b });

@@ -66,9 +66,9 @@ export const palette: Stream<Color4<number>> = map(slidingWindow(vec3Interp, clo
   return [toByte(r), toByte(g), toByte(b), 255] as const;
 });
 
-/** How far row y is shifted (in texels): one sine wave down the texture. */
+/** How far row y is shifted (in texels): one and a half sine waves down the texture. */
 export function wave(y: number): number {
-  return Math.round(6 * Math.sin((2 * Math.PI * y) / size)) + Math.floor(y / 4);
+  return Math.round(10 * Math.sin((3 * Math.PI * y) / size));
 }
 
 /** Writes frame `k` of the texture into `out` (size * size * 4 bytes). */

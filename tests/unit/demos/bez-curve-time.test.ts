@@ -87,6 +87,23 @@ describe('BezCurveTime.hs', () => {
     expect(blu.log.map((e) => e.v)).toEqual(t.map((p) => p[1]));
   });
 
+  it('played on the stage at 5 fps, display frames 200 ms apart step one frame each, then it holds', () => {
+    const stage = fakeStage(640, 400, fps);
+    const player = bezCurveTime(stage);
+    const scene = stage.shown!.scene;
+    const red = scene.getObjectByName('bezier') as THREE.Points;
+    player.play();
+    const shown: number[] = [];
+    for (let t = 0; t <= 4400; t += 100) {
+      stage.loop.tick(t);
+      if (t % 200 === 0) shown.push(red.geometry.drawRange.count);
+    }
+    // Display frames at 0, 200, …, 4000 ms show 1, 2, …, 21 points; afterwards the last frame holds.
+    expect(shown).toEqual([...Array.from({ length: 21 }, (_, k) => k + 1), 21, 21]);
+    expect(player.frame).toBe(20);
+    expect(player.playing).toBe(false);
+  });
+
   it('frame k shows triples 0..k in red, yellow, blue, exactly also after seeking', () => {
     const stage = fakeStage(640, 400, fps);
     const player = bezCurveTime(stage);
