@@ -104,6 +104,10 @@ export default function bezCurve(stage: Stage): RunHandle {
   scene.add(buffer.points);
   stage.show(scene, camera);
 
+  stage.plot('bezier y', map(bez, (v) => v[1]), base);
+  stage.plot('bSpline y', map(bsp, (v) => v[1]), base);
+  stage.plot('catmullRom y', map(cr, (v) => v[1]), base);
+
   const rp = (v: Vec3): Action => () => buffer.vertex(v);
   const handle = run(withTime(map(curves, dot(tie, pair(dot(tie, both(rp)), rp))), instantaneous), base);
   stage.render();
