@@ -1,0 +1,125 @@
+/**
+ * The code editor: CodeMirror 6 with TypeScript highlighting, and completion, hover and
+ * diagnostics from the TypeScript worker; a second lint source shows the runner's errors at their
+ * line.
+ * @module
+ */
+import { basicSetup } from 'codemirror';
+import { EditorView, keymap } from '@codemirror/view';
+import { EditorState, Prec } from '@codemirror/state';
+import { javascript } from '@codemirror/lang-javascript';
+import { autocompletion } from '@codemirror/autocomplete';
+import { indentWithTab } from '@codemirror/commands';
+import { forceLinting, linter, type Diagnostic } from '@codemirror/lint';
+import { tsFacetWorker, tsSyncWorker, tsAutocompleteWorker, tsHoverWorker } from '@valtown/codemirror-ts';
+import type { WorkerShape } from '@valtown/codemirror-ts/worker';
+import * as Comlink from 'comlink';
+import type { ProgramError } from '../shared/protocol.js';
+
+/** What the editor calls back. */
+export interface EditorCallbacks {
+  /** The document changed (after each transaction that changed it). */
+  changed(source: string): void;
+  /** Ctrl/Cmd+Enter. */
+  run(): void;
+  /** Ctrl/Cmd+. */
+  stop(): void;
+}
+
+/** The editor and its TypeScript worker. */
+export interface CodeEditor {
+  readonly view: EditorView;
+  /** Resolves when the TypeScript environment is ready (types loaded). */
+  readonly typesReady: Promise<void>;
+  /** The document text. */
+  source(): string;
+  /** Replaces the document. */
+  setSource(source: string): void;
+  /** Shows (or clears, with `null`) the program error at its line. */
+  setProgramError(error: ProgramError | null): void;
+}
+
+const PROGRAM_PATH = '/program.ts';
+
+function errorDiagnostic(view: EditorView, error: ProgramError): Diagnostic {
+  const doc = view.state.doc;
+  const lineNo = Math.min(Math.max(error.line ?? 1, 1), doc.lines);
+  const line = doc.line(lineNo);
+  let from = line.from;
+  if (error.line !== null && error.column !== null) from = Math.min(line.to, line.from + Math.max(0, error.column - 1));
+  // Mark from the column (or the first non-blank character) to the end of the line.
+  if (error.column === null) from = line.from + (line.text.length - line.text.trimStart().length);
+  const to = Math.max(from, line.to);
+  const where = error.phase === 'syntax' ? 'Syntax error' : error.phase === 'loop' ? 'Stopped' : 'Runtime error';
+  return { from, to: to === from ? Math.min(doc.length, from + 1) : to, severity: 'error', source: 'kinema', message: `${where}: ${error.message}` };
+}
+
+/** Makes the editor in `parent`. */
+export function createEditor(parent: HTMLElement, initial: string, callbacks: EditorCallbacks): CodeEditor {
+  const inner = new Worker(new URL('./ts-worker.ts', import.meta.url), { type: 'module' });
+  const worker = Comlink.wrap(inner) as unknown as WorkerShape;
+  let programError: ProgramError | null = null;
+  let typesOk = false;
+
+  const runtimeLint = linter((view) => (programError ? [errorDiagnostic(view, programError)] : []), { delay: 0 });
+  // The TypeScript linter, skipping until the environment is ready (a cold worker answers []).
+  const typeLint = linter(
+    async (view) => {
+      if (!typesOk) return [];
+      return worker.getLints({ path: PROGRAM_PATH, diagnosticCodesToIgnore: [] });
+    },
+    { delay: 400 },
+  );
+
+  const view = new EditorView({
+    parent,
+    state: EditorState.create({
+      doc: initial,
+      extensions: [
+        basicSetup,
+        javascript({ typescript: true }),
+        keymap.of([indentWithTab]),
+        Prec.highest(
+          keymap.of([
+            { key: 'Mod-Enter', run: () => (callbacks.run(), true), preventDefault: true },
+            { key: 'Mod-.', run: () => (callbacks.stop(), true), preventDefault: true },
+          ]),
+        ),
+        tsFacetWorker.of({ worker, path: PROGRAM_PATH }),
+        tsSyncWorker(),
+        typeLint,
+        runtimeLint,
+        autocompletion({ override: [tsAutocompleteWorker()] }),
+        tsHoverWorker(),
+        EditorView.updateListener.of((u) => {
+          if (u.docChanged) callbacks.changed(u.state.doc.toString());
+        }),
+        EditorView.lineWrapping,
+        EditorView.contentAttributes.of({ 'aria-label': 'Program source' }),
+      ],
+    }),
+  });
+  view.dom.setAttribute('data-testid', 'editor');
+
+  const typesReady = (async () => {
+    await worker.initialize();
+    // The sync extension only sends edits; send the current text once the environment exists.
+    await worker.updateFile({ path: PROGRAM_PATH, code: view.state.doc.toString() });
+    typesOk = true;
+    forceLinting(view);
+    document.documentElement.dataset['types'] = 'ready';
+  })();
+
+  return {
+    view,
+    typesReady,
+    source: () => view.state.doc.toString(),
+    setSource(source) {
+      view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: source } });
+    },
+    setProgramError(error) {
+      programError = error;
+      forceLinting(view);
+    },
+  };
+}

@@ -1,0 +1,548 @@
+/**
+ * The editor page: gallery, code editor, the sandboxed runner with its transport bar, and the
+ * error, output and plot panels. The page never evaluates program code itself.
+ * @module
+ */
+import './style.css';
+import LZString from 'lz-string';
+import { examples, exampleBySlug, type Example } from '../shared/examples.js';
+import type { FromRunner, PlotData, ProgramError, TransportState } from '../shared/protocol.js';
+import { createEditor } from './editor.js';
+import { PlotPanel } from './plots.js';
+import { RunnerHost } from './runner-host.js';
+
+/** Frames the scrubber spans for an infinite stream. */
+const INFINITE_SCRUB = 600;
+const AUTORUN_DEBOUNCE_MS = 400;
+const MAX_OUTPUT_LINES = 2000;
+const storageKey = (slug: string): string => `kinema:code:${slug}`;
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string, string> = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  e.append(...children);
+  return e;
+}
+
+function readStorage(key: string): string | null {
+  try {
+    return localStorage.getItem(key);
+  } catch {
+    return null;
+  }
+}
+function writeStorage(key: string, value: string | null): void {
+  try {
+    if (value === null) localStorage.removeItem(key);
+    else localStorage.setItem(key, value);
+  } catch {
+    // Storage can be full or disabled; editing still works.
+  }
+}
+
+// ---------------------------------------------------------------- the page
+
+const app = document.getElementById('app') as HTMLDivElement;
+
+const runBtn = el('button', { 'data-testid': 'run', title: 'Run (Ctrl/Cmd+Enter)', class: 'primary' }, '▶ Run');
+const autorun = el('input', { type: 'checkbox', 'data-testid': 'autorun', id: 'autorun' });
+autorun.checked = readStorage('kinema:autorun') !== 'false';
+const shareBtn = el('button', { 'data-testid': 'share', title: 'Copy a link with this program and frame' }, 'Share');
+const resetBtn = el('button', { 'data-testid': 'reset', title: 'Discard your edits of this example' }, 'Reset');
+const exportBtn = el('button', { 'data-testid': 'export-png', title: 'Save the current frame as PNG' }, 'Export PNG');
+const helpBtn = el('button', { 'data-testid': 'help', 'aria-expanded': 'false', title: 'Keyboard shortcuts' }, '?');
+const toast = el('span', { class: 'toast', role: 'status', 'aria-live': 'polite' });
+const shareField = el('input', { type: 'text', readonly: '', class: 'share-field', 'aria-label': 'Share link', 'data-testid': 'share-link' });
+shareField.hidden = true;
+const lastExport = el('span', { 'data-testid': 'last-export', hidden: '' });
+
+const helpPanel = el(
+  'div',
+  { class: 'help-panel', role: 'dialog', 'aria-label': 'Keyboard shortcuts', 'data-testid': 'help-panel' },
+  el('h2', {}, 'Keyboard shortcuts'),
+  el(
+    'table',
+    {},
+    ...[
+      ['Ctrl/Cmd + Enter', 'Run the program'],
+      ['Ctrl/Cmd + .', 'Pause'],
+      ['Space', 'Play / pause (outside the editor)'],
+      ['← / →', 'Step one frame back / forward (outside the editor)'],
+      ['Shift + ← / →', 'Step ten frames'],
+      ['Home / End', 'First / last frame (outside the editor)'],
+      ['Ctrl/Cmd + Space', 'Completions (in the editor)'],
+    ].map(([k, v]) => el('tr', {}, el('td', {}, el('kbd', {}, k as string)), el('td', {}, v as string))),
+  ),
+  el(
+    'p',
+    {},
+    'Programs export ',
+    el('code', {}, 'default function (stage: Stage)'),
+    ' returning a Player; ',
+    el('code', {}, 'plot(name, stream, base?)'),
+    ' adds a value plot, ',
+    el('code', {}, 'stage.print(line)'),
+    ' writes to Output.',
+  ),
+);
+helpPanel.hidden = true;
+
+const header = el(
+  'header',
+  {},
+  el('h1', {}, 'Kinema ', el('span', { class: 'muted' }, 'playground')),
+  runBtn,
+  el('label', { class: 'toggle', for: 'autorun', title: 'Run on every edit' }, autorun, ' auto-run'),
+  el('span', { class: 'spacer' }),
+  toast,
+  shareField,
+  shareBtn,
+  resetBtn,
+  exportBtn,
+  helpBtn,
+  lastExport,
+);
+
+const gallery = el('nav', { 'data-testid': 'gallery', 'aria-label': 'Examples', class: 'gallery' });
+const editorHost = el('section', { class: 'editor-host' });
+const runnerBox = el('div', { class: 'runner-box' });
+
+const playBtn = el('button', { 'data-testid': 'play', 'aria-pressed': 'false', title: 'Play / pause (Space)' }, 'Play');
+function icon(path: string): SVGSVGElement {
+  const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+  svg.setAttribute('viewBox', '0 0 16 16');
+  svg.setAttribute('width', '14');
+  svg.setAttribute('height', '14');
+  svg.setAttribute('aria-hidden', 'true');
+  const p = document.createElementNS('http://www.w3.org/2000/svg', 'path');
+  p.setAttribute('d', path);
+  p.setAttribute('fill', 'currentColor');
+  svg.append(p);
+  return svg;
+}
+const backBtn = el('button', { 'data-testid': 'step-back', title: 'Step back (←)', 'aria-label': 'Step back' }, icon('M3 2h2v12H3zM14 2v12L6 8z'));
+const fwdBtn = el('button', { 'data-testid': 'step-forward', title: 'Step forward (→)', 'aria-label': 'Step forward' }, icon('M11 2h2v12h-2zM2 2v12l8-6z'));
+const scrubber = el('input', { type: 'range', min: '0', max: '0', value: '0', step: '1', 'data-testid': 'scrubber', 'aria-label': 'Frame' });
+const frameReadout = el('span', { 'data-testid': 'frame-readout', class: 'readout', title: 'Frame' }, '0');
+const lengthReadout = el('span', { class: 'readout muted' }, '/ 0');
+const timeReadout = el('span', { 'data-testid': 'time-readout', class: 'readout', title: 'Time' }, '0.00 s');
+const speed = el('select', { 'data-testid': 'speed', 'aria-label': 'Speed', title: 'Speed' });
+for (const v of ['-1', '0.25', '0.5', '1', '2']) speed.append(el('option', { value: v }, `${v}×`));
+speed.value = '1';
+const loop = el('input', { type: 'checkbox', 'data-testid': 'loop', id: 'loop' });
+loop.checked = true;
+
+const transportBar = el(
+  'div',
+  { class: 'transport', role: 'toolbar', 'aria-label': 'Transport' },
+  backBtn,
+  playBtn,
+  fwdBtn,
+  scrubber,
+  frameReadout,
+  lengthReadout,
+  timeReadout,
+  speed,
+  el('label', { class: 'toggle', for: 'loop', title: 'Loop at the end' }, loop, ' loop'),
+);
+
+const errorPanel = el('div', { 'data-testid': 'error-panel', class: 'error-panel', role: 'alert' });
+const output = el('pre', { 'data-testid': 'output', class: 'output', 'aria-label': 'Output' });
+const plotsRoot = el('div', { 'data-testid': 'plots', class: 'plots' });
+const plotPanel = new PlotPanel(plotsRoot);
+
+const side = el(
+  'section',
+  { class: 'side' },
+  runnerBox,
+  transportBar,
+  errorPanel,
+  el('h2', {}, 'Output'),
+  output,
+  el('h2', {}, 'Plots'),
+  plotsRoot,
+);
+
+app.append(header, helpPanel, el('main', {}, gallery, editorHost, side));
+
+// ---------------------------------------------------------------- state
+
+const params = new URLSearchParams(location.search);
+const hashParams = new URLSearchParams(location.hash.slice(1));
+
+let current: Example | null = null;
+let transport: TransportState = { frame: 0, length: 1, fps: 30, time: 0, playing: false, speed: 1, repeat: true, hasPlayer: false };
+let error: ProgramError | null = null;
+let plots: readonly PlotData[] = [];
+let outputLines: string[] = [];
+let loads = 0;
+let lastLoadOk: boolean | null = null;
+let wantPlaying = true;
+let readyLoadId: number | null = null;
+let scrubbing = false;
+
+function showToast(text: string): void {
+  toast.textContent = text;
+  window.setTimeout(() => {
+    if (toast.textContent === text) toast.textContent = '';
+  }, 2500);
+}
+
+function setError(e: ProgramError | null, extra: readonly string[] = []): void {
+  error = e;
+  editor.setProgramError(e);
+  errorPanel.replaceChildren();
+  if (!e) return;
+  const where = e.line !== null ? `line ${e.line}${e.column !== null ? `:${e.column}` : ''}: ` : '';
+  errorPanel.append(el('div', { class: 'error-message' }, `${where}${e.message}`));
+  errorPanel.append(el('div', { class: 'muted' }, e.phase === 'timeout' ? '' : 'The last good program keeps playing.'));
+  if (extra.length) errorPanel.append(el('pre', { class: 'error-output' }, extra.slice(-50).join('\n')));
+}
+
+function renderOutput(): void {
+  output.textContent = outputLines.join('\n');
+  output.scrollTop = output.scrollHeight;
+}
+
+function scrubMax(): number {
+  return transport.length === Infinity ? INFINITE_SCRUB - 1 : Math.max(0, transport.length - 1);
+}
+
+function renderTransport(): void {
+  playBtn.textContent = transport.playing ? 'Pause' : 'Play';
+  playBtn.setAttribute('aria-pressed', String(transport.playing));
+  scrubber.max = String(scrubMax());
+  if (!scrubbing) scrubber.value = String(Math.min(transport.frame, scrubMax()));
+  frameReadout.textContent = String(transport.frame);
+  lengthReadout.textContent = `/ ${transport.length === Infinity ? '∞' : transport.length}`;
+  timeReadout.textContent = `${transport.time.toFixed(2)} s`;
+  for (const b of [playBtn, backBtn, fwdBtn, scrubber]) (b as HTMLButtonElement | HTMLInputElement).disabled = !transport.hasPlayer;
+  plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
+}
+
+// ---------------------------------------------------------------- runner
+
+const runnerUrl = new URL('./runner.html', location.href).href.replace(/[?#].*$/, '');
+const host = new RunnerHost(runnerBox, runnerUrl, {
+  message: onRunnerMessage,
+  restarted(pendingLoad) {
+    setError({
+      message: `The program did not respond for ${2} s (an endless loop?), so the runner was restarted${pendingLoad ? ' with the last good program' : ''}.`,
+      phase: 'timeout',
+      line: null,
+      column: null,
+    });
+    document.documentElement.dataset['restarts'] = String(host.restarts);
+  },
+});
+
+function onRunnerMessage(msg: FromRunner): void {
+  switch (msg.type) {
+    case 'state':
+      transport = msg.state;
+      renderTransport();
+      break;
+    case 'loaded':
+      lastLoadOk = msg.ok;
+      document.documentElement.dataset['lastLoad'] = msg.ok ? 'ok' : 'error';
+      if (msg.ok) setError(null);
+      else setError(msg.error, msg.output);
+      break;
+    case 'error':
+      setError(msg.error);
+      break;
+    case 'print':
+      if (msg.reset) outputLines = [];
+      outputLines.push(...msg.lines);
+      if (outputLines.length > MAX_OUTPUT_LINES) outputLines = outputLines.slice(-MAX_OUTPUT_LINES);
+      renderOutput();
+      break;
+    case 'plots':
+      plots = msg.plots;
+      plotPanel.set(plots);
+      plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
+      break;
+    case 'drawn':
+      if (readyLoadId === null || msg.id >= readyLoadId) {
+        document.documentElement.dataset['ready'] = 'true';
+        document.documentElement.dataset['frame'] = String(msg.frame);
+      }
+      break;
+    case 'export': {
+      lastExport.dataset['width'] = String(msg.width);
+      lastExport.dataset['height'] = String(msg.height);
+      lastExport.dataset['length'] = String(msg.dataUrl.length);
+      lastExport.dataset['frame'] = String(transport.frame);
+      lastExport.textContent = `${msg.width}×${msg.height}`;
+      const a = el('a', { href: msg.dataUrl, download: `kinema-${current?.slug ?? 'program'}-frame-${transport.frame}.png` });
+      document.body.append(a);
+      a.click();
+      a.remove();
+      showToast(`Exported ${msg.width}×${msg.height} PNG`);
+      break;
+    }
+    case 'probe':
+      document.documentElement.dataset['runnerStorage'] = msg.localStorage;
+      break;
+    default:
+      break;
+  }
+}
+
+function run(options: { frame?: number } = {}): void {
+  loads++;
+  const id = host.load(editor.source(), {
+    frame: options.frame ?? transport.frame,
+    playing: wantPlaying,
+    speed: Number(speed.value),
+    repeat: loop.checked,
+  });
+  document.documentElement.dataset['loads'] = String(loads);
+  void id;
+}
+
+// ---------------------------------------------------------------- editor
+
+let autorunTimer: number | undefined;
+let saveTimer: number | undefined;
+const editor = createEditor(editorHost, '', {
+  changed(source) {
+    window.clearTimeout(saveTimer);
+    const slug = current?.slug;
+    saveTimer = window.setTimeout(() => {
+      if (!slug) return;
+      const original = exampleBySlug(slug)?.source;
+      writeStorage(storageKey(slug), source === original ? null : source);
+    }, 300);
+    if (suppressAutorun) return;
+    window.clearTimeout(autorunTimer);
+    if (autorun.checked) autorunTimer = window.setTimeout(() => run(), AUTORUN_DEBOUNCE_MS);
+  },
+  run: () => {
+    window.clearTimeout(autorunTimer);
+    run();
+  },
+  stop: () => pause(),
+});
+
+let suppressAutorun = false;
+function setSource(source: string): void {
+  suppressAutorun = true;
+  editor.setSource(source);
+  suppressAutorun = false;
+}
+
+// ---------------------------------------------------------------- gallery
+
+function renderGallery(): void {
+  gallery.replaceChildren(el('h2', {}, 'Examples'));
+  const list = el('ul', {});
+  for (const ex of examples) {
+    const item = el(
+      'button',
+      { 'data-testid': 'gallery-item', 'data-slug': ex.slug, class: current?.slug === ex.slug ? 'active' : '', title: ex.description },
+      el('span', { class: 'g-title' }, ex.title),
+      el('span', { class: 'g-desc' }, plainText(ex.description)),
+    );
+    if (current?.slug === ex.slug) item.setAttribute('aria-current', 'true');
+    item.addEventListener('click', () => selectExample(ex, { frame: 0, playing: true, pushUrl: true }));
+    list.append(el('li', {}, item));
+  }
+  gallery.append(list);
+}
+
+function plainText(md: string): string {
+  return md.replace(/`([^`]*)`/g, '$1');
+}
+
+function selectExample(ex: Example, opts: { frame: number; playing: boolean; pushUrl: boolean; original?: boolean }): void {
+  current = ex;
+  const edited = opts.original ? null : readStorage(storageKey(ex.slug));
+  setSource(edited ?? ex.source);
+  resetBtn.disabled = false;
+  writeStorage('kinema:last', ex.slug);
+  renderGallery();
+  if (opts.pushUrl) {
+    const url = new URL(location.href);
+    url.search = `?example=${encodeURIComponent(ex.slug)}`;
+    url.hash = '';
+    history.replaceState(null, '', url);
+  }
+  document.title = `${ex.title} · Kinema playground`;
+  wantPlaying = opts.playing;
+  outputLines = [];
+  renderOutput();
+  run({ frame: opts.frame });
+}
+
+// ---------------------------------------------------------------- transport
+
+function send(c: Parameters<RunnerHost['send']>[0]): void {
+  host.send(c);
+}
+function pause(): void {
+  wantPlaying = false;
+  send({ type: 'pause' });
+}
+function togglePlay(): void {
+  wantPlaying = !transport.playing;
+  send({ type: wantPlaying ? 'play' : 'pause' });
+}
+function step(n: number): void {
+  wantPlaying = false;
+  send({ type: 'step', n });
+}
+
+playBtn.addEventListener('click', togglePlay);
+backBtn.addEventListener('click', () => step(-1));
+fwdBtn.addEventListener('click', () => step(1));
+scrubber.addEventListener('pointerdown', () => (scrubbing = true));
+window.addEventListener('pointerup', () => (scrubbing = false));
+scrubber.addEventListener('input', () => {
+  const k = Number(scrubber.value);
+  frameReadout.textContent = String(k);
+  send({ type: 'seek', frame: k });
+});
+scrubber.addEventListener('change', () => (scrubbing = false));
+speed.addEventListener('change', () => send({ type: 'speed', value: Number(speed.value) }));
+loop.addEventListener('change', () => send({ type: 'repeat', value: loop.checked }));
+autorun.addEventListener('change', () => writeStorage('kinema:autorun', String(autorun.checked)));
+runBtn.addEventListener('click', () => {
+  window.clearTimeout(autorunTimer);
+  run();
+});
+
+function inEditor(target: EventTarget | null): boolean {
+  return target instanceof Node && editor.view.dom.contains(target);
+}
+function inFormField(target: EventTarget | null): boolean {
+  return target instanceof HTMLElement && (target.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA'].includes(target.tagName));
+}
+
+document.addEventListener('keydown', (e) => {
+  const mod = e.ctrlKey || e.metaKey;
+  if (mod && e.key === 'Enter') {
+    e.preventDefault();
+    window.clearTimeout(autorunTimer);
+    run();
+    return;
+  }
+  if (mod && e.key === '.') {
+    e.preventDefault();
+    pause();
+    return;
+  }
+  if (e.key === 'Escape' && !helpPanel.hidden) {
+    toggleHelp(false);
+    return;
+  }
+  if (inEditor(e.target) || mod || e.altKey) return;
+  const range = e.target === scrubber;
+  if (e.key === ' ' && !(inFormField(e.target) && !range && !(e.target instanceof HTMLInputElement && e.target.type === 'checkbox'))) {
+    e.preventDefault();
+    togglePlay();
+  } else if ((e.key === 'ArrowLeft' || e.key === 'ArrowRight') && (!inFormField(e.target) || range)) {
+    e.preventDefault();
+    step((e.key === 'ArrowLeft' ? -1 : 1) * (e.shiftKey ? 10 : 1));
+  } else if ((e.key === 'Home' || e.key === 'End') && !inFormField(e.target)) {
+    e.preventDefault();
+    send({ type: 'seek', frame: e.key === 'Home' ? 0 : scrubMax() });
+  }
+});
+
+function toggleHelp(show = helpPanel.hidden): void {
+  helpPanel.hidden = !show;
+  helpBtn.setAttribute('aria-expanded', String(show));
+}
+helpBtn.addEventListener('click', () => toggleHelp());
+
+// ---------------------------------------------------------------- share, reset, export
+
+function shareUrl(): string {
+  const url = new URL(location.href);
+  url.search = '';
+  url.hash = `code=${LZString.compressToEncodedURIComponent(editor.source())}&frame=${transport.frame}`;
+  return url.href;
+}
+
+shareBtn.addEventListener('click', async () => {
+  const href = shareUrl();
+  history.replaceState(null, '', href);
+  shareField.value = href;
+  shareField.hidden = false;
+  shareField.select();
+  try {
+    await navigator.clipboard.writeText(href);
+    showToast('Link copied');
+  } catch {
+    showToast('Link in the address bar');
+  }
+});
+
+resetBtn.addEventListener('click', () => {
+  if (!current) return;
+  writeStorage(storageKey(current.slug), null);
+  setSource(current.source);
+  run();
+  showToast(`Reset ${current.title}`);
+});
+
+exportBtn.addEventListener('click', () => send({ type: 'export' }));
+
+// ---------------------------------------------------------------- start
+
+function loadFromHash(hp: URLSearchParams): boolean {
+  const code = hp.get('code');
+  if (!code) return false;
+  const source = LZString.decompressFromEncodedURIComponent(code);
+  if (source === null || source === '') {
+    setError({ message: 'The link does not contain a readable program.', phase: 'syntax', line: null, column: null });
+    return false;
+  }
+  current = null;
+  resetBtn.disabled = true;
+  renderGallery();
+  setSource(source);
+  wantPlaying = false;
+  run({ frame: Math.max(0, Math.floor(Number(hp.get('frame') ?? '0')) || 0) });
+  return true;
+}
+
+window.addEventListener('hashchange', () => {
+  const hp = new URLSearchParams(location.hash.slice(1));
+  if (hp.get('code') && hp.get('code') !== LZString.compressToEncodedURIComponent(editor.source())) loadFromHash(hp);
+});
+
+if (!loadFromHash(hashParams)) {
+  const slug = params.get('example');
+  const frameParam = params.get('frame');
+  const ex = (slug ? exampleBySlug(slug) : undefined) ?? exampleBySlug(readStorage('kinema:last') ?? '') ?? examples[0];
+  if (slug && !exampleBySlug(slug)) showToast(`No example '${slug}'`);
+  if (ex) {
+    const deterministic = frameParam !== null;
+    const frame = deterministic ? Math.max(0, Math.floor(Number(frameParam)) || 0) : 0;
+    // ?example=<slug>&frame=<k>: the original source at frame k, paused.
+    selectExample(ex, { frame, playing: !deterministic, pushUrl: false, original: deterministic });
+  }
+}
+renderTransport();
+
+/** Debugging aid (tests use the DOM). */
+(window as unknown as { __kinema: unknown }).__kinema = {
+  state: () => ({
+    frame: transport.frame,
+    length: transport.length,
+    fps: transport.fps,
+    playing: transport.playing,
+    speed: transport.speed,
+    repeat: transport.repeat,
+    error,
+    example: current?.slug ?? null,
+    plots: plots.map((p) => p.name),
+    output: outputLines.length,
+    lastLoadOk,
+    restarts: host.restarts,
+  }),
+  typesReady: () => editor.typesReady,
+};
+void readyLoadId;

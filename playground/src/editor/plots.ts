@@ -1,0 +1,160 @@
+/**
+ * The plot panel: each registered plot drawn on a 2-D canvas, one line per numeric component,
+ * with the playhead as a vertical line.
+ * @module
+ */
+import type { PlotData } from '../shared/protocol.js';
+
+const COLORS = ['#4fc3f7', '#ffb74d', '#81c784', '#e57373', '#ba68c8', '#fff176', '#90a4ae', '#f06292'];
+const W = 300;
+const H = 110;
+const PAD = 6;
+
+interface Drawn {
+  readonly data: PlotData;
+  readonly canvas: HTMLCanvasElement;
+  readonly min: number;
+  readonly max: number;
+}
+
+/** The plot panel. */
+export class PlotPanel {
+  private drawn: Drawn[] = [];
+  private frame = 0;
+  private playerLength = 1;
+
+  constructor(private readonly root: HTMLElement) {}
+
+  /** Replaces the plots. */
+  set(plots: readonly PlotData[]): void {
+    this.root.replaceChildren();
+    this.drawn = [];
+    if (plots.length === 0) {
+      const empty = document.createElement('p');
+      empty.className = 'muted';
+      empty.textContent = 'No plots. Call plot(name, stream) or stage.plot(name, stream, base) in the program.';
+      this.root.append(empty);
+      return;
+    }
+    for (const data of plots) {
+      const box = document.createElement('figure');
+      box.className = 'plot';
+      box.setAttribute('data-testid', 'plot');
+      box.dataset['name'] = data.name;
+      box.dataset['samples'] = String(data.index.length);
+      box.dataset['series'] = String(data.series.length);
+      const caption = document.createElement('figcaption');
+      const title = document.createElement('strong');
+      title.textContent = data.name;
+      caption.append(title);
+      data.series.forEach((s, k) => {
+        const key = document.createElement('span');
+        key.className = 'plot-key';
+        key.style.color = COLORS[k % COLORS.length] as string;
+        key.textContent = s.label;
+        caption.append(' ', key);
+      });
+      const canvas = document.createElement('canvas');
+      canvas.width = W * 2;
+      canvas.height = H * 2;
+      canvas.style.width = `${W}px`;
+      canvas.style.height = `${H}px`;
+      let min = Infinity;
+      let max = -Infinity;
+      for (const s of data.series) {
+        for (const v of s.values) {
+          if (Number.isFinite(v)) {
+            if (v < min) min = v;
+            if (v > max) max = v;
+          }
+        }
+      }
+      if (!Number.isFinite(min)) {
+        min = 0;
+        max = 1;
+      } else if (min === max) {
+        min -= 1;
+        max += 1;
+      }
+      const range = document.createElement('span');
+      range.className = 'plot-range muted';
+      range.textContent = ` ${fmt(min)} … ${fmt(max)}, ${data.length} frames`;
+      caption.append(range);
+      box.append(caption, canvas);
+      if (data.note) {
+        const note = document.createElement('p');
+        note.className = 'plot-note muted';
+        note.textContent = data.note;
+        box.append(note);
+      }
+      this.root.append(box);
+      this.drawn.push({ data, canvas, min, max });
+    }
+    this.redraw();
+  }
+
+  /** Moves the playhead. */
+  playhead(frame: number, playerLength: number): void {
+    if (frame === this.frame && playerLength === this.playerLength) return;
+    this.frame = frame;
+    this.playerLength = playerLength;
+    this.redraw();
+  }
+
+  private redraw(): void {
+    for (const d of this.drawn) draw(d, this.frame, this.playerLength);
+  }
+}
+
+function fmt(v: number): string {
+  return Math.abs(v) >= 1000 || (Math.abs(v) < 0.01 && v !== 0) ? v.toExponential(2) : String(Math.round(v * 1000) / 1000);
+}
+
+function draw(d: Drawn, frame: number, playerLength: number): void {
+  const ctx = d.canvas.getContext('2d');
+  if (!ctx) return;
+  const { data, min, max } = d;
+  ctx.setTransform(2, 0, 0, 2, 0, 0);
+  ctx.clearRect(0, 0, W, H);
+  ctx.fillStyle = '#0d1117';
+  ctx.fillRect(0, 0, W, H);
+  const n = data.length;
+  const x = (i: number): number => PAD + (n <= 1 ? 0 : (i / (n - 1)) * (W - 2 * PAD));
+  const y = (v: number): number => H - PAD - ((v - min) / (max - min)) * (H - 2 * PAD);
+  // Zero line when it is in range.
+  if (min < 0 && max > 0) {
+    ctx.strokeStyle = '#30363d';
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    ctx.moveTo(PAD, y(0));
+    ctx.lineTo(W - PAD, y(0));
+    ctx.stroke();
+  }
+  data.series.forEach((s, k) => {
+    ctx.strokeStyle = COLORS[k % COLORS.length] as string;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    let pen = false;
+    s.values.forEach((v, j) => {
+      if (!Number.isFinite(v)) {
+        pen = false;
+        return;
+      }
+      const px = x(data.index[j] as number);
+      const py = y(v);
+      if (pen) ctx.lineTo(px, py);
+      else ctx.moveTo(px, py);
+      pen = true;
+    });
+    if (s.values.length === 1) ctx.arc(x(0), y(s.values[0] as number), 2, 0, 2 * Math.PI);
+    ctx.stroke();
+  });
+  // The playhead: the player's frame on the plot's own frames (proportionally if the bases differ).
+  const f = data.sameBase ? (playerLength > n ? frame % n : Math.min(frame, n - 1)) : playerLength <= 1 ? 0 : (frame / (playerLength - 1)) * (n - 1);
+  ctx.strokeStyle = '#f85149';
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  ctx.moveTo(x(f), 0);
+  ctx.lineTo(x(f), H);
+  ctx.stroke();
+}

@@ -1,0 +1,418 @@
+/**
+ * The runner: owns the canvas and runs programs. Inside the editor it is a sandboxed iframe
+ * (`sandbox="allow-scripts"`, an opaque origin: no access to the editor's DOM or storage) driven by
+ * postMessage; opened directly (`runner.html?example=<slug>&frame=<k>`) it renders that frame.
+ *
+ * A new program is built on a fresh canvas and stage; only when its module ran, its default
+ * function returned and its first frame drew does it replace the live one, so a broken edit
+ * leaves the last good program playing.
+ * @module
+ */
+import * as core from '@kinema/core';
+import * as webgl from '@kinema/webgl';
+import type { Base, RunHandle, Stream } from '@kinema/core';
+import type { Player, Stage } from '@kinema/webgl';
+import * as THREE from 'three';
+import * as teapot from 'three/addons/geometries/TeapotGeometry.js';
+import { exampleBySlug } from '../shared/examples.js';
+import { TAG, isProtocolMessage, type FromRunnerBody, type LoadCommand, type PlotData, type ProgramError, type ToRunner, type TransportState } from '../shared/protocol.js';
+import { ProgramFailure, evaluate, messageOf, toProgramError, transpile } from './evaluate.js';
+import { samplePlot } from './plots.js';
+
+/** Canvas size in CSS pixels (pixel ratio 1: deterministic screenshots). */
+export const WIDTH = 640;
+export const HEIGHT = 400;
+
+const embedded = window.parent !== window;
+const stageEl = document.getElementById('stage') as HTMLDivElement;
+
+function post(body: FromRunnerBody): void {
+  if (embedded) window.parent.postMessage({ ...body, kinema: TAG }, '*');
+}
+
+interface PlotRequest {
+  readonly name: string;
+  readonly stream: Stream<unknown>;
+  readonly base: Base | undefined;
+}
+
+interface Live {
+  readonly id: number;
+  readonly token: object;
+  readonly stage: Stage;
+  readonly canvas: HTMLCanvasElement;
+  readonly player: Player | null;
+  readonly handle: RunHandle | null;
+  readonly plots: PlotRequest[];
+  readonly runBase: () => Base | null;
+  readonly unsubscribe: (() => void)[];
+}
+
+let live: Live | null = null;
+
+// Print lines are batched: an instantaneous run can print thousands in one task.
+let printQueue: string[] = [];
+let printReset = false;
+let printScheduled = false;
+function queuePrint(lines: readonly string[], reset: boolean): void {
+  if (reset) {
+    printQueue = [];
+    printReset = true;
+  }
+  printQueue.push(...lines);
+  if (printScheduled) return;
+  printScheduled = true;
+  setTimeout(() => {
+    printScheduled = false;
+    const lines = printQueue;
+    const r = printReset;
+    printQueue = [];
+    printReset = false;
+    post({ type: 'print', lines, reset: r });
+  }, 0);
+}
+
+// Console output of programs goes to the output panel too.
+for (const level of ['log', 'info', 'warn', 'error'] as const) {
+  const original = console[level].bind(console);
+  console[level] = (...args: unknown[]) => {
+    original(...args);
+    const text = args.map((a) => (typeof a === 'string' ? a : a instanceof Error ? messageOf(a) : safeString(a))).join(' ');
+    queuePrint([level === 'log' || level === 'info' ? text : `${level}: ${text}`], false);
+  };
+}
+
+function safeString(v: unknown): string {
+  try {
+    const s = JSON.stringify(v);
+    return s === undefined ? String(v) : s;
+  } catch {
+    return String(v);
+  }
+}
+
+function isPlayer(x: unknown): x is Player {
+  return (
+    typeof x === 'object' &&
+    x !== null &&
+    typeof (x as Player).seek === 'function' &&
+    typeof (x as Player).play === 'function' &&
+    typeof (x as Player).length === 'number'
+  );
+}
+
+function isRunHandle(x: unknown): x is RunHandle {
+  return typeof x === 'object' && x !== null && typeof (x as RunHandle).stop === 'function';
+}
+
+function transportState(): TransportState {
+  const p = live?.player ?? null;
+  if (!p) return { frame: 0, length: 1, fps: 30, time: 0, playing: false, speed: 1, repeat: false, hasPlayer: false };
+  return { frame: p.frame, length: p.length, fps: p.fps, time: p.time, playing: p.playing, speed: p.speed, repeat: p.repeat, hasPlayer: true };
+}
+
+let stateScheduled = false;
+function reportState(): void {
+  if (stateScheduled) return;
+  stateScheduled = true;
+  queueMicrotask(() => {
+    stateScheduled = false;
+    post({ type: 'state', state: transportState() });
+  });
+}
+
+function samplePlots(l: Live): void {
+  const runBase = l.runBase();
+  const out: PlotData[] = [];
+  for (const p of l.plots) {
+    const base = p.base ?? runBase;
+    if (!base) {
+      out.push({ name: p.name, length: 0, index: [], series: [], sameBase: false, note: 'not plotted: no base given and the program made no run' });
+      continue;
+    }
+    try {
+      out.push(samplePlot(p.name, p.stream, base, p.base === undefined || p.base === runBase));
+    } catch (err) {
+      out.push({ name: p.name, length: 0, index: [], series: [], sameBase: false, note: `not plotted: ${messageOf(err)}` });
+    }
+  }
+  post({ type: 'plots', plots: out });
+}
+
+function disposeLive(l: Live): void {
+  for (const u of l.unsubscribe) u();
+  try {
+    if (l.handle && l.handle !== l.player) l.handle.stop();
+  } catch {
+    // A program's own handle failing to stop must not keep the new program from running.
+  }
+  try {
+    l.stage.dispose();
+    l.stage.renderer.forceContextLoss();
+  } catch {
+    // Same: disposal errors of the old program are not the new program's problem.
+  }
+}
+
+function afterTwoFrames(fn: () => void): void {
+  requestAnimationFrame(() => requestAnimationFrame(fn));
+}
+
+function fail(id: number, error: ProgramError, output: readonly string[]): void {
+  post({ type: 'loaded', id, ok: false, error, output });
+  if (!embedded) showFatal(`${error.line !== null ? `line ${error.line}: ` : ''}${error.message}`);
+}
+
+function showFatal(text: string): void {
+  const el = document.createElement('div');
+  el.id = 'fatal';
+  el.textContent = text;
+  stageEl.append(el);
+  document.documentElement.dataset['error'] = 'true';
+}
+
+/** Builds the program of `cmd` on a fresh stage; swaps it in only if it builds and draws its first frame. */
+function load(cmd: LoadCommand): boolean {
+  const token = {};
+  const output: string[] = [];
+  const plots: PlotRequest[] = [];
+  let runBase: Base | null = null;
+  let candidate: Live | null = null;
+  const isLive = (): boolean => live?.token === token;
+
+  // Lines printed while building are kept until the program goes live (or fails).
+  const print = (line: string): void => {
+    if (isLive()) queuePrint([line], false);
+    else if (!candidate) output.push(line);
+  };
+  const registerPlot = (name: string, stream: Stream<unknown>, base: Base | undefined): void => {
+    if (typeof name !== 'string') throw new TypeError(`plot: name must be a string, got ${safeString(name)}`);
+    if (typeof stream !== 'object' || stream === null || typeof stream.frames !== 'function') {
+      throw new TypeError(`plot: stream must be a stream, got ${safeString(stream)}`);
+    }
+    if (base !== undefined && !Array.isArray(base)) throw new TypeError(`plot: base must be an array of numbers, got ${safeString(base)}`);
+    const existing = plots.findIndex((p) => p.name === name);
+    const req = { name, stream, base };
+    if (existing >= 0) plots[existing] = req;
+    else plots.push(req);
+    if (isLive() && live) samplePlots(live);
+  };
+  const programCore = {
+    ...core,
+    run: <H extends RunHandle>(sequence: core.Sequence<H>, base: Base): H => {
+      const h = core.run(sequence, base);
+      runBase = base;
+      return h;
+    },
+  };
+  const modules = new Map<string, unknown>([
+    ['@kinema/core', programCore],
+    ['@kinema/webgl', webgl],
+    ['three', THREE],
+    ['three/addons/geometries/TeapotGeometry.js', teapot],
+  ]);
+  const plotGlobal = <A>(name: string, stream: Stream<A>, base?: Base): void => registerPlot(name, stream as Stream<unknown>, base);
+
+  let stage: Stage | null = null;
+  const shownForTests: { scene?: THREE.Scene; camera?: THREE.Camera } = {};
+  let result: unknown;
+  try {
+    const code = transpile(cmd.source);
+    const mod = evaluate(code, modules, plotGlobal);
+    const fps = mod['fps'] ?? 30;
+    if (typeof fps !== 'number' || !Number.isFinite(fps) || fps <= 0) {
+      throw new ProgramFailure({ message: `export const fps must be a positive number, got ${safeString(fps)}`, phase: 'module', line: null, column: null });
+    }
+    const main = mod['default'];
+    if (typeof main !== 'function') {
+      throw new ProgramFailure({
+        message: 'The program must export a default function: export default function (stage: Stage) { … }',
+        phase: 'module',
+        line: null,
+        column: null,
+      });
+    }
+    const canvas = document.createElement('canvas');
+    canvas.width = WIDTH;
+    canvas.height = HEIGHT;
+    stage = webgl.createStage(canvas, {
+      width: WIDTH,
+      height: HEIGHT,
+      pixelRatio: 1,
+      time: { fps, autoplay: false, repeat: cmd.repeat, speed: cmd.speed, hidden: 'pause' },
+      print,
+      plot: registerPlot,
+    });
+    // Test hook (tests/e2e): remember what the program shows; published on `window` once live.
+    const showOnStage = stage.show.bind(stage);
+    stage.show = (scene, camera) => {
+      showOnStage(scene, camera);
+      shownForTests.scene = scene;
+      shownForTests.camera = camera;
+    };
+    try {
+      result = (main as (s: Stage) => unknown)(stage);
+    } catch (err) {
+      throw new ProgramFailure(toProgramError(err, 'build'));
+    }
+    if (result instanceof Promise) {
+      result.catch(() => {});
+      throw new ProgramFailure({ message: 'The default function must return a Player, a RunHandle or nothing, not a Promise', phase: 'build', line: null, column: null });
+    }
+    const player = isPlayer(result) ? result : stage.player;
+    try {
+      if (player && player.length > 0) {
+        const k = Math.max(0, Math.min(Math.floor(cmd.frame), player.length === Infinity ? Math.floor(cmd.frame) : player.length - 1));
+        player.seek(k);
+      } else {
+        stage.render();
+      }
+    } catch (err) {
+      throw new ProgramFailure(toProgramError(err, 'first-frame'));
+    }
+    candidate = {
+      id: cmd.id,
+      token,
+      stage,
+      canvas,
+      player,
+      handle: isRunHandle(result) ? result : null,
+      plots,
+      runBase: () => runBase,
+      unsubscribe: [],
+    };
+  } catch (err) {
+    if (stage) {
+      try {
+        if (isRunHandle(result)) result.stop();
+        stage.dispose();
+        stage.renderer.forceContextLoss();
+      } catch {
+        // The failed program's cleanup cannot fail the report of its error.
+      }
+    }
+    fail(cmd.id, toProgramError(err, 'build'), output);
+    return false;
+  }
+
+  // Swap: the new canvas replaces the old one; the old program is disposed.
+  const old = live;
+  live = candidate;
+  // Test hook (tests/e2e): the live program's stage and the scene and camera it shows.
+  (window as { __kinemaRunner?: unknown }).__kinemaRunner = { stage: candidate.stage, ...shownForTests };
+  stageEl.replaceChildren(candidate.canvas);
+  if (old) disposeLive(old);
+  const p = candidate.player;
+  if (p) {
+    candidate.unsubscribe.push(p.on('frame', reportState), p.on('end', reportState));
+    if (cmd.playing) p.play();
+  }
+  queuePrint(output, true);
+  post({ type: 'loaded', id: cmd.id, ok: true });
+  samplePlots(candidate);
+  reportState();
+  const drawn = candidate;
+  afterTwoFrames(() => {
+    if (live !== drawn) return;
+    document.documentElement.dataset['ready'] = 'true';
+    post({ type: 'drawn', id: drawn.id, frame: drawn.player?.frame ?? 0 });
+  });
+  return true;
+}
+
+function reportRuntimeError(err: unknown): void {
+  if (!live) return;
+  const error = toProgramError(err, 'frame');
+  // A frame that throws would throw again on every display frame: stop there.
+  live.player?.pause();
+  post({ type: 'error', error });
+  reportState();
+}
+
+window.addEventListener('error', (e) => {
+  e.preventDefault();
+  reportRuntimeError(e.error ?? new Error(e.message));
+});
+window.addEventListener('unhandledrejection', (e) => {
+  e.preventDefault();
+  reportRuntimeError(e.reason);
+});
+
+function handle(msg: ToRunner): void {
+  const p = live?.player ?? null;
+  switch (msg.type) {
+    case 'load':
+      load(msg);
+      break;
+    case 'play':
+      p?.play();
+      break;
+    case 'pause':
+      p?.pause();
+      break;
+    case 'toggle':
+      if (p) {
+        if (p.playing) p.pause();
+        else p.play();
+      }
+      break;
+    case 'seek':
+      if (p && p.length > 0) p.seek(Math.max(0, Math.min(Math.floor(msg.frame), p.length === Infinity ? Math.floor(msg.frame) : p.length - 1)));
+      break;
+    case 'step':
+      p?.step(Math.trunc(msg.n));
+      break;
+    case 'speed':
+      if (p) p.speed = msg.value;
+      break;
+    case 'repeat':
+      if (p) p.repeat = msg.value;
+      break;
+    case 'export': {
+      const canvas = live?.canvas;
+      if (canvas) {
+        live?.stage.render();
+        post({ type: 'export', seq: msg.seq, dataUrl: canvas.toDataURL('image/png'), width: canvas.width, height: canvas.height });
+      }
+      break;
+    }
+    case 'ping':
+      break;
+  }
+}
+
+function probeStorage(): string {
+  try {
+    const v = window.localStorage.getItem('kinema:probe');
+    return `readable (${v === null ? 'empty' : 'has data'})`;
+  } catch (err) {
+    return `blocked: ${err instanceof Error ? err.name : String(err)}`;
+  }
+}
+
+if (embedded) {
+  window.addEventListener('message', (e: MessageEvent<unknown>) => {
+    if (e.source !== window.parent || !isProtocolMessage(e.data)) return;
+    const msg = e.data as ToRunner;
+    try {
+      handle(msg);
+    } catch (err) {
+      // Transport calls on a program's player can run its actions, which may throw.
+      reportRuntimeError(err);
+    } finally {
+      post({ type: 'ack', seq: msg.seq });
+      if (msg.type !== 'load' && msg.type !== 'export' && msg.type !== 'ping') reportState();
+    }
+  });
+  setInterval(() => post({ type: 'heartbeat' }), 500);
+  post({ type: 'probe', localStorage: probeStorage() });
+  post({ type: 'hello' });
+} else {
+  // Standalone: runner.html?example=<slug>&frame=<k>[&play=1].
+  const params = new URLSearchParams(location.search);
+  const slug = params.get('example') ?? 'simple';
+  const frame = Number(params.get('frame') ?? '0');
+  const example = exampleBySlug(slug);
+  if (!example) showFatal(`No example '${slug}'.`);
+  else load({ type: 'load', id: 1, source: example.source, frame: Number.isFinite(frame) ? frame : 0, playing: params.get('play') === '1', speed: 1, repeat: true });
+}
