@@ -45,7 +45,8 @@ export function slerpFill(a: Quat, b: Quat, shortest: boolean): { readonly width
   const st = Math.sin(theta);
   P[8] = theta;
   P[9] = st;
-  const kernel = st >= 1e-9 ? slerpSine : d > 0 ? slerpNlerp : slerpAntipodal;
+  // An obtuse angle renormalises, as quatSlerp does (see quat.ts: acos is ill-conditioned near -1).
+  const kernel = st >= 1e-9 ? (d < 0 ? slerpSineRenormalised : slerpSine) : d > 0 ? slerpNlerp : slerpAntipodal;
   return { width: 4, fill: markChecked((base, out, offset, stride) => kernel(base, out, offset, stride, P)) };
 }
 
@@ -63,6 +64,34 @@ function slerpSine(base: BaseLike, out: NumericArray, offset: number, stride: nu
     out[o + 1] = wa * p1 + wb * q1;
     out[o + 2] = wa * p2 + wb * q2;
     out[o + 3] = wa * p3 + wb * q3;
+  }
+  return -1;
+}
+
+function slerpSineRenormalised(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): number {
+  const p0 = P[0]!, p1 = P[1]!, p2 = P[2]!, p3 = P[3]!;
+  const q0 = P[4]!, q1 = P[5]!, q2 = P[6]!, q3 = P[7]!;
+  const theta = P[8]!, st = P[9]!;
+  const n = base.length;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const u = base[i] as number;
+    if (typeof u !== 'number' || u - u !== 0) return i;
+    const wa = Math.sin((1 - u) * theta) / st;
+    const wb = Math.sin(u * theta) / st;
+    const r0 = wa * p0 + wb * q0, r1 = wa * p1 + wb * q1, r2 = wa * p2 + wb * q2, r3 = wa * p3 + wb * q3;
+    if (u === 0 || u === 1) {
+      out[o] = r0;
+      out[o + 1] = r1;
+      out[o + 2] = r2;
+      out[o + 3] = r3;
+      continue;
+    }
+    const len = Math.sqrt(r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3);
+    if (!(len > 0) || !Number.isFinite(len)) throw new RangeError(`qnormalize: cannot normalise ${show([r0, r1, r2, r3])} (length ${len})`);
+    out[o] = r0 / len;
+    out[o + 1] = r1 / len;
+    out[o + 2] = r2 / len;
+    out[o + 3] = r3 / len;
   }
   return -1;
 }
