@@ -36,12 +36,14 @@ function binding<V>(fn: string, stream: Stream<V>, write: (v: V) => void, flat: 
         const one = [0];
         const buf = new Float64Array(kernel.width);
         const cache = new Array<Action | undefined>(n);
-        const at = (i: number): Action =>
-          (cache[i] ??= () => {
-            one[0] = base[i] as number;
-            kernel.fill(one, buf, 0, kernel.width);
-            flat.write(buf, kernel.width);
-          });
+        const make = (i: number): Action => () => {
+          one[0] = base[i] as number;
+          kernel.fill(one, buf, 0, kernel.width);
+          flat.write(buf, kernel.width);
+        };
+        // `at` captures nothing per call (a closure over `i` here would allocate a context on
+        // every call, even on a cache hit), so a cached frame costs no allocation.
+        const at = (i: number): Action => cache[i] ?? (cache[i] = make(i));
         return { length: n, at };
       }
       const fx = stream.frames(base);

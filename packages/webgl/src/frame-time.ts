@@ -151,12 +151,18 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
   const finite = length !== Infinity;
   let frames: Frames<Action> | null = actions;
 
-  let index = 0;
-  /** Continuous position in frames; `null` while sitting at the start of `index`'s interval. */
-  let pos: number | null = null;
-  let anchorPos = 0;
-  let anchorWall: number | null = null;
-  let lastWall = 0;
+  // Clock state in one object with number fields (NaN = unset): V8 keeps such fields unboxed, so
+  // a display frame allocates nothing (closure variables holding doubles would be boxed).
+  const c = {
+    /** Continuous position in frames; NaN while sitting at the start of `index`'s interval. */
+    pos: Number.NaN,
+    anchorPos: 0,
+    /** Wall time of the anchor; NaN until the next display frame sets it. */
+    anchorWall: Number.NaN,
+    lastWall: 0,
+    /** Current frame index. */
+    index: 0,
+  };
   let speed = cfg.speed;
   let dir = speed < 0 ? -1 : 1;
   let repeat = cfg.repeat;
@@ -168,23 +174,25 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
   let disposed = false;
   let generation = 0; // bumped by transport calls, so a tick notices re-entrant changes
 
-  const frameListeners = new Set<PlayerEvents['frame']>();
-  const endListeners = new Set<PlayerEvents['end']>();
+  // Arrays replaced on (un)subscribe, iterated by index: emitting allocates no iterator.
+  let frameListeners: readonly PlayerEvents['frame'][] = [];
+  let endListeners: readonly PlayerEvents['end'][] = [];
   let resolveDone!: () => void;
   const done = new Promise<void>((r) => (resolveDone = r));
   let unsubscribe: (() => void) | null = null;
 
   const present = (k: number): void => {
-    index = k;
+    c.index = k;
     (frames as Frames<Action>).at(k)();
     onRender?.();
-    for (const fn of frameListeners) fn(k);
+    const ls = frameListeners;
+    for (let j = 0; j < ls.length; j++) (ls[j] as PlayerEvents['frame'])(k);
   };
 
   const indexOf = (p: number): number => (dir >= 0 ? Math.floor(p + EPS) : Math.ceil(p - EPS) - 1);
 
   const stopLoop = (): void => {
-    anchorWall = null;
+    c.anchorWall = Number.NaN;
     if (looping) {
       looping = false;
       loop.stop();
@@ -194,37 +202,38 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
   const startLoop = (): void => {
     if (looping || !playing || suspended || disposed) return;
     looping = true;
-    anchorWall = null;
+    c.anchorWall = Number.NaN;
     loop.start(tick);
   };
 
   const finishEnd = (): void => {
     playing = false;
     ended = true;
-    pos = null;
+    c.pos = Number.NaN;
     stopLoop();
-    for (const fn of endListeners) fn();
+    const ls = endListeners;
+    for (let j = 0; j < ls.length; j++) (ls[j] as PlayerEvents['end'])();
     resolveDone();
   };
 
   function tick(now: number): void {
     if (disposed || !playing || suspended || typeof now !== 'number' || !Number.isFinite(now)) return;
-    if (anchorWall === null) {
+    if (Number.isNaN(c.anchorWall)) {
       // First display frame after play, seek or a return: the anchor is here, no time has passed.
-      anchorPos = pos ?? (dir >= 0 ? index : index + 1);
-      pos = anchorPos;
-      anchorWall = now;
-      lastWall = now;
-      if (mode === 'callback' && !hiddenNow) present(index);
+      c.anchorPos = Number.isNaN(c.pos) ? (dir >= 0 ? c.index : c.index + 1) : c.pos;
+      c.pos = c.anchorPos;
+      c.anchorWall = now;
+      c.lastWall = now;
+      if (mode === 'callback' && !hiddenNow) present(c.index);
       return;
     }
-    const dt = now - lastWall;
-    if (dt < 0) anchorWall += dt; // a clock going backwards never moves the animation backwards
-    else if (policy === 'clamp' && dt > maxStep) anchorWall += dt - maxStep;
-    lastWall = now;
+    const dt = now - c.lastWall;
+    if (dt < 0) c.anchorWall += dt; // a clock going backwards never moves the animation backwards
+    else if (policy === 'clamp' && dt > maxStep) c.anchorWall += dt - maxStep;
+    c.lastWall = now;
     if (hiddenNow) return; // 'catch-up': time counts, nothing is drawn until the page is back
-    const p = anchorPos + (now - anchorWall) * (speed / frameMs);
-    pos = p;
+    const p = c.anchorPos + (now - c.anchorWall) * (speed / frameMs);
+    c.pos = p;
     let k = indexOf(p);
     let reachedEnd = false;
     if (k >= length) {
@@ -241,7 +250,7 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
       }
     }
     const gen = generation;
-    if (mode === 'callback' || k !== index) present(k);
+    if (mode === 'callback' || k !== c.index) present(k);
     if (disposed || gen !== generation) return;
     if (reachedEnd) finishEnd();
   }
@@ -259,10 +268,10 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
       return !disposed && !ended;
     },
     get frame() {
-      return index;
+      return c.index;
     },
     get time() {
-      return index / cfg.fps;
+      return c.index / cfg.fps;
     },
     get length() {
       return length;
@@ -278,10 +287,10 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
     },
     set speed(v: number) {
       checkNumber('Player.speed', 'speed', v);
-      if (playing && anchorWall !== null && pos !== null) {
+      if (playing && !Number.isNaN(c.anchorWall) && !Number.isNaN(c.pos)) {
         // Re-anchor at the last display frame so the position is continuous.
-        anchorPos = pos;
-        anchorWall = lastWall;
+        c.anchorPos = c.pos;
+        c.anchorWall = c.lastWall;
       }
       speed = v;
       if (v !== 0) dir = v < 0 ? -1 : 1;
@@ -298,11 +307,11 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
       generation++;
       if (ended && finite && !repeat) {
         // Played to the end: play again from the start in the current direction.
-        if (speed >= 0 && index === length - 1) {
-          pos = null;
+        if (speed >= 0 && c.index === length - 1) {
+          c.pos = Number.NaN;
           present(0);
-        } else if (speed < 0 && index === 0) {
-          pos = null;
+        } else if (speed < 0 && c.index === 0) {
+          c.pos = Number.NaN;
           present(length - 1);
         }
       }
@@ -323,11 +332,11 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
       if (length === 0) return;
       player.pause();
       generation++;
-      let k = index + n;
+      let k = c.index + n;
       if (finite) k = repeat ? mod(k, length) : Math.min(length - 1, Math.max(0, k));
       else k = Math.max(0, k);
       ended = false;
-      pos = null;
+      c.pos = Number.NaN;
       present(k);
     },
     seek(frame) {
@@ -335,22 +344,29 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
       const k = checkFrame('Player.seek', frame);
       generation++;
       ended = false;
-      pos = null;
-      anchorWall = null; // if playing, the next display frame re-anchors here
+      c.pos = Number.NaN;
+      c.anchorWall = Number.NaN; // if playing, the next display frame re-anchors here
       present(k);
     },
     render() {
       if (disposed || length === 0) return;
-      present(index);
+      present(c.index);
     },
     on(event, fn) {
       if (event !== 'frame' && event !== 'end') throw new RangeError(`Player.on: event must be 'frame' or 'end', got ${show(event)}`);
       if (typeof fn !== 'function') throw new TypeError(`Player.on: the listener must be a function, got ${show(fn)}`);
       if (disposed) return () => {};
-      const set = (event === 'frame' ? frameListeners : endListeners) as Set<unknown>;
-      set.add(fn);
+      if (event === 'frame') {
+        const f = fn as PlayerEvents['frame'];
+        if (!frameListeners.includes(f)) frameListeners = [...frameListeners, f];
+        return () => {
+          frameListeners = frameListeners.filter((g) => g !== f);
+        };
+      }
+      const f = fn as PlayerEvents['end'];
+      if (!endListeners.includes(f)) endListeners = [...endListeners, f];
       return () => {
-        set.delete(fn);
+        endListeners = endListeners.filter((g) => g !== f);
       };
     },
     dispose() {
@@ -361,8 +377,8 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
       stopLoop();
       unsubscribe?.();
       unsubscribe = null;
-      frameListeners.clear();
-      endListeners.clear();
+      frameListeners = [];
+      endListeners = [];
       frames = null;
       resolveDone();
       onDisposed();
@@ -378,7 +394,7 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
       if (policy === 'pause') {
         if (h && !suspended) {
           suspended = true;
-          stopLoop(); // `pos` keeps the last position: the return resumes from it
+          stopLoop(); // `c.pos` keeps the last position: the return resumes from it
         } else if (!h && suspended) {
           suspended = false;
           startLoop();
