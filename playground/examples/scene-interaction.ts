@@ -99,9 +99,12 @@ export default function sceneInteraction(stage: Stage): Player {
 
   let dragging = false;
   const canvas = stage.canvas;
+  const touchAction = canvas.style.touchAction;
+  canvas.style.touchAction = 'none'; // a touch drag changes the colour instead of scrolling the page
   const xOf = (e: PointerEvent) => e.clientX - canvas.getBoundingClientRect().left;
   const down = (e: PointerEvent) => {
     dragging = true;
+    canvas.setPointerCapture(e.pointerId); // keep receiving moves when the pointer leaves the canvas
     setBackground(xOf(e));
   };
   const move = (e: PointerEvent) => {
@@ -113,7 +116,7 @@ export default function sceneInteraction(stage: Stage): Player {
   canvas.addEventListener('pointerdown', down);
   canvas.addEventListener('pointermove', move);
   canvas.addEventListener('pointerup', up);
-  canvas.addEventListener('pointerleave', up);
+  canvas.addEventListener('pointercancel', up);
 
   const displayInt = (degrees: number) => {
     turntable.rotation.y = THREE.MathUtils.degToRad(degrees);
@@ -129,7 +132,8 @@ export default function sceneInteraction(stage: Stage): Player {
     canvas.removeEventListener('pointerdown', down);
     canvas.removeEventListener('pointermove', move);
     canvas.removeEventListener('pointerup', up);
-    canvas.removeEventListener('pointerleave', up);
+    canvas.removeEventListener('pointercancel', up);
+    canvas.style.touchAction = touchAction;
   });
   return player;
 }

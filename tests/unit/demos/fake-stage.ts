@@ -22,6 +22,11 @@ export class FakeCanvas extends EventTarget {
     return this.height;
   }
   listeners = 0;
+  readonly style = { touchAction: '' };
+  readonly captured = new Set<number>();
+  setPointerCapture(id: number): void {
+    this.captured.add(id);
+  }
   override addEventListener(...args: Parameters<EventTarget['addEventListener']>): void {
     this.listeners += 1;
     super.addEventListener(...args);
@@ -38,6 +43,7 @@ export class FakeCanvas extends EventTarget {
     const e = new Event(type);
     Object.defineProperty(e, 'clientX', { value: clientX });
     Object.defineProperty(e, 'clientY', { value: 0 });
+    Object.defineProperty(e, 'pointerId', { value: 1 });
     this.dispatchEvent(e);
   }
 }

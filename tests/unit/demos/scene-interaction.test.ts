@@ -66,6 +66,8 @@ describe('SceneInteraction.hs', () => {
     expect(bg().equals(c0)).toBe(true);
     stage.fakeCanvas.pointer('pointerdown', 320);
     expect(bg().equals(want(320))).toBe(true);
+    expect(stage.fakeCanvas.captured.has(1)).toBe(true);
+    expect(stage.fakeCanvas.style.touchAction).toBe('none');
     stage.fakeCanvas.pointer('pointermove', 480);
     expect(bg().equals(want(480))).toBe(true);
     stage.fakeCanvas.pointer('pointerup', 480);
@@ -82,5 +84,6 @@ describe('SceneInteraction.hs', () => {
     await player.done;
     await Promise.resolve();
     expect(stage.fakeCanvas.listeners).toBe(0);
+    expect(stage.fakeCanvas.style.touchAction).toBe('');
   });
 });
