@@ -20,12 +20,16 @@ import {
   catmullRom,
   instantaneous,
   map,
+  parSequences,
   run,
   vec3Interp,
   withTime,
   zip,
   type Action,
+  type ActionStream,
   type RunHandle,
+  type Sequence,
+  type Stream,
   type Vec3,
 } from '@kinema/core';
 import type { Stage } from '@kinema/webgl';
@@ -71,6 +75,20 @@ const dot =
   (a: A): C =>
     f(g(a));
 
+/** The frame actions, as the paper writes them: `(tie . pair (tie . both rp) rp)` on each `((vBez, vBsp), vCr)`. */
+export function curveActions(rp: (v: Vec3) => Action): ActionStream {
+  return map(curves, dot(tie, pair(dot(tie, both(rp)), rp)));
+}
+
+/**
+ * The paper's alternative: "we could as well have used `++=++` instead with three copies of
+ * `instantaneous`": three sequences in parallel, the same actions in the same order.
+ */
+export function curveSequences(rp: (v: Vec3) => Action): Sequence {
+  const drawn = (curve: Stream<Vec3>) => withTime(map(curve, rp), instantaneous);
+  return parSequences(parSequences(drawn(bez), drawn(bsp)), drawn(cr));
+}
+
 /** A growable point cloud: `vertex(v)` appends, as OpenGL's `vertex` does inside `renderPrimitive Points`. */
 function pointBuffer(capacity: number, material: THREE.PointsMaterial) {
   const positions = new Float32Array(capacity * 3);
@@ -109,7 +127,7 @@ export default function bezCurve(stage: Stage): RunHandle {
   stage.plot('catmullRom y', map(cr, (v) => v[1]), base);
 
   const rp = (v: Vec3): Action => () => buffer.vertex(v);
-  const handle = run(withTime(map(curves, dot(tie, pair(dot(tie, both(rp)), rp))), instantaneous), base);
+  const handle = run(withTime(curveActions(rp), instantaneous), base);
   stage.render();
   return handle;
 }

@@ -1,7 +1,7 @@
-import { sample, type Vec3 } from '@kinema/core';
+import { instantaneous, run, sample, withTime, type Vec3 } from '@kinema/core';
 import type * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
-import bezCurve, { base, bez, bsp, cr, curves } from '../../../playground/examples/bez-curve.ts';
+import bezCurve, { base, bez, bsp, cr, curveActions, curves, curveSequences } from '../../../playground/examples/bez-curve.ts';
 import { fakeStage } from './fake-stage.ts';
 import { expectClose } from './helpers.ts';
 
@@ -43,6 +43,19 @@ describe('BezCurve.hs', () => {
   it('the zipped stream nests as ((bezier, bSpline), catmullRom)', () => {
     const z = sample(curves, base);
     expect(z[25]).toEqual([[sample(bez, base)[25], sample(bsp, base)[25]], sample(cr, base)[25]]);
+  });
+
+  it('the paper\u2019s two spellings draw the same 303 vertices in the same order', () => {
+    const drawnBy = (go: (rp: (v: Vec3) => () => void) => void) => {
+      const out: Vec3[] = [];
+      go((v) => () => out.push(v));
+      return out;
+    };
+    const tied = drawnBy((rp) => run(withTime(curveActions(rp), instantaneous), base));
+    const parallel = drawnBy((rp) => run(curveSequences(rp), base));
+    expect(tied).toHaveLength(303);
+    expect(parallel).toEqual(tied);
+    expect(tied.slice(0, 3)).toEqual([sample(bez, base)[0], sample(bsp, base)[0], sample(cr, base)[0]]);
   });
 
   it('draws 303 points, at once, in the order Bézier, B-spline, Catmull-Rom', () => {
