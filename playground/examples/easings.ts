@@ -6,8 +6,8 @@
  *   for each easing e:  bindPosition (loop (rock (ease (linear (-4) 4) e)) >>> onRow) dot
  *   baseWith 120 =>>>= (all dots in parallel) &&& stage.time
  *
- * `rock` plays the eased motion forward on the even frames and backward on the odd ones, so the
- * return trip is the same easing in reverse and `loop` is seamless.
+ * `rock` plays the eased motion forward on the base values at even positions, then backward on
+ * those at odd positions, so the return trip is the same easing in reverse and `loop` is seamless.
  */
 import { baseWith, ease, easings, linear, loop, map, numberInterp, par, rock, run, withTime, type EasingName, type Stream } from '@kinema/core';
 import { bindPosition, type Player, type Stage } from '@kinema/webgl';

@@ -6,7 +6,7 @@
  * it still before and after its turn.
  *
  *   column i = withBase (ease (linear 0 1) (backOut . clamp)) (baseScale (1/d) . baseTranslate (-delay i))
- *   baseWith 180 =>>>= loop (rise >>>> fall) &&& stage.time     -- rise on even frames, fall on odd
+ *   baseWith 180 =>>>= loop (rise >>>> fall) &&& stage.time   -- rise on the even base values, then fall on the odd
  */
 import {
   baseScale,
