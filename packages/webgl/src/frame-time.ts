@@ -17,8 +17,16 @@
  * At the end of a finite stream, `repeat` wraps (`k mod length`); otherwise the player holds the
  * last frame (frame 0 backward), stops and emits `'end'` once. Infinite streams never end forward.
  *
+ * A run executes and renders its first frame at once (the last one when `speed < 0`), or
+ * `reducedMotionFrame`, paused, under reduced motion. The loop runs only while playing and
+ * visible. `play()` after the end starts again from the first frame; `stop()` is `dispose()`.
+ *
  * Each `frameTime` owns its loop and has at most one live run: a new run disposes the previous
  * player (as the paper's Callback replaces its state). Two `frameTime`s never share state.
+ *
+ * Allocation: a display frame allocates nothing in the player (its clock state lives in unboxed
+ * number fields, listeners are iterated by index); what the frame's action allocates is the
+ * action's business (see `bind.ts`).
  * @module
  */
 import type { Action, Frames } from '@kinema/core';

@@ -188,6 +188,46 @@ function quaternionDict(fn: string, shortest: boolean): Interp<Quaternion> {
       const pair = setupPair(newPair(), fn, a, b, shortest);
       return (t) => evalPair(new Quaternion(), pair, t);
     },
+    // The bulk kernel of `linear(I, a, b)`: `[x, y, z, w]` per frame (three.js's `toArray` order).
+    prepareFill: (a, b) => {
+      const pair = setupPair(newPair(), fn, a, b, shortest);
+      const q = new Quaternion();
+      const { pw, px, py, pz, qw, qx, qy, qz, theta, st, renorm } = pair;
+      return {
+        width: 4,
+        fill: (base, out, offset, stride) => {
+          for (let i = 0, o = offset; i < base.length; i++, o += stride) {
+            const u = base[i] as number;
+            if (pair.kind === SLERP) {
+              // evalPair's main case, inline so no number is boxed per frame.
+              const wa = Math.sin((1 - u) * theta) / st;
+              const wb = Math.sin(u * theta) / st;
+              let w = wa * pw + wb * qw;
+              let x = wa * px + wb * qx;
+              let y = wa * py + wb * qy;
+              let z = wa * pz + wb * qz;
+              if (renorm && u !== 0 && u !== 1) {
+                const n = Math.sqrt(w * w + x * x + y * y + z * z);
+                w /= n;
+                x /= n;
+                y /= n;
+                z /= n;
+              }
+              out[o] = x;
+              out[o + 1] = y;
+              out[o + 2] = z;
+              out[o + 3] = w;
+            } else {
+              evalPair(q, pair, u);
+              out[o] = q.x;
+              out[o + 1] = q.y;
+              out[o + 2] = q.z;
+              out[o + 3] = q.w;
+            }
+          }
+        },
+      };
+    },
   };
 }
 
@@ -335,6 +375,37 @@ export const colorOklabInterp: Interp<Color> = {
     const la = srgbToOklab(srgbOf(ca));
     const lb = srgbToOklab(srgbOf(cb));
     return (t) => (t === 0 ? ca.clone() : t === 1 ? cb.clone() : oklabColor(la, lb, t));
+  },
+  // The bulk kernel of `linear(I, a, b)`: working-space `[r, g, b]` per frame, as `colorInterp`'s layout.
+  prepareFill: (a, b) => {
+    const ca = a.clone();
+    const cb = b.clone();
+    // The endpoints' OKLab values, once per pair (the same numbers interpInto computes per call).
+    const la = new Float64Array(3);
+    const lb = new Float64Array(3);
+    const sa = ca.getRGB({ r: 0, g: 0, b: 0 }, SRGBColorSpace);
+    const sb = cb.getRGB({ r: 0, g: 0, b: 0 }, SRGBColorSpace);
+    srgbToOklabInto(la, sa.r, sa.g, sa.b);
+    srgbToOklabInto(lb, sb.r, sb.g, sb.b);
+    const rgb = new Float64Array(3);
+    const c = new Color();
+    return {
+      width: 3,
+      fill: (base, out, offset, stride) => {
+        for (let i = 0, o = offset; i < base.length; i++, o += stride) {
+          const t = base[i] as number;
+          if (t === 0) c.copy(ca);
+          else if (t === 1) c.copy(cb);
+          else {
+            oklabToSrgbInto(rgb, lerp(t, la[0] as number, lb[0] as number), lerp(t, la[1] as number, lb[1] as number), lerp(t, la[2] as number, lb[2] as number));
+            c.setRGB(rgb[0] as number, rgb[1] as number, rgb[2] as number, SRGBColorSpace);
+          }
+          out[o] = c.r;
+          out[o + 1] = c.g;
+          out[o + 2] = c.b;
+        }
+      },
+    };
   },
 };
 

@@ -25,12 +25,13 @@ import {
   type ActionStream,
   type Base,
   type Fill,
+  type Quat,
   type Rgba,
   type Stream,
   type Vec3,
 } from '@kinema/core';
 import { Color, Euler, Mesh, Object3D, Quaternion, SRGBColorSpace, Vector3 } from 'three';
-import { bindColor, bindPosition, bindQuaternion, bindRotation, bindScale, bindUniform, colorInterp, quaternionInterp, vector3Interp } from '@kinema/webgl';
+import { bindColor, bindPosition, bindQuaternion, bindRotation, bindScale, bindUniform, colorInterp, colorOklabInterp, quaternionInterp, vector3Interp } from '@kinema/webgl';
 
 /** Runs frame `i` of an action stream on `base`. */
 function runFrame(actions: ActionStream, base: Base, i: number): void {
@@ -133,6 +134,24 @@ describe('bindQuaternion', () => {
     expect(o.quaternion).toBe(q);
     expect(o.quaternion.toArray()).toEqual(sample(stream, base)[5]!.toArray());
   });
+  test('bulk kernels of both orders ([w, x, y, z] for Quat, [x, y, z, w] for Quaternion) agree with the generic path', () => {
+    const qa = quatFromAxisAngle([1, 2, 0], 0.3);
+    const qb = quatFromAxisAngle([0, 1, 1], 2.5);
+    const core = linear(quatSlerp, qa, qb);
+    const three = linear(quaternionInterp, new Quaternion(qa[1], qa[2], qa[3], qa[0]), new Quaternion(qb[1], qb[2], qb[3], qb[0]));
+    expect(core.fill).toBeTypeOf('function');
+    expect(three.fill).toBeTypeOf('function');
+    for (const stream of [core, three] as Stream<Quat | Quaternion>[]) {
+      const fast = new Object3D();
+      const slow = new Object3D();
+      const generic = map(stream, (v) => v); // same values, no kernel
+      for (let i = 0; i <= 8; i++) {
+        runFrame(bindQuaternion(stream, fast), base, i);
+        runFrame(bindQuaternion(generic, slow), base, i);
+        expect(fast.quaternion.toArray()).toEqual(slow.quaternion.toArray());
+      }
+    }
+  });
   test('an object without a quaternion is refused', () => {
     expect(() => bindQuaternion(linear(quatSlerp, [1, 0, 0, 0], [0, 1, 0, 0]), {} as Object3D)).toThrow(/bindQuaternion: object must be a THREE\.Object3D/);
   });
@@ -175,6 +194,17 @@ describe('bindColor', () => {
       runFrame(bindColor(lin, flat), base, i);
       const expected = new Color().setRGB(...(sample(lin, base)[i]!.slice(0, 3) as [number, number, number]), SRGBColorSpace);
       expect([flat.r, flat.g, flat.b]).toEqual([expected.r, expected.g, expected.b]);
+    }
+  });
+  test('the OKLab bulk kernel (working-space [r, g, b]) agrees with the generic path', () => {
+    const stream = linear(colorOklabInterp, new Color(1, 0, 0), new Color(0, 0.5, 1));
+    expect(stream.fill).toBeTypeOf('function');
+    const fast = new Color();
+    const slow = new Color();
+    for (let i = 0; i <= 8; i++) {
+      runFrame(bindColor(stream, fast), base, i);
+      runFrame(bindColor(map(stream, (c) => c), slow), base, i);
+      expect([fast.r, fast.g, fast.b]).toEqual([slow.r, slow.g, slow.b]);
     }
   });
   test('THREE.Color streams are copied (working-space components)', () => {

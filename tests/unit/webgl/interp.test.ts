@@ -171,6 +171,34 @@ describe('quaternionInterp (faithful slerp, like core quatSlerp)', () => {
   });
 });
 
+describe('bulk kernels (prepareFill) write exactly what interp gives', () => {
+  const base = [0, 0.1, 0.25, 0.5, 0.75, 0.9, 1, 1.5, -0.5];
+  test('quaternion dictionaries: [x, y, z, w] per frame', () => {
+    for (const I of [quaternionInterp, quaternionShortestInterp]) {
+      fc.assert(
+        fc.property(unitQuaternion, unitQuaternion, (a, b) => {
+          const k = I.prepareFill!(a, b);
+          expect(k.width).toBe(4);
+          const out = new Float64Array(base.length * 5);
+          k.fill(base, out, 1, 5);
+          base.forEach((t, i) => expect([...out.slice(1 + 5 * i, 5 + 5 * i)]).toEqual(I.interp(t, a, b).toArray()));
+        }),
+      );
+    }
+  });
+  test('colorOklabInterp: working-space [r, g, b] per frame', () => {
+    fc.assert(
+      fc.property(color, color, (a, b) => {
+        const k = colorOklabInterp.prepareFill!(a, b);
+        expect(k.width).toBe(3);
+        const out = new Float64Array(base.length * 3);
+        k.fill(base, out, 0, 3);
+        base.forEach((t, i) => expect([...out.slice(3 * i, 3 * i + 3)]).toEqual(parts(colorOklabInterp.interp(t, a, b))));
+      }),
+    );
+  });
+});
+
 describe('quaternionShortestInterp', () => {
   test('agrees bit for bit with core quatSlerpShortest', () => {
     fc.assert(
