@@ -140,6 +140,17 @@ describe('Word8 (section 4.4, decisions 6 and 7)', () => {
     expect(byteInterp.interp(t, x, y)).toBe(fixed);
   });
 
+  test('each dictionary rounds its own expression (ties sensitive to the last bit, decision 6)', () => {
+    // fixed: 1 * 0.9 + 56 * 0.1 = 6.500000000000001 rounds to 7; 1 + 55 * 0.1 = 6.5 would give 6.
+    expect(1 * (1 - 0.1) + 56 * 0.1).toBe(6.500000000000001);
+    expect(byteInterp.interp(0.1, 1, 56)).toBe(7);
+    expect(byteInterp.interp(0.1, 2, 87)).toBe(11);
+    // paper: 2 * 0.1 + 47 * 0.9 = 42.50000000000001 rounds to 43; 47 + (2 - 47) * 0.1 = 42.5 would give 42.
+    expect(2 * 0.1 + 47 * (1 - 0.1)).toBe(42.50000000000001);
+    expect(bytePaperInterp.interp(0.1, 2, 47)).toBe(43);
+    expect(bytePaperInterp.interp(0.1, 3, 158)).toBe(143);
+  });
+
   test('extrapolation wraps modulo 256 into 0..255', () => {
     expect(byteInterp.interp(2, 0, 255)).toBe(510 % 256);
     expect(byteInterp.interp(-1, 0, 255)).toBe(256 - 255);

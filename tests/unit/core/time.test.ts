@@ -234,7 +234,24 @@ describe('callbackTime (section 8.4, decision 9)', () => {
     expect(h1.running).toBe(false);
     expect(h2.running).toBe(true);
     expect(h1.frame).toBe(1);
+    h1.stop(); // stopping the replaced run leaves the current one alone
+    cb.dispatch('execute');
+    expect(log).toEqual(['b0', 'b1', 'b1']);
+    expect(h2.running).toBe(true);
     return h1.done; // the replaced run is finished
+  });
+
+  test('stop() from inside a frame action: no later frame runs', () => {
+    const clock = fakeScheduler();
+    const log: number[] = [];
+    let handle: { stop(): void } | undefined;
+    const acts = map(linear(integerInterp, 0, 5), (v) => () => {
+      log.push(v);
+      if (v === 2) handle?.stop();
+    });
+    handle = run(withTime(acts, timerTime({ scheduler: clock.scheduler })), baseWith(5));
+    clock.advance(5000);
+    expect(log).toEqual([0, 1, 2]);
   });
 
   test('two callback times are independent (no module-level state)', () => {
