@@ -18,7 +18,7 @@ import {
   type RunHandle,
   type Stream,
 } from '@kinema/core';
-import { Color, DataTexture, Euler, Line, Mesh, Points, Quaternion, Vector2, Vector3, Vector4, type BufferGeometry } from 'three';
+import { Color, DataTexture, Euler, Line, Mesh, Points, Quaternion, Vector2, Vector3, Vector4, type BufferGeometry, type WebGLRenderer } from 'three';
 import {
   bindColor,
   bindPosition,
@@ -29,6 +29,10 @@ import {
   colorOklabInterp,
   createStage,
   curveGeometry,
+  documentVisibility,
+  prefersReducedMotion,
+  rafLoop,
+  rendererLoop,
   curveLine,
   curvePoints,
   eulerInterp,
@@ -41,12 +45,16 @@ import {
   vector4Interp,
   type FrameLoop,
   type FrameTime,
+  type VisibilitySource,
   type Player,
   type Stage,
 } from '@kinema/webgl';
 
 declare const loop: FrameLoop;
 declare const canvas: HTMLCanvasElement;
+declare const doc: Document;
+declare const win: Window;
+declare const renderer: WebGLRenderer;
 
 describe('dictionaries', () => {
   test('each is an Interp of its three.js type', () => {
@@ -82,6 +90,16 @@ describe('time and player', () => {
     expectTypeOf(stage).toEqualTypeOf<Stage>();
     expectTypeOf(stage.player).toEqualTypeOf<Player | null>();
     expectTypeOf(run(withTime(map(linear(numberInterp, 0, 1), () => () => {}), stage.time), baseWith(3))).toEqualTypeOf<Player>();
+  });
+});
+
+describe('hosts', () => {
+  test('the real DOM and three.js objects fit the loop and page-state helpers', () => {
+    expectTypeOf(rafLoop(win)).toEqualTypeOf<FrameLoop>();
+    expectTypeOf(rendererLoop(renderer)).toEqualTypeOf<FrameLoop>();
+    expectTypeOf(documentVisibility(doc)).toEqualTypeOf<VisibilitySource>();
+    expectTypeOf(prefersReducedMotion(win)).toEqualTypeOf<() => boolean>();
+    expectTypeOf(frameTime({ loop: rendererLoop(renderer), reducedMotion: prefersReducedMotion(), visibility: documentVisibility() })).toEqualTypeOf<FrameTime>();
   });
 });
 
