@@ -61,6 +61,18 @@ describe('SceneQ.hs', () => {
     }
   });
 
+  it('played to the end, it holds the last frame (101 frames, once)', () => {
+    const stage = fakeStage(640, 400, 30);
+    const player = sceneQ(stage);
+    const model = stage.shown!.scene.getObjectByName('model')!;
+    player.play();
+    for (let t = 0; t <= 5000; t += 1000 / 60) stage.loop.tick(t);
+    expect(player.frame).toBe(100);
+    expect(player.playing).toBe(false);
+    const { axis, angle } = qRotateAxisAngle(frames(orientation, base).at(100));
+    expectClose(model.quaternion.toArray(), new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(...axis), angle).toArray(), 1e-12);
+  });
+
   it('qRotate of a zero axis is no turn', () => {
     expect(qRotateAxisAngle([1, 0, 0, 0])).toEqual({ axis: [1, 0, 0], angle: 0 });
   });
