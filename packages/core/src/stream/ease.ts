@@ -28,10 +28,13 @@ export function ease<A>(x: Stream<A>, easing: Easing): Stream<A> {
   );
 }
 
+/** Pins the endpoints exactly: `1 - cos(π/2)` and friends miss 0 and 1 by an ulp or two. */
+const exactEnds = (f: Easing): Easing => (t) => (t === 0 ? 0 : t === 1 ? 1 : f(t));
+
 const inOf = (f: Easing): { in: Easing; out: Easing; inOut: Easing } => ({
-  in: f,
-  out: (t) => 1 - f(1 - t),
-  inOut: (t) => (t < 0.5 ? f(2 * t) / 2 : 1 - f(2 - 2 * t) / 2),
+  in: exactEnds(f),
+  out: exactEnds((t) => 1 - f(1 - t)),
+  inOut: exactEnds((t) => (t < 0.5 ? f(2 * t) / 2 : 1 - f(2 - 2 * t) / 2)),
 });
 
 const C1 = 1.70158;
