@@ -144,7 +144,8 @@ export function frameTime(options: FrameTimeOptions): FrameTime {
       checkFrames(actions);
       // One loop per time, so one live run: the new run replaces the old (spec §8.4).
       current?.dispose();
-      const player = createPlayer(actions, cfg, () => {
+      let player: Player | null = null; // `let`: a failing first frame disposes before assignment
+      player = createPlayer(actions, cfg, () => {
         if (current === player) current = null;
       });
       current = player;
@@ -418,16 +419,22 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
     resolveDone();
     return player;
   }
-  const reduced = typeof cfg.reducedMotion === 'function' ? cfg.reducedMotion() === true : cfg.reducedMotion;
-  if (reduced) {
-    present(finite ? Math.min(cfg.reducedMotionFrame, length - 1) : cfg.reducedMotionFrame);
-  } else {
-    // A backward player starts on its last frame; otherwise frame 0 is shown at once.
-    present(speed < 0 && finite ? length - 1 : 0);
-    if (cfg.autoplay && !disposed) {
-      playing = true;
-      startLoop();
+  try {
+    const reduced = typeof cfg.reducedMotion === 'function' ? cfg.reducedMotion() === true : cfg.reducedMotion;
+    if (reduced) {
+      present(finite ? Math.min(cfg.reducedMotionFrame, length - 1) : cfg.reducedMotionFrame);
+    } else {
+      // A backward player starts on its last frame; otherwise frame 0 is shown at once.
+      present(speed < 0 && finite ? length - 1 : 0);
+      if (cfg.autoplay && !disposed) {
+        playing = true;
+        startLoop();
+      }
     }
+  } catch (error) {
+    // The caller never gets this player, so release what it holds (visibility, loop) now.
+    player.dispose();
+    throw error;
   }
   return player;
 }

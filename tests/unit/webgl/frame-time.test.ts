@@ -493,6 +493,23 @@ describe('dispose and independence', () => {
     r.player.dispose(); // idempotent
     expect(r.loop.stops).toBe(1);
   });
+  test('a run whose first frame throws leaves nothing behind', () => {
+    const loop = new FakeLoop();
+    const vis = new FakeVisibility();
+    const time = frameTime({ loop, visibility: vis });
+    const bad: Frames<Action> = {
+      length: 3,
+      at: () => () => {
+        throw new Error('frame 0 failed');
+      },
+    };
+    expect(() => time.start(bad)).toThrow('frame 0 failed');
+    expect(vis.listeners.size).toBe(0);
+    expect(loop.running).toBe(false);
+    const log: number[] = [];
+    time.start(loggingFrames(3, log)); // the time is still usable
+    expect(log).toEqual([0]);
+  });
   test('stop() is dispose()', () => {
     const r = rig(10);
     r.player.stop();
