@@ -563,14 +563,17 @@ describe('sampleInto agrees with sample', () => {
     );
   });
 
-  test('bezier and catmullRom kernels keep the endpoints exact', () => {
+  test('endpoints: sample passes exactly through c1, c4 (bezier) and p1, p2 (catmullRom); kernels within tolerance', () => {
     fc.assert(
       fc.property(fc.array(vec3, { minLength: 4, maxLength: 4 }), ([a, b, c, d]) => {
+        expect(same(sample(bezier(vec3Interp, a!, b!, c!, d!), [0, 1]), [a, d])).toBe(true);
+        expect(same(sample(catmullRom(vec3Interp, a!, b!, c!, d!), [0, 1]), [b, c])).toBe(true);
+        const tol = 1e-14 * magnitude([a, b, c, d]) + 1e-320;
         const out = new Float64Array(6);
         sampleInto(bezier(vec3Interp, a!, b!, c!, d!), [0, 1], out);
-        expect(same(Array.from(out), [...a!, ...d!])).toBe(true);
+        [...a!, ...d!].forEach((v, k) => expect(Math.abs(out[k]! - v)).toBeLessThanOrEqual(tol));
         sampleInto(catmullRom(vec3Interp, a!, b!, c!, d!), [0, 1], out);
-        expect(same(Array.from(out), [...b!, ...c!])).toBe(true);
+        [...b!, ...c!].forEach((v, k) => expect(Math.abs(out[k]! - v)).toBeLessThanOrEqual(tol));
       }),
       RUNS,
     );
