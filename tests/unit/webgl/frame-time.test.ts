@@ -5,6 +5,7 @@
  * policies, reduced motion, and that dispose() leaves nothing behind.
  */
 import { describe, expect, test } from 'vitest';
+import fc from 'fast-check';
 import { baseWith, callbackTime, linear, loop as loopStream, map, numberInterp, run, withTime, type Action, type Frames } from '@kinema/core';
 import { frameTime, prefersReducedMotion, type FrameTimeOptions, type Player } from '@kinema/webgl';
 import { FakeLoop, FakeVisibility, loggingFrames } from './helpers.js';
@@ -107,6 +108,27 @@ describe('fixed-rate mapping from wall time to frames', () => {
       // No frame runs twice and none is skipped when the display is at least as fast as fps.
       expect(r.log).toEqual(Array.from({ length: 31 }, (_, i) => i));
     }
+  });
+  test('property: at any fps, display rate and speed, the frame is floor(elapsed * fps * speed / 1000)', () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 1, max: 240 }),
+        fc.integer({ min: 20, max: 240 }),
+        fc.double({ min: 0.05, max: 4, noNaN: true }),
+        fc.integer({ min: 1, max: 400 }),
+        (fps, hz, speed, ticks) => {
+          const r = rig(Infinity, { fps, speed });
+          for (let k = 0; k <= ticks; k++) {
+            const t = (k * 1000) / hz;
+            r.loop.at(t);
+            const x = (t * fps * speed) / 1000;
+            // Either side of a boundary that floating point cannot settle.
+            expect([Math.floor(x - 1e-6), Math.floor(x + 1e-6)]).toContain(r.player.frame);
+          }
+        },
+      ),
+      { numRuns: 60 },
+    );
   });
   test('a slower display skips frames (actions set state idempotently) but keeps time', () => {
     const r = rig(1000, { fps: 60 });
