@@ -6,11 +6,11 @@
  */
 import { basicSetup } from 'codemirror';
 import { EditorView, keymap } from '@codemirror/view';
-import { EditorState, Prec } from '@codemirror/state';
+import { EditorState, Prec, StateEffect, StateField } from '@codemirror/state';
 import { javascript } from '@codemirror/lang-javascript';
 import { autocompletion } from '@codemirror/autocomplete';
 import { indentWithTab } from '@codemirror/commands';
-import { forceLinting, linter, type Diagnostic } from '@codemirror/lint';
+import { forceLinting, linter, lintGutter, type Diagnostic } from '@codemirror/lint';
 import { tsFacetWorker, tsSyncWorker, tsAutocompleteWorker, tsHoverWorker } from '@valtown/codemirror-ts';
 import type { WorkerShape } from '@valtown/codemirror-ts/worker';
 import * as Comlink from 'comlink';
@@ -37,9 +37,23 @@ export interface CodeEditor {
   setSource(source: string): void;
   /** Shows (or clears, with `null`) the program error at its line. */
   setProgramError(error: ProgramError | null): void;
+  /** The TypeScript diagnostics of the program now (for debugging). */
+  typeDiagnostics(): Promise<readonly Diagnostic[]>;
 }
 
 const PROGRAM_PATH = '/program.ts';
+
+/** Sets the runner's error shown in the editor. */
+const setErrorEffect = StateEffect.define<ProgramError | null>();
+/** Asks for a lint run (e.g. when the TypeScript environment became ready). */
+const relintEffect = StateEffect.define<null>();
+const errorField = StateField.define<ProgramError | null>({
+  create: () => null,
+  update(value, tr) {
+    for (const e of tr.effects) if (e.is(setErrorEffect)) value = e.value;
+    return value;
+  },
+});
 
 function errorDiagnostic(view: EditorView, error: ProgramError): Diagnostic {
   const doc = view.state.doc;
@@ -58,10 +72,16 @@ function errorDiagnostic(view: EditorView, error: ProgramError): Diagnostic {
 export function createEditor(parent: HTMLElement, initial: string, callbacks: EditorCallbacks): CodeEditor {
   const inner = new Worker(new URL('./ts-worker.ts', import.meta.url), { type: 'module' });
   const worker = Comlink.wrap(inner) as unknown as WorkerShape;
-  let programError: ProgramError | null = null;
   let typesOk = false;
 
-  const runtimeLint = linter((view) => (programError ? [errorDiagnostic(view, programError)] : []), { delay: 0 });
+  // Re-lints when the error changes (forceLinting alone only hurries a lint already scheduled).
+  const runtimeLint = linter(
+    (view) => {
+      const error = view.state.field(errorField);
+      return error ? [errorDiagnostic(view, error)] : [];
+    },
+    { delay: 0, needsRefresh: (u) => u.transactions.some((t) => t.effects.some((e) => e.is(setErrorEffect) || e.is(relintEffect))) },
+  );
   // The TypeScript linter, skipping until the environment is ready (a cold worker answers []).
   const typeLint = linter(
     async (view) => {
@@ -87,8 +107,10 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
         ),
         tsFacetWorker.of({ worker, path: PROGRAM_PATH }),
         tsSyncWorker(),
+        errorField,
         typeLint,
         runtimeLint,
+        lintGutter(),
         autocompletion({ override: [tsAutocompleteWorker()] }),
         tsHoverWorker(),
         EditorView.updateListener.of((u) => {
@@ -106,6 +128,7 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
     // The sync extension only sends edits; send the current text once the environment exists.
     await worker.updateFile({ path: PROGRAM_PATH, code: view.state.doc.toString() });
     typesOk = true;
+    view.dispatch({ effects: relintEffect.of(null) });
     forceLinting(view);
     document.documentElement.dataset['types'] = 'ready';
   })();
@@ -117,8 +140,9 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
     setSource(source) {
       view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: source } });
     },
+    typeDiagnostics: () => worker.getLints({ path: PROGRAM_PATH, diagnosticCodesToIgnore: [] }),
     setProgramError(error) {
-      programError = error;
+      view.dispatch({ effects: setErrorEffect.of(error) });
       forceLinting(view);
     },
   };

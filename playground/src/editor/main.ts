@@ -544,5 +544,6 @@ renderTransport();
     restarts: host.restarts,
   }),
   typesReady: () => editor.typesReady,
+  typeDiagnostics: () => editor.typeDiagnostics(),
 };
 void readyLoadId;

@@ -14,7 +14,7 @@ import type { ErrorPhase, ProgramError } from '../shared/protocol.js';
 export const PROGRAM_URL = 'kinema-program.ts';
 
 /** How long one task may spend inside guarded loops before the guard stops it. */
-export const LOOP_LIMIT_MS = 1500;
+export const LOOP_LIMIT_MS = 1000;
 
 /** Thrown by the loop guard. */
 export class EndlessLoopError extends Error {
@@ -135,6 +135,7 @@ export function programPosition(err: unknown): { line: number | null; column: nu
 
 /** A readable message of any thrown value. */
 export function messageOf(err: unknown): string {
+  if (err instanceof EndlessLoopError) return err.message;
   if (err instanceof Error) return `${err.name && err.name !== 'Error' ? `${err.name}: ` : ''}${err.message}`;
   try {
     return `Uncaught ${typeof err === 'string' ? err : JSON.stringify(err)}`;
@@ -159,8 +160,13 @@ export function transpile(source: string): string {
     js = transform(source, { transforms: ['typescript', 'imports'], filePath: PROGRAM_URL, production: true }).code;
   } catch (err) {
     const loc = (err as { loc?: { line?: number; column?: number } }).loc;
+    // Sucrase says "Error transforming <file>: Unexpected token (3:7)"; the position is shown apart.
+    const message = messageOf(err)
+      .replace(/^SyntaxError: /, '')
+      .replace(/Error transforming [^:]*: /, '')
+      .replace(/ \(\d+:\d+\)$/, '');
     throw new ProgramFailure({
-      message: messageOf(err),
+      message: `SyntaxError: ${message}`,
       phase: 'syntax',
       line: typeof loc?.line === 'number' ? loc.line : null,
       column: typeof loc?.column === 'number' ? loc.column + 1 : null,
