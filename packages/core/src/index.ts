@@ -60,6 +60,7 @@ export { type NumericStream, sampleInto } from './stream/sample-into.js';
 export { type Timeline, type Binding, type BindingOptions, createTimeline } from './fast/timeline.js';
 export { slerpFill } from './fast/slerp.js';
 export { byteColorFill } from './fast/bytes.js';
+export { type TypedBase, typedBase } from './fast/typed-base.js';
 export type { Action, ActionStream, RunHandle, Time, Sequence } from './time/types.js';
 export {
   type Scheduler,

@@ -10,7 +10,7 @@
  * @module
  */
 import type { Color4 } from '../interp/interp.js';
-import { markChecked, type BaseLike } from '../stream/fill.js';
+import { markKernel, type BaseLike } from '../stream/fill.js';
 import type { Fill, NumericArray } from '../stream/stream.js';
 
 /** `byteInterp`'s arithmetic: round half to even, then wrap modulo 256. */
@@ -31,19 +31,18 @@ export function byteColorFill(a: Color4<number>, b: Color4<number>): { readonly 
   const C = Float64Array.of(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
   return {
     width: 4,
-    fill: markChecked((base, out, offset, stride) =>
+    fill: markKernel((base, out, offset, stride) =>
       out instanceof Uint8ClampedArray ? bytesClamped(base, out, offset, stride, C) : bytesAny(base, out, offset, stride, C),
     ),
   };
 }
 
-function bytesClamped(base: BaseLike, out: Uint8ClampedArray, offset: number, stride: number, C: Float64Array): number {
+function bytesClamped(base: BaseLike, out: Uint8ClampedArray, offset: number, stride: number, C: Float64Array): void {
   const x0 = C[0]!, x1 = C[1]!, x2 = C[2]!, x3 = C[3]!;
   const y0 = C[4]!, y1 = C[5]!, y2 = C[6]!, y3 = C[7]!;
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
     const s = 1 - t;
     const v0 = x0 * s + y0 * t, v1 = x1 * s + y1 * t, v2 = x2 * s + y2 * t, v3 = x3 * s + y3 * t;
     // In [0, 255] the clamped store rounds half to even and wrapping is the identity.
@@ -52,21 +51,18 @@ function bytesClamped(base: BaseLike, out: Uint8ClampedArray, offset: number, st
     out[o + 2] = v2 >= 0 && v2 <= 255 ? v2 : byteOf(v2);
     out[o + 3] = v3 >= 0 && v3 <= 255 ? v3 : byteOf(v3);
   }
-  return -1;
 }
 
-function bytesAny(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+function bytesAny(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): void {
   const x0 = C[0]!, x1 = C[1]!, x2 = C[2]!, x3 = C[3]!;
   const y0 = C[4]!, y1 = C[5]!, y2 = C[6]!, y3 = C[7]!;
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
     const s = 1 - t;
     out[o] = byteOf(x0 * s + y0 * t);
     out[o + 1] = byteOf(x1 * s + y1 * t);
     out[o + 2] = byteOf(x2 * s + y2 * t);
     out[o + 3] = byteOf(x3 * s + y3 * t);
   }
-  return -1;
 }

@@ -10,7 +10,7 @@
  */
 import { show } from '../errors.js';
 import type { Quat } from '../quat/quat.js';
-import { markChecked, type BaseLike } from '../stream/fill.js';
+import { markKernel, type BaseLike } from '../stream/fill.js';
 import type { Fill, NumericArray } from '../stream/stream.js';
 
 /** `qnormalize` with the same arithmetic and error, written into `P` at `at`. */
@@ -47,17 +47,16 @@ export function slerpFill(a: Quat, b: Quat, shortest: boolean): { readonly width
   P[9] = st;
   // An obtuse angle renormalises, as quatSlerp does (see quat.ts: acos is ill-conditioned near -1).
   const kernel = st >= 1e-9 ? (d < 0 ? slerpSineRenormalised : slerpSine) : d > 0 ? slerpNlerp : slerpAntipodal;
-  return { width: 4, fill: markChecked((base, out, offset, stride) => kernel(base, out, offset, stride, P)) };
+  return { width: 4, fill: markKernel((base, out, offset, stride) => kernel(base, out, offset, stride, P)) };
 }
 
-function slerpSine(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): number {
+function slerpSine(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): void {
   const p0 = P[0]!, p1 = P[1]!, p2 = P[2]!, p3 = P[3]!;
   const q0 = P[4]!, q1 = P[5]!, q2 = P[6]!, q3 = P[7]!;
   const theta = P[8]!, st = P[9]!;
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const u = base[i] as number;
-    if (typeof u !== 'number' || u - u !== 0) return i;
     const wa = Math.sin((1 - u) * theta) / st;
     const wb = Math.sin(u * theta) / st;
     out[o] = wa * p0 + wb * q0;
@@ -65,17 +64,15 @@ function slerpSine(base: BaseLike, out: NumericArray, offset: number, stride: nu
     out[o + 2] = wa * p2 + wb * q2;
     out[o + 3] = wa * p3 + wb * q3;
   }
-  return -1;
 }
 
-function slerpSineRenormalised(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): number {
+function slerpSineRenormalised(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): void {
   const p0 = P[0]!, p1 = P[1]!, p2 = P[2]!, p3 = P[3]!;
   const q0 = P[4]!, q1 = P[5]!, q2 = P[6]!, q3 = P[7]!;
   const theta = P[8]!, st = P[9]!;
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const u = base[i] as number;
-    if (typeof u !== 'number' || u - u !== 0) return i;
     const wa = Math.sin((1 - u) * theta) / st;
     const wb = Math.sin(u * theta) / st;
     const r0 = wa * p0 + wb * q0, r1 = wa * p1 + wb * q1, r2 = wa * p2 + wb * q2, r3 = wa * p3 + wb * q3;
@@ -93,16 +90,14 @@ function slerpSineRenormalised(base: BaseLike, out: NumericArray, offset: number
     out[o + 2] = r2 / len;
     out[o + 3] = r3 / len;
   }
-  return -1;
 }
 
-function slerpNlerp(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): number {
+function slerpNlerp(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): void {
   const p0 = P[0]!, p1 = P[1]!, p2 = P[2]!, p3 = P[3]!;
   const q0 = P[4]!, q1 = P[5]!, q2 = P[6]!, q3 = P[7]!;
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const u = base[i] as number;
-    if (typeof u !== 'number' || u - u !== 0) return i;
     if (u === 0) {
       out[o] = p0;
       out[o + 1] = p1;
@@ -118,17 +113,15 @@ function slerpNlerp(base: BaseLike, out: NumericArray, offset: number, stride: n
     out[o + 2] = r2 / len;
     out[o + 3] = r3 / len;
   }
-  return -1;
 }
 
-function slerpAntipodal(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): number {
+function slerpAntipodal(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): void {
   const p0 = P[0]!, p1 = P[1]!, p2 = P[2]!, p3 = P[3]!;
   // Any great circle through p and -p: the one through the perpendicular [-p1, p0, -p3, p2].
   const e0 = -p1, e1 = p0, e2 = -p3, e3 = p2;
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const u = base[i] as number;
-    if (typeof u !== 'number' || u - u !== 0) return i;
     const c = Math.cos(Math.PI * u);
     const s = Math.sin(Math.PI * u);
     out[o] = c * p0 + s * e0;
@@ -136,5 +129,4 @@ function slerpAntipodal(base: BaseLike, out: NumericArray, offset: number, strid
     out[o + 2] = c * p2 + s * e2;
     out[o + 3] = c * p3 + s * e3;
   }
-  return -1;
 }

@@ -17,6 +17,7 @@
  */
 import { checkFinite, checkFunction, show } from '../errors.js';
 import type { Easing } from '../stream/ease.js';
+import { kernelOf, type Kernel } from '../stream/fill.js';
 import { checkStream, type Fill, type Stream } from '../stream/stream.js';
 
 /** Timing of one binding (see {@link Timeline.add}). */
@@ -79,6 +80,7 @@ class Slot implements Binding {
     readonly ease: Easing | null,
     readonly point: (t: number) => unknown,
     readonly fill: Fill | null,
+    readonly kernel: Kernel | null,
     readonly width: number,
     readonly target: Target,
     readonly key: string,
@@ -104,8 +106,10 @@ class Slot implements Binding {
  */
 export function createTimeline(): Timeline {
   const slots: Slot[] = [];
-  // One-value base and scratch frame for tuple kernels: reused, so seeking allocates nothing.
-  const one: number[] = [0];
+  // One-value bases and a scratch frame for tuple kernels: reused, so seeking allocates nothing.
+  // The library's kernels read a Float64Array (keeping them monomorphic), a user's fill an array.
+  const one = new Float64Array(1);
+  const oneArray: number[] = [0];
   let scratch = new Float64Array(4);
   let time = 0;
 
@@ -147,7 +151,8 @@ export function createTimeline(): Timeline {
       if (s.fill && s.width === width) fill = s.fill;
       if (width > scratch.length) scratch = new Float64Array(width);
     }
-    const slot = new Slot(start, duration, ease, point, fill, width, target as Target, key, keys, slots.length);
+    const kernel = fill !== null ? (kernelOf(fill) ?? null) : null;
+    const slot = new Slot(start, duration, ease, point, fill, kernel, width, target as Target, key, keys, slots.length);
     slots.push(slot);
     return slot;
   }
@@ -179,9 +184,14 @@ export function createTimeline(): Timeline {
       if (s.ease !== null) u = s.ease(u);
       if (s.width === 0) {
         s.target[s.key] = s.point(u);
-      } else if (s.fill !== null) {
+      } else if (s.kernel !== null) {
         one[0] = u;
-        s.fill(one, scratch, 0, s.width);
+        s.kernel(one, scratch, 0, s.width);
+        const keys = s.keys;
+        for (let k = 0; k < s.width; k++) s.target[keys[k] as string] = scratch[k];
+      } else if (s.fill !== null) {
+        oneArray[0] = u;
+        s.fill(oneArray, scratch, 0, s.width);
         const keys = s.keys;
         for (let k = 0; k < s.width; k++) s.target[keys[k] as string] = scratch[k];
       } else {

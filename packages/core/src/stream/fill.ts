@@ -1,20 +1,19 @@
 /**
- * Typed-array kernels for numeric generators (used by `sampleInto`). Present when the dictionary
- * has a flat layout (`numberInterp`, `vec2Interp`, `vec3Interp`, `vec4Interp`,
+ * Typed-array kernels for numeric generators (used by `sampleInto` and `createTimeline`). Present
+ * when the dictionary has a flat layout (`numberInterp`, `vec2Interp`, `vec3Interp`, `vec4Interp`,
  * `color4Interp(numberInterp)`) or a bulk kernel of its own (`Interp.prepareFill`: quaternion
  * slerp, byte colours).
  *
  * How the kernels are fast: the factory converts the control points once into per-component
- * power-basis coefficients (Bernstein, Catmull-Rom or B-spline matrix times the points), so a
+ * power-basis coefficients (the Bernstein, Catmull-Rom or B-spline matrix times the points), so a
  * sample costs one Horner evaluation per component; each width has its own monomorphic loop that
- * writes a whole frame at a time; the base is validated inside the same loop (no separate pass).
+ * writes a whole frame at a time; the base has been validated before (one check per base value
+ * in `sampleInto`, none for a `typedBase`), so the loops do no checks.
  *
  * Agreement with the generic path (`sample`, which runs the dictionary's pyramids): `linear` is
- * bit-exact (same formula, same branches); the cubic curves agree within about 1e-15 relative to
- * the magnitude of the control points (Horner and de Casteljau round differently). Endpoints stay
- * exact: the four-point curves use the expansion around t = 0 for t < 0.5 and the expansion around
- * t = 1 (in 1 - t) otherwise, as `lerp` does, so `bezier` gives exactly `c1` at 0 and `c4` at 1,
- * and `catmullRom` exactly `p1` and `p2`.
+ * bit-exact (same formula, same branches); the cubic curves and windows agree within about 1e-15
+ * relative to the magnitude of the control points, endpoints included (Horner in the power basis
+ * and de Casteljau round differently; `sample` stays the reference for exact endpoints).
  * @module
  */
 import type { Interp } from '../interp/interp.js';
@@ -26,23 +25,20 @@ export type FillExtras = { fill?: Fill; width?: number };
 /** What a kernel reads its parameter values from: a base, or a `Float64Array` of them. */
 export type BaseLike = Base | Float64Array;
 
-/**
- * A kernel that validates the base as it goes: it returns `-1` when every base value was a finite
- * number, else the index of the first one that was not (frames before it have been written).
- */
-export type CheckedFill = (base: BaseLike, out: NumericArray, offset: number, stride: number) => number;
+/** A kernel of this library: it also reads `Float64Array` bases, and trusts them to be finite. */
+export type Kernel = (base: BaseLike, out: NumericArray, offset: number, stride: number) => void;
 
-const checked = new WeakSet<object>();
+const kernels = new WeakSet<object>();
 
-/** Marks `fill` as validating its base (see {@link CheckedFill}); returns it. */
-export function markChecked(fill: CheckedFill): Fill {
-  checked.add(fill);
+/** Marks `fill` as one of this library's kernels (see {@link Kernel}); returns it. */
+export function markKernel(fill: Kernel): Fill {
+  kernels.add(fill);
   return fill as Fill;
 }
 
-/** The kernel as a {@link CheckedFill} when it validates its base itself, else `undefined`. */
-export function checkedFill(fill: Fill): CheckedFill | undefined {
-  return checked.has(fill) ? (fill as unknown as CheckedFill) : undefined;
+/** The fill as a {@link Kernel} when it is one of this library's, else `undefined` (a user's). */
+export function kernelOf(fill: Fill): Kernel | undefined {
+  return kernels.has(fill) ? (fill as Kernel) : undefined;
 }
 
 /** Component-major flat values of `points` (`V[k * n + j]` is component `k` of point `j`). */
@@ -80,28 +76,33 @@ export function linearFill<A>(I: Interp<A>, a: A, b: A): FillExtras {
     C[3 * k + 2] = y - x;
   }
   const kernel = w === 1 ? lin1 : w === 2 ? lin2 : w === 3 ? lin3 : w === 4 ? lin4 : linN;
-  const fill = markChecked((base, out, offset, stride) => kernel(base, out, offset, stride, C, w));
+  const fill = markKernel((base, out, offset, stride) => kernel(base, out, offset, stride, C, w));
   return { fill, width: w };
 }
 
-function lin1(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+function lin1(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): void {
   const a = C[0] as number, b = C[1] as number, d = C[2] as number;
   const n = base.length;
+  if (offset === 0 && stride === 1) {
+    // Indexing both arrays by i lets the compiler drop work that a separate out index keeps.
+    for (let i = 0; i < n; i++) {
+      const t = base[i] as number;
+      out[i] = t < 0.5 ? a + d * t : b - d * (1 - t);
+    }
+    return;
+  }
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
     out[o] = t < 0.5 ? a + d * t : b - d * (1 - t);
   }
-  return -1;
 }
 
-function lin2(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+function lin2(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): void {
   const a0 = C[0] as number, b0 = C[1] as number, d0 = C[2] as number;
   const a1 = C[3] as number, b1 = C[4] as number, d1 = C[5] as number;
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
     if (t < 0.5) {
       out[o] = a0 + d0 * t;
       out[o + 1] = a1 + d1 * t;
@@ -111,17 +112,15 @@ function lin2(base: BaseLike, out: NumericArray, offset: number, stride: number,
       out[o + 1] = b1 - d1 * s;
     }
   }
-  return -1;
 }
 
-function lin3(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+function lin3(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): void {
   const a0 = C[0] as number, b0 = C[1] as number, d0 = C[2] as number;
   const a1 = C[3] as number, b1 = C[4] as number, d1 = C[5] as number;
   const a2 = C[6] as number, b2 = C[7] as number, d2 = C[8] as number;
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
     if (t < 0.5) {
       out[o] = a0 + d0 * t;
       out[o + 1] = a1 + d1 * t;
@@ -133,10 +132,9 @@ function lin3(base: BaseLike, out: NumericArray, offset: number, stride: number,
       out[o + 2] = b2 - d2 * s;
     }
   }
-  return -1;
 }
 
-function lin4(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+function lin4(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): void {
   const a0 = C[0] as number, b0 = C[1] as number, d0 = C[2] as number;
   const a1 = C[3] as number, b1 = C[4] as number, d1 = C[5] as number;
   const a2 = C[6] as number, b2 = C[7] as number, d2 = C[8] as number;
@@ -144,7 +142,6 @@ function lin4(base: BaseLike, out: NumericArray, offset: number, stride: number,
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
     if (t < 0.5) {
       out[o] = a0 + d0 * t;
       out[o + 1] = a1 + d1 * t;
@@ -158,20 +155,17 @@ function lin4(base: BaseLike, out: NumericArray, offset: number, stride: number,
       out[o + 3] = b3 - d3 * s;
     }
   }
-  return -1;
 }
 
-function linN(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array, w: number): number {
+function linN(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array, w: number): void {
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
     for (let k = 0; k < w; k++) {
       const a = C[3 * k] as number, b = C[3 * k + 1] as number, d = C[3 * k + 2] as number;
       out[o + k] = t < 0.5 ? a + d * t : b - d * (1 - t);
     }
   }
-  return -1;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -222,85 +216,65 @@ export function curveFill<A>(kind: CurveKind, I: Interp<A>, points: readonly A[]
       }
     }
     const kernel = w === 1 ? win1 : w === 3 ? win3 : winN;
-    const fill = markChecked((base, out, offset, stride) => kernel(base, out, offset, stride, T, segments, w));
+    const fill = markKernel((base, out, offset, stride) => kernel(base, out, offset, stride, T, segments, w));
     return { fill, width: w };
   }
-  // Four points: per component k, C[8k..8k+3] expand around t = 0 and C[8k+4..8k+7] around
-  // t = 1 in s = 1 - t (the same curve over the reversed points), for exact endpoints.
+  // Four points: C[4k..4k+3] are the power-basis coefficients of component k.
   const seg = kind as Segment;
-  const C = new Float64Array(8 * w);
+  const C = new Float64Array(4 * w);
   for (let k = 0; k < w; k++) {
     const r = k * n;
-    const p0 = V[r] as number, p1 = V[r + 1] as number, p2 = V[r + 2] as number, p3 = V[r + 3] as number;
-    coefficients(seg, p0, p1, p2, p3, C, 8 * k);
-    coefficients(seg, p3, p2, p1, p0, C, 8 * k + 4);
+    coefficients(seg, V[r] as number, V[r + 1] as number, V[r + 2] as number, V[r + 3] as number, C, 4 * k);
   }
   const kernel = w === 1 ? cub1 : w === 3 ? cub3 : cubN;
-  const fill = markChecked((base, out, offset, stride) => kernel(base, out, offset, stride, C, w));
+  const fill = markKernel((base, out, offset, stride) => kernel(base, out, offset, stride, C, w));
   return { fill, width: w };
 }
 
-function cub1(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
-  const a0 = C[0] as number, a1 = C[1] as number, a2 = C[2] as number, a3 = C[3] as number;
-  const b0 = C[4] as number, b1 = C[5] as number, b2 = C[6] as number, b3 = C[7] as number;
+function cub1(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): void {
+  const c0 = C[0] as number, c1 = C[1] as number, c2 = C[2] as number, c3 = C[3] as number;
   const n = base.length;
+  if (offset === 0 && stride === 1) {
+    for (let i = 0; i < n; i++) {
+      const t = base[i] as number;
+      out[i] = c0 + t * (c1 + t * (c2 + t * c3));
+    }
+    return;
+  }
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
-    if (t < 0.5) out[o] = a0 + t * (a1 + t * (a2 + t * a3));
-    else {
-      const s = 1 - t;
-      out[o] = b0 + s * (b1 + s * (b2 + s * b3));
-    }
+    out[o] = c0 + t * (c1 + t * (c2 + t * c3));
   }
-  return -1;
 }
 
-function cub3(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): number {
+function cub3(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): void {
   const x0 = C[0] as number, x1 = C[1] as number, x2 = C[2] as number, x3 = C[3] as number;
-  const X0 = C[4] as number, X1 = C[5] as number, X2 = C[6] as number, X3 = C[7] as number;
-  const y0 = C[8] as number, y1 = C[9] as number, y2 = C[10] as number, y3 = C[11] as number;
-  const Y0 = C[12] as number, Y1 = C[13] as number, Y2 = C[14] as number, Y3 = C[15] as number;
-  const z0 = C[16] as number, z1 = C[17] as number, z2 = C[18] as number, z3 = C[19] as number;
-  const Z0 = C[20] as number, Z1 = C[21] as number, Z2 = C[22] as number, Z3 = C[23] as number;
+  const y0 = C[4] as number, y1 = C[5] as number, y2 = C[6] as number, y3 = C[7] as number;
+  const z0 = C[8] as number, z1 = C[9] as number, z2 = C[10] as number, z3 = C[11] as number;
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
-    if (t < 0.5) {
-      out[o] = x0 + t * (x1 + t * (x2 + t * x3));
-      out[o + 1] = y0 + t * (y1 + t * (y2 + t * y3));
-      out[o + 2] = z0 + t * (z1 + t * (z2 + t * z3));
-    } else {
-      const s = 1 - t;
-      out[o] = X0 + s * (X1 + s * (X2 + s * X3));
-      out[o + 1] = Y0 + s * (Y1 + s * (Y2 + s * Y3));
-      out[o + 2] = Z0 + s * (Z1 + s * (Z2 + s * Z3));
-    }
+    out[o] = x0 + t * (x1 + t * (x2 + t * x3));
+    out[o + 1] = y0 + t * (y1 + t * (y2 + t * y3));
+    out[o + 2] = z0 + t * (z1 + t * (z2 + t * z3));
   }
-  return -1;
 }
 
-function cubN(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array, w: number): number {
+function cubN(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array, w: number): void {
   const n = base.length;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
-    const lo = t < 0.5;
-    const u = lo ? t : 1 - t;
-    for (let k = 0, c = lo ? 0 : 4; k < w; k++, c += 8) {
-      out[o + k] = (C[c] as number) + u * ((C[c + 1] as number) + u * ((C[c + 2] as number) + u * (C[c + 3] as number)));
+    for (let k = 0, c = 0; k < w; k++, c += 4) {
+      out[o + k] = (C[c] as number) + t * ((C[c + 1] as number) + t * ((C[c + 2] as number) + t * (C[c + 3] as number)));
     }
   }
-  return -1;
 }
 
-function win1(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Float64Array, segments: number): number {
+function win1(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Float64Array, segments: number): void {
   const n = base.length;
   const last = segments - 1;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
     const s = t * segments;
     let j = Math.floor(s);
     j = j < 0 ? 0 : j > last ? last : j;
@@ -308,15 +282,13 @@ function win1(base: BaseLike, out: NumericArray, offset: number, stride: number,
     const c = 4 * j;
     out[o] = (T[c] as number) + u * ((T[c + 1] as number) + u * ((T[c + 2] as number) + u * (T[c + 3] as number)));
   }
-  return -1;
 }
 
-function win3(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Float64Array, segments: number): number {
+function win3(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Float64Array, segments: number): void {
   const n = base.length;
   const last = segments - 1;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
     const s = t * segments;
     let j = Math.floor(s);
     j = j < 0 ? 0 : j > last ? last : j;
@@ -326,15 +298,13 @@ function win3(base: BaseLike, out: NumericArray, offset: number, stride: number,
     out[o + 1] = (T[c + 4] as number) + u * ((T[c + 5] as number) + u * ((T[c + 6] as number) + u * (T[c + 7] as number)));
     out[o + 2] = (T[c + 8] as number) + u * ((T[c + 9] as number) + u * ((T[c + 10] as number) + u * (T[c + 11] as number)));
   }
-  return -1;
 }
 
-function winN(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Float64Array, segments: number, w: number): number {
+function winN(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Float64Array, segments: number, w: number): void {
   const n = base.length;
   const last = segments - 1;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
     const t = base[i] as number;
-    if (typeof t !== 'number' || t - t !== 0) return i;
     const s = t * segments;
     let j = Math.floor(s);
     j = j < 0 ? 0 : j > last ? last : j;
@@ -343,5 +313,4 @@ function winN(base: BaseLike, out: NumericArray, offset: number, stride: number,
       out[o + k] = (T[c] as number) + u * ((T[c + 1] as number) + u * ((T[c + 2] as number) + u * (T[c + 3] as number)));
     }
   }
-  return -1;
 }

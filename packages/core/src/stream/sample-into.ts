@@ -12,50 +12,57 @@
  * @module
  */
 import { checkInteger, show } from '../errors.js';
-import { checkedFill } from './fill.js';
-import { checkBase, checkStream, type Base, type NumericArray, type Stream } from './stream.js';
+import { typedBaseValues, type TypedBase } from '../fast/typed-base.js';
+import { kernelOf } from './fill.js';
+import { checkStream, type Base, type NumericArray, type Stream } from './stream.js';
 
 /** Streams whose frames are numbers or fixed-size numeric tuples. */
 export type NumericStream = Stream<number> | Stream<ArrayLike<number>>;
+
+/** Index of the first base value that is not a finite number, or -1 (one cheap pass). */
+function firstBad(base: Base | Float64Array): number {
+  const n = base.length;
+  for (let i = 0; i < n; i++) {
+    const v = base[i];
+    if (typeof v !== 'number' || v - v !== 0) return i;
+  }
+  return -1;
+}
 
 /**
  * Writes every frame of a numeric stream on `base` into `out`: frame `i`, component `k` at
  * `offset + i * stride + k`. `stride` defaults to the number of components. Returns `out`.
  *
- * `base` may also be a `Float64Array` of base values (same meaning as the array of them), which
- * the kernels read without a conversion. Sampling through a kernel allocates nothing per frame.
- * A base value that is not a finite number throws a `RangeError` naming its index (a kernel
- * checks while it samples, so the frames before it may already be written).
+ * `base` may be an array of numbers, a `Float64Array` of them, or a {@link TypedBase} (validated
+ * once, so it is not checked again). Sampling through a kernel allocates nothing. A base value
+ * that is not a finite number throws a `RangeError` naming its index, before anything is written.
  * @example
  * sampleInto(linear(vec3Interp, [0, 0, 0], [1, 2, 3]), baseWith(2), new Float32Array(9)); // [0,0,0, .5,1,1.5, 1,2,3]
  */
-export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base | Float64Array, out: T, stride?: number, offset = 0): T {
+export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base | Float64Array | TypedBase, out: T, stride?: number, offset = 0): T {
   checkStream('sampleInto', 'x', x);
-  const typed = base instanceof Float64Array;
-  if (!typed && !Array.isArray(base)) {
-    throw new TypeError(`sampleInto: the base must be an array of numbers or a Float64Array, got ${show(base)}`);
+  const trusted = typedBaseValues(base);
+  const raw = trusted ?? base;
+  if (!(raw instanceof Float64Array) && !Array.isArray(raw)) {
+    throw new TypeError(`sampleInto: the base must be an array of numbers, a Float64Array or a typedBase, got ${show(base)}`);
   }
   checkInteger('sampleInto', 'offset', offset, 0);
+  if (!trusted) {
+    const bad = firstBad(raw);
+    if (bad >= 0) throw new RangeError(`sampleInto: base value ${bad} must be a finite number, got ${show(raw[bad])}`);
+  }
   const s = x as Stream<number | ArrayLike<number>>;
-  const n = base.length;
+  const n = raw.length;
   if (s.fill && s.width !== undefined) {
     const st = stride ?? s.width;
     checkInteger('sampleInto', 'stride', st, s.width);
     need(out, n, st, s.width, offset);
-    const kernel = checkedFill(s.fill);
-    if (kernel) {
-      // The kernel validates as it samples (one pass instead of two); on a bad value, report it.
-      const bad = kernel(base, out, offset, st);
-      if (bad >= 0) badBase(base, bad);
-    } else {
-      const b = typed ? Array.from(base) : base;
-      checkBase('sampleInto', b);
-      s.fill(b, out, offset, st);
-    }
+    const kernel = kernelOf(s.fill);
+    if (kernel) kernel(raw, out, offset, st);
+    else s.fill(raw instanceof Float64Array ? Array.from(raw) : raw, out, offset, st);
     return out;
   }
-  const b = typed ? Array.from(base) : base;
-  checkBase('sampleInto', b);
+  const b = raw instanceof Float64Array ? Array.from(raw) : raw;
   const f = s.frames(b);
   if (f.length === Infinity) throw new RangeError('sampleInto: the stream is infinite on this base');
   const m = f.length;
@@ -74,10 +81,6 @@ export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base 
     }
   }
   return out;
-}
-
-function badBase(base: Base | Float64Array, i: number): never {
-  throw new RangeError(`sampleInto: base value ${i} must be a finite number, got ${show(base[i])}`);
 }
 
 function need(out: NumericArray, frames: number, stride: number, width: number, offset: number): void {
