@@ -27,7 +27,7 @@ export default defineConfig({
           globalSetup: ['tests/e2e/setup.ts'],
           // One browser per file; files run one at a time (2 cores, software WebGL).
           fileParallelism: false,
-          testTimeout: 60_000,
+          testTimeout: 120_000,
           hookTimeout: 180_000,
         },
       },

@@ -86,7 +86,14 @@ export default async function setup(project: TestProject): Promise<() => Promise
   if (process.env.E2E_PLAYGROUND !== '0') {
     const playground = join(root, 'playground');
     const configFile = join(playground, 'vite.config.ts');
-    const common = { root: playground, configFile: existsSync(configFile) ? configFile : false, logLevel: 'warn' } as const;
+    // A private output folder (gitignored): `npm run build` elsewhere must not swap files under the tests.
+    const outDir = join(root, 'tests', 'e2e', '__output__', 'playground-dist');
+    const common = {
+      root: playground,
+      configFile: existsSync(configFile) ? configFile : false,
+      logLevel: 'warn',
+      build: { outDir, emptyOutDir: true },
+    } as const;
     await build({ ...common, base: './' });
     server = await preview({ ...common, preview: { host: '127.0.0.1', port: 0, strictPort: false, open: false } });
     const address = server.httpServer.address();
