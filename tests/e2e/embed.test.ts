@@ -29,6 +29,10 @@ let browser: Browser;
 beforeAll(async () => {
   browser = await launchBrowser();
 });
+
+it('has the packages built (tsc)', () => {
+  expect(inject('packagesError')).toBe('');
+});
 afterAll(async () => {
   await browser?.close();
 });

@@ -22,6 +22,8 @@ declare module 'vitest' {
     playgroundUrl: string;
     /** Base URL of the static server for the embedding pages (repo root, restricted), ending in `/`. */
     staticUrl: string;
+    /** Why `tsc` failed to build the packages' `dist` folders, or `''` when it succeeded. */
+    packagesError: string;
   }
 }
 
@@ -38,15 +40,22 @@ const MIME: Record<string, string> = {
   '.png': 'image/png',
 };
 
-/** Compiles `@kinema/core` then `@kinema/webgl` to their `dist` folders, like `npm run build:packages`. */
-function buildPackages(): void {
+/**
+ * Compiles `@kinema/core` then `@kinema/webgl` to their `dist` folders, like `npm run
+ * build:packages`. Returns the compiler's complaint, or `''`: only the embedding test needs the
+ * builds, so a failure fails that test instead of every browser test.
+ */
+function buildPackages(): string {
   const tsc = join(root, 'node_modules', 'typescript', 'bin', 'tsc');
   for (const pkg of ['core', 'webgl']) {
-    execFileSync(process.execPath, [tsc, '-p', join(root, 'packages', pkg, 'tsconfig.build.json')], {
-      cwd: root,
-      stdio: 'inherit',
-    });
+    try {
+      execFileSync(process.execPath, [tsc, '-p', join(root, 'packages', pkg, 'tsconfig.build.json')], { cwd: root, encoding: 'utf8', stdio: 'pipe' });
+    } catch (error) {
+      const out = (error as { stdout?: string; stderr?: string }).stdout ?? '';
+      return `tsc -p packages/${pkg}/tsconfig.build.json failed:\n${out}${(error as { stderr?: string }).stderr ?? ''}`;
+    }
   }
+  return '';
 }
 
 /** Starts a static file server for {@link STATIC_ALLOWED} on 127.0.0.1 with a free port. */
@@ -79,7 +88,7 @@ async function startStatic(): Promise<{ server: Server; url: string }> {
 }
 
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
-  buildPackages();
+  project.provide('packagesError', buildPackages());
 
   // `E2E_PLAYGROUND=0` skips the playground (e.g. to run only the embedding test quickly).
   let server: PreviewServer | null = null;
@@ -92,7 +101,8 @@ export default async function setup(project: TestProject): Promise<() => Promise
       root: playground,
       configFile: existsSync(configFile) ? configFile : false,
       logLevel: 'warn',
-      build: { outDir, emptyOutDir: true },
+      // bundlerTimings: the build is slow on a loaded machine by nature; its timing report is noise here.
+      build: { outDir, emptyOutDir: true, rolldownOptions: { checks: { bundlerTimings: false } } },
     } as const;
     await build({ ...common, base: './' });
     server = await preview({ ...common, preview: { host: '127.0.0.1', port: 0, strictPort: false, open: false } });
