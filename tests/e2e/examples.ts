@@ -33,6 +33,12 @@ export const CHOSEN_FRAMES: Readonly<Record<string, readonly number[]>> = {
   'scene-q': [0, 50, 100],
   // Z (46 frames), then Y (45), then X (45): one frame in each phase.
   texture: [0, 60, 110],
+  // The further examples (infinite loops): frames spread over one cycle.
+  'camera-flight': [0, 120, 400], // a 480-frame lap
+  easings: [0, 60, 180], // 120 frames there, 120 back
+  pendulum: [0, 15, 45], // one swing is 60 frames
+  'procedural-texture': [0, 20, 50], // a 64-frame cycle
+  stagger: [0, 60, 150], // rise then fall, 181 frames
 };
 
 /** Frames to screenshot for an example whose player has `length` frames (`null`: no player, a static demo). */
