@@ -292,6 +292,51 @@ describe('editor page', () => {
     }
     expect(errors).toEqual([]);
   });
+  it('plays, pauses and plays backwards from the transport bar', async () => {
+    await openWithProgram(page);
+    const state = () => page.evaluate(() => (window as unknown as KinemaWindow).__kinema.state());
+    const readout = () => page.$eval('[data-testid="frame-readout"]', (el) => Number(el.textContent));
+    await page.$eval('[data-testid="scrubber"]', (el) => {
+      const input = el as HTMLInputElement;
+      input.value = '15';
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame === 15, { timeout: 30_000, polling: 50 });
+
+    await page.click('[data-testid="play"]');
+    await page.waitForFunction(() => document.querySelector('[data-testid="play"]')?.getAttribute('aria-pressed') === 'true', { timeout: 30_000 });
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame > 16, { timeout: 30_000, polling: 50 });
+    await page.click('[data-testid="play"]');
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().playing === false, { timeout: 30_000, polling: 50 });
+    const paused = await state();
+    expect(await readout()).toBe(paused.frame);
+
+    // Speed -1 plays backwards.
+    await page.$eval('[data-testid="scrubber"]', (el) => {
+      const input = el as HTMLInputElement;
+      input.value = '20';
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame === 20, { timeout: 30_000, polling: 50 });
+    await page.select('[data-testid="speed"]', '-1');
+    await page.click('[data-testid="play"]');
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame < 19, { timeout: 30_000, polling: 50 });
+    await page.click('[data-testid="play"]');
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().playing === false, { timeout: 30_000, polling: 50 });
+    await page.select('[data-testid="speed"]', '1');
+    expect(errors).toEqual([]);
+  });
+
+  it('opens the keyboard help', async () => {
+    const panel = '[data-testid="help-panel"]';
+    expect(await page.$eval(panel, (el) => (el as HTMLElement).hidden)).toBe(true);
+    await page.click('[data-testid="help"]');
+    expect(await page.$eval(panel, (el) => (el as HTMLElement).hidden)).toBe(false);
+    expect(await page.$eval(panel, (el) => el.textContent)).toContain('Ctrl/Cmd + Enter');
+    await page.click('[data-testid="help"]');
+    expect(await page.$eval(panel, (el) => (el as HTMLElement).hidden)).toBe(true);
+  });
+
   it('lists every example in the gallery and loads one on click', async () => {
     const listed = await page.$$eval('[data-testid="gallery-item"]', (items) => items.map((item) => item.getAttribute('data-slug') ?? ''));
     expect([...listed].sort()).toEqual(exampleSlugs());
