@@ -178,8 +178,9 @@ let outputLines: string[] = [];
 let loads = 0;
 let lastLoadOk: boolean | null = null;
 let wantPlaying = true;
-let readyLoadId: number | null = null;
 let scrubbing = false;
+/** Set when the watchdog restarted the runner: its notice stays until the next run by the user. */
+let keepRestartNotice = false;
 
 function showToast(text: string): void {
   toast.textContent = text;
@@ -212,7 +213,8 @@ function renderTransport(): void {
   playBtn.textContent = transport.playing ? 'Pause' : 'Play';
   playBtn.setAttribute('aria-pressed', String(transport.playing));
   scrubber.max = String(scrubMax());
-  if (!scrubbing) scrubber.value = String(Math.min(transport.frame, scrubMax()));
+  // An infinite stream wraps around the scrubber's span.
+  if (!scrubbing) scrubber.value = String(transport.length === Infinity ? transport.frame % INFINITE_SCRUB : Math.min(transport.frame, scrubMax()));
   frameReadout.textContent = String(transport.frame);
   lengthReadout.textContent = `/ ${transport.length === Infinity ? '∞' : transport.length}`;
   timeReadout.textContent = `${transport.time.toFixed(2)} s`;
@@ -222,10 +224,25 @@ function renderTransport(): void {
 
 // ---------------------------------------------------------------- runner
 
-const runnerUrl = new URL('./runner.html', location.href).href.replace(/[?#].*$/, '');
-const host = new RunnerHost(runnerBox, runnerUrl, {
+/**
+ * The runner's URL for the `n`-th runner started. Chromium keeps a sandboxed iframe of the same
+ * site in the editor's process, so a hang there would freeze the editor too. On a loopback host the
+ * runner is therefore loaded from `r<n>.localhost` (Chromium resolves every `*.localhost` to the
+ * loopback address, and each is a site of its own): a process of its own, which the watchdog can
+ * abandon for a fresh one. `?runner=same` turns this off.
+ */
+function runnerLocation(n: number): string {
+  const url = new URL('./runner.html', location.href);
+  url.search = '';
+  url.hash = '';
+  const loopback = url.hostname === '127.0.0.1' || url.hostname === 'localhost' || url.hostname.endsWith('.localhost');
+  if (loopback && params.get('runner') !== 'same') url.hostname = `r${n}.localhost`;
+  return url.href;
+}
+const host = new RunnerHost(runnerBox, runnerLocation, {
   message: onRunnerMessage,
   restarted(pendingLoad) {
+    keepRestartNotice = true;
     setError({
       message: `The program did not respond for ${2} s (an endless loop?), so the runner was restarted${pendingLoad ? ' with the last good program' : ''}.`,
       phase: 'timeout',
@@ -245,8 +262,9 @@ function onRunnerMessage(msg: FromRunner): void {
     case 'loaded':
       lastLoadOk = msg.ok;
       document.documentElement.dataset['lastLoad'] = msg.ok ? 'ok' : 'error';
-      if (msg.ok) setError(null);
-      else setError(msg.error, msg.output);
+      if (msg.ok) {
+        if (!keepRestartNotice) setError(null);
+      } else setError(msg.error, msg.output);
       break;
     case 'error':
       setError(msg.error);
@@ -263,10 +281,8 @@ function onRunnerMessage(msg: FromRunner): void {
       plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
       break;
     case 'drawn':
-      if (readyLoadId === null || msg.id >= readyLoadId) {
-        document.documentElement.dataset['ready'] = 'true';
-        document.documentElement.dataset['frame'] = String(msg.frame);
-      }
+      document.documentElement.dataset['ready'] = 'true';
+      document.documentElement.dataset['frame'] = String(msg.frame);
       break;
     case 'export': {
       lastExport.dataset['width'] = String(msg.width);
@@ -291,6 +307,7 @@ function onRunnerMessage(msg: FromRunner): void {
 
 function run(options: { frame?: number } = {}): void {
   loads++;
+  keepRestartNotice = false;
   const id = host.load(editor.source(), {
     frame: options.frame ?? transport.frame,
     playing: wantPlaying,
@@ -298,7 +315,7 @@ function run(options: { frame?: number } = {}): void {
     repeat: loop.checked,
   });
   document.documentElement.dataset['loads'] = String(loads);
-  void id;
+  document.documentElement.dataset['loadId'] = String(id);
 }
 
 // ---------------------------------------------------------------- editor
@@ -546,4 +563,3 @@ renderTransport();
   typesReady: () => editor.typesReady,
   typeDiagnostics: () => editor.typeDiagnostics(),
 };
-void readyLoadId;

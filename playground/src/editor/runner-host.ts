@@ -36,7 +36,8 @@ export class RunnerHost {
 
   constructor(
     private readonly container: HTMLElement,
-    private readonly url: string,
+    /** The runner page's URL for the n-th runner started (a fresh site per restart isolates hangs). */
+    private readonly url: (n: number) => string,
     private readonly events: RunnerHostEvents,
   ) {
     window.addEventListener('message', (e: MessageEvent<unknown>) => this.onMessage(e));
@@ -92,7 +93,7 @@ export class RunnerHost {
     iframe.setAttribute('title', 'Program output');
     iframe.width = '640';
     iframe.height = '400';
-    iframe.src = this.url;
+    iframe.src = this.url(this.restarts);
     this.iframe = iframe;
     this.lastBeat = performance.now();
     this.container.append(iframe);
