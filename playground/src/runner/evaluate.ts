@@ -121,16 +121,16 @@ export function instrumentLoops(code: string): string {
   return out + code.slice(last);
 }
 
-/** The 1-based line and column of the first stack frame in the program, if any. */
+/**
+ * The 1-based source line of the first stack frame in the program, if any. Sucrase keeps lines but
+ * not columns (imported calls become `(0, _core.map)(…)`), so no column is reported.
+ */
 export function programPosition(err: unknown): { line: number | null; column: number | null } {
   if (err instanceof EndlessLoopError) return { line: err.line, column: null };
   const stack = err instanceof Error && typeof err.stack === 'string' ? err.stack : '';
   const m = new RegExp(`${PROGRAM_URL.replace('.', '\\.')}:(\\d+):(\\d+)`).exec(stack);
   if (!m) return { line: null, column: null };
-  const line = Number(m[1]);
-  let column = Number(m[2]);
-  if (line === 1) column = Math.max(1, column - WRAP_PREFIX.length);
-  return { line, column };
+  return { line: Number(m[1]), column: null };
 }
 
 /** A readable message of any thrown value. */

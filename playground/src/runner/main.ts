@@ -11,7 +11,7 @@
 import * as core from '@kinema/core';
 import * as webgl from '@kinema/webgl';
 import type { Base, RunHandle, Stream } from '@kinema/core';
-import type { Player, Stage } from '@kinema/webgl';
+import type { FrameTime, Player, Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 import * as teapot from 'three/addons/geometries/TeapotGeometry.js';
 import { exampleBySlug } from '../shared/examples.js';
@@ -250,8 +250,33 @@ function load(cmd: LoadCommand): boolean {
       shownForTests.scene = scene;
       shownForTests.camera = camera;
     };
+    // The program sees the stage through a view whose time wraps every frame action: an action
+    // that throws after the program went live is reported with its line and pauses the player
+    // (window.onerror would only see "Script error." for frames run by the bundled player).
+    const realStage = stage;
+    const time: FrameTime = {
+      start(actions) {
+        return realStage.time.start({
+          length: actions.length,
+          at(i) {
+            const action = actions.at(i);
+            return () => {
+              try {
+                action();
+              } catch (err) {
+                if (!isLive()) throw err;
+                reportRuntimeError(err);
+              }
+            };
+          },
+        });
+      },
+    };
+    const programStage = new Proxy(realStage, {
+      get: (target, key) => (key === 'time' ? time : Reflect.get(target, key)),
+    });
     try {
-      result = (main as (s: Stage) => unknown)(stage);
+      result = (main as (s: Stage) => unknown)(programStage);
     } catch (err) {
       throw new ProgramFailure(toProgramError(err, 'build'));
     }
@@ -322,7 +347,10 @@ function load(cmd: LoadCommand): boolean {
 
 function reportRuntimeError(err: unknown): void {
   if (!live) return;
-  const error = toProgramError(err, 'frame');
+  const error: ProgramError =
+    err === undefined
+      ? { message: 'An error was thrown in a callback of the program (the browser hides its details here)', phase: 'frame', line: null, column: null }
+      : toProgramError(err, 'frame');
   // A frame that throws would throw again on every display frame: stop there.
   live.player?.pause();
   post({ type: 'error', error });
@@ -331,7 +359,7 @@ function reportRuntimeError(err: unknown): void {
 
 window.addEventListener('error', (e) => {
   e.preventDefault();
-  reportRuntimeError(e.error ?? new Error(e.message));
+  reportRuntimeError(e.error ?? undefined);
 });
 window.addEventListener('unhandledrejection', (e) => {
   e.preventDefault();
