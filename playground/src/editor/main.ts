@@ -196,7 +196,8 @@ function setError(e: ProgramError | null, extra: readonly string[] = []): void {
   if (!e) return;
   const where = e.line !== null ? `line ${e.line}${e.column !== null ? `:${e.column}` : ''}: ` : '';
   errorPanel.append(el('div', { class: 'error-message' }, `${where}${e.message}`));
-  errorPanel.append(el('div', { class: 'muted' }, e.phase === 'timeout' ? '' : 'The last good program keeps playing.'));
+  const note = e.phase === 'timeout' ? '' : e.phase === 'frame' ? 'The player paused at this frame.' : 'The last good program keeps playing.';
+  if (note) errorPanel.append(el('div', { class: 'muted' }, note));
   if (extra.length) errorPanel.append(el('pre', { class: 'error-output' }, extra.slice(-50).join('\n')));
 }
 

@@ -72,13 +72,18 @@ function queuePrint(lines: readonly string[], reset: boolean): void {
   }, 0);
 }
 
+/** While a program builds, its console output is kept with its print lines. */
+let buildSink: ((line: string) => void) | null = null;
+
 // Console output of programs goes to the output panel too.
 for (const level of ['log', 'info', 'warn', 'error'] as const) {
   const original = console[level].bind(console);
   console[level] = (...args: unknown[]) => {
     original(...args);
     const text = args.map((a) => (typeof a === 'string' ? a : a instanceof Error ? messageOf(a) : safeString(a))).join(' ');
-    queuePrint([level === 'log' || level === 'info' ? text : `${level}: ${text}`], false);
+    const line = level === 'log' || level === 'info' ? text : `${level}: ${text}`;
+    if (buildSink) buildSink(line);
+    else queuePrint([line], false);
   };
 }
 
@@ -216,6 +221,7 @@ function load(cmd: LoadCommand): boolean {
   let stage: Stage | null = null;
   const shownForTests: { scene?: THREE.Scene; camera?: THREE.Camera } = {};
   let result: unknown;
+  buildSink = (line) => output.push(line);
   try {
     const code = transpile(cmd.source);
     const mod = evaluate(code, modules, plotGlobal);
@@ -318,6 +324,8 @@ function load(cmd: LoadCommand): boolean {
     }
     fail(cmd.id, toProgramError(err, 'build'), output);
     return false;
+  } finally {
+    buildSink = null;
   }
 
   // Swap: the new canvas replaces the old one; the old program is disposed.
