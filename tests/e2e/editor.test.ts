@@ -337,6 +337,62 @@ describe('editor page', () => {
     expect(await page.$eval(panel, (el) => (el as HTMLElement).hidden)).toBe(true);
   });
 
+  it('runs on Ctrl+Enter and on the Run button with auto-run off', async () => {
+    await openWithProgram(page);
+    const first = await canvasPixels(await runner(page));
+    await page.click('[data-testid="autorun"]');
+    expect(await page.$eval('[data-testid="autorun"]', (el) => (el as HTMLInputElement).checked)).toBe(false);
+    try {
+      await clearFlags(page);
+      await pasteProgram(page, PROGRAM.replace('0x223344', '0x662288'));
+      await page.keyboard.down('Control');
+      await page.keyboard.press('Enter');
+      await page.keyboard.up('Control');
+      await gotoReadyAgain(page);
+      const second = await canvasPixels(await runner(page));
+      expect(compareImages(first, second).differing).toBeGreaterThan(100_000);
+
+      await clearFlags(page);
+      await pasteProgram(page, PROGRAM);
+      await page.click('[data-testid="run"]');
+      await gotoReadyAgain(page);
+      expect(compareImages(await canvasPixels(await runner(page)), first).differing).toBe(0);
+    } finally {
+      await page.click('[data-testid="autorun"]');
+    }
+    expect(await page.$eval('[data-testid="autorun"]', (el) => (el as HTMLInputElement).checked)).toBe(true);
+  });
+
+  it('keeps edits of a gallery example and discards them with Reset', async () => {
+    // Earlier tests edited Simple (the page opened on it): Reset brings the original back.
+    await clearFlags(page);
+    await page.click('[data-testid="gallery-item"][data-slug="simple"]');
+    await gotoReadyAgain(page);
+    await clearFlags(page);
+    await page.click('[data-testid="reset"]');
+    await gotoReadyAgain(page);
+    const original = await page.$eval('[data-testid="editor"] .cm-content', (el) => el.textContent ?? '');
+    expect(original).toContain('Simple.hs');
+
+    await clearFlags(page);
+    await pasteProgram(page, PROGRAM);
+    await gotoReadyAgain(page);
+    // Back and forth through the gallery: the edit is still there (saved in localStorage).
+    await clearFlags(page);
+    await page.click('[data-testid="gallery-item"][data-slug="bez-curve"]');
+    await gotoReadyAgain(page);
+    await clearFlags(page);
+    await page.click('[data-testid="gallery-item"][data-slug="simple"]');
+    await gotoReadyAgain(page);
+    expect(await editorText(page)).toBe(PROGRAM);
+
+    await clearFlags(page);
+    await page.click('[data-testid="reset"]');
+    await gotoReadyAgain(page);
+    expect(await page.$eval('[data-testid="editor"] .cm-content', (el) => el.textContent ?? '')).toBe(original);
+    expect(errors).toEqual([]);
+  });
+
   it('lists every example in the gallery and loads one on click', async () => {
     const listed = await page.$$eval('[data-testid="gallery-item"]', (items) => items.map((item) => item.getAttribute('data-slug') ?? ''));
     expect([...listed].sort()).toEqual(exampleSlugs());
