@@ -1,6 +1,6 @@
 /**
  * The gallery as the tests see it: the example slugs (one file per example in
- * `playground/examples/`), the frames each is screenshotted at, and the runner's test hook.
+ * `playground/examples/`) and the frames each is screenshotted at.
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -50,10 +50,3 @@ export function framesFor(slug: string, length: number | null): readonly number[
   return [0, Math.floor(length / 2), length - 1];
 }
 
-/**
- * The runner's test hook, `window.__kinemaRunner`, set after a program mounts: its stage and the
- * scene and camera it shows.
- */
-export interface RunnerHookShape {
-  readonly stage: { readonly player: { readonly length: number; readonly frame: number } | null };
-}
