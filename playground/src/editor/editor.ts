@@ -37,6 +37,8 @@ export interface CodeEditor {
   setSource(source: string): void;
   /** Shows (or clears, with `null`) the program error at its line. */
   setProgramError(error: ProgramError | null): void;
+  /** Moves the cursor to the start of a 1-based line and focuses the editor. */
+  goToLine(line: number): void;
   /** The TypeScript diagnostics of the program now (for debugging). */
   typeDiagnostics(): Promise<readonly Diagnostic[]>;
 }
@@ -139,6 +141,11 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
     source: () => view.state.doc.toString(),
     setSource(source) {
       view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: source } });
+    },
+    goToLine(line) {
+      const l = view.state.doc.line(Math.min(Math.max(1, line), view.state.doc.lines));
+      view.dispatch({ selection: { anchor: l.from }, scrollIntoView: true });
+      view.focus();
     },
     typeDiagnostics: () => worker.getLints({ path: PROGRAM_PATH, diagnosticCodesToIgnore: [] }),
     setProgramError(error) {

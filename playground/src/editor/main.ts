@@ -87,12 +87,16 @@ const helpPanel = el(
 );
 helpPanel.hidden = true;
 
+const statusEl = el('span', { class: 'status', 'data-testid': 'status', role: 'status' }, 'starting…');
+const typesEl = el('span', { class: 'status muted', title: 'TypeScript completion, hover and diagnostics' }, 'types loading…');
 const header = el(
   'header',
   {},
   el('h1', {}, 'Kinema ', el('span', { class: 'muted' }, 'playground')),
   runBtn,
   el('label', { class: 'toggle', for: 'autorun', title: 'Run on every edit' }, autorun, ' auto-run'),
+  statusEl,
+  typesEl,
   el('span', { class: 'spacer' }),
   toast,
   shareField,
@@ -195,7 +199,14 @@ function setError(e: ProgramError | null, extra: readonly string[] = []): void {
   errorPanel.replaceChildren();
   if (!e) return;
   const where = e.line !== null ? `line ${e.line}${e.column !== null ? `:${e.column}` : ''}: ` : '';
-  errorPanel.append(el('div', { class: 'error-message' }, `${where}${e.message}`));
+  const message = el('div', { class: 'error-message' }, `${where}${e.message}`);
+  if (e.line !== null) {
+    const line = e.line;
+    message.classList.add('clickable');
+    message.title = `Go to line ${line}`;
+    message.addEventListener('click', () => editor.goToLine(line));
+  }
+  errorPanel.append(message);
   const note = e.phase === 'timeout' ? '' : e.phase === 'frame' ? 'The player paused at this frame.' : 'The last good program keeps playing.';
   if (note) errorPanel.append(el('div', { class: 'muted' }, note));
   if (extra.length) errorPanel.append(el('pre', { class: 'error-output' }, extra.slice(-50).join('\n')));
@@ -244,6 +255,7 @@ const host = new RunnerHost(runnerBox, runnerLocation, {
   message: onRunnerMessage,
   restarted(pendingLoad) {
     keepRestartNotice = true;
+    setStatus('restarted');
     setError({
       message: `The program did not respond for ${2} s (an endless loop?), so the runner was restarted${pendingLoad ? ' with the last good program' : ''}.`,
       phase: 'timeout',
@@ -262,6 +274,7 @@ function onRunnerMessage(msg: FromRunner): void {
       break;
     case 'loaded':
       lastLoadOk = msg.ok;
+      setStatus(msg.ok ? 'ok' : 'error');
       document.documentElement.dataset['lastLoad'] = msg.ok ? 'ok' : 'error';
       if (msg.ok) {
         if (!keepRestartNotice) setError(null);
@@ -306,8 +319,14 @@ function onRunnerMessage(msg: FromRunner): void {
   }
 }
 
+function setStatus(s: 'running' | 'ok' | 'error' | 'restarted'): void {
+  statusEl.dataset['state'] = s;
+  statusEl.textContent = { running: 'running…', ok: '✓ running', error: '✗ error', restarted: '⟲ restarted' }[s];
+}
+
 function run(options: { frame?: number } = {}): void {
   loads++;
+  setStatus('running');
   keepRestartNotice = false;
   const id = host.load(editor.source(), {
     frame: options.frame ?? transport.frame,
@@ -457,6 +476,8 @@ document.addEventListener('keydown', (e) => {
   if (inEditor(e.target) || mod || e.altKey) return;
   const range = e.target === scrubber;
   if (e.key === ' ' && !(inFormField(e.target) && !range && !(e.target instanceof HTMLInputElement && e.target.type === 'checkbox'))) {
+    // Space is play/pause everywhere outside the editor and text fields, also on a focused button
+    // (whose own activation is cancelled on keyup below), as in video players.
     e.preventDefault();
     togglePlay();
   } else if ((e.key === 'ArrowLeft' || e.key === 'ArrowRight') && (!inFormField(e.target) || range)) {
@@ -465,6 +486,12 @@ document.addEventListener('keydown', (e) => {
   } else if ((e.key === 'Home' || e.key === 'End') && !inFormField(e.target)) {
     e.preventDefault();
     send({ type: 'seek', frame: e.key === 'Home' ? 0 : scrubMax() });
+  }
+});
+
+document.addEventListener('keyup', (e) => {
+  if (e.key === ' ' && !inEditor(e.target) && (e.target instanceof HTMLButtonElement || (e.target instanceof HTMLInputElement && e.target.type === 'checkbox'))) {
+    e.preventDefault();
   }
 });
 
@@ -544,6 +571,15 @@ if (!loadFromHash(hashParams)) {
   }
 }
 renderTransport();
+void editor.typesReady.then(
+  () => {
+    typesEl.textContent = 'types ✓';
+  },
+  (err: unknown) => {
+    typesEl.textContent = 'types unavailable';
+    typesEl.title = String(err);
+  },
+);
 
 /** Debugging aid (tests use the DOM). */
 (window as unknown as { __kinema: unknown }).__kinema = {

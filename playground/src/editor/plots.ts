@@ -13,6 +13,8 @@ const PAD = 6;
 interface Drawn {
   readonly data: PlotData;
   readonly canvas: HTMLCanvasElement;
+  /** Per series: where its value at the playhead is shown. */
+  readonly readouts: HTMLElement[];
   readonly min: number;
   readonly max: number;
 }
@@ -47,11 +49,14 @@ export class PlotPanel {
       const title = document.createElement('strong');
       title.textContent = data.name;
       caption.append(title);
+      const readouts: HTMLElement[] = [];
       data.series.forEach((s, k) => {
         const key = document.createElement('span');
         key.className = 'plot-key';
         key.style.color = COLORS[k % COLORS.length] as string;
-        key.textContent = s.label;
+        const value = document.createElement('b');
+        key.append(`${s.label} `, value);
+        readouts.push(value);
         caption.append(' ', key);
       });
       const canvas = document.createElement('canvas');
@@ -88,7 +93,7 @@ export class PlotPanel {
         box.append(note);
       }
       this.root.append(box);
-      this.drawn.push({ data, canvas, min, max });
+      this.drawn.push({ data, canvas, readouts, min, max });
     }
     this.redraw();
   }
@@ -151,6 +156,13 @@ function draw(d: Drawn, frame: number, playerLength: number): void {
   });
   // The playhead: the player's frame on the plot's own frames (proportionally if the bases differ).
   const f = data.sameBase ? (playerLength > n ? frame % n : Math.min(frame, n - 1)) : playerLength <= 1 ? 0 : (frame / (playerLength - 1)) * (n - 1);
+  const count = data.index.length;
+  const j = count <= 1 || n <= 1 ? 0 : Math.min(count - 1, Math.max(0, Math.round((f / (n - 1)) * (count - 1))));
+  data.series.forEach((s, k) => {
+    const r = d.readouts[k];
+    const v = s.values[j];
+    if (r) r.textContent = v === undefined ? '' : fmt(v);
+  });
   ctx.strokeStyle = '#f85149';
   ctx.lineWidth = 1;
   ctx.beginPath();
