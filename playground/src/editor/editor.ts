@@ -11,7 +11,7 @@ import { javascript } from '@codemirror/lang-javascript';
 import { autocompletion } from '@codemirror/autocomplete';
 import { indentWithTab } from '@codemirror/commands';
 import { forceLinting, linter, lintGutter, type Diagnostic } from '@codemirror/lint';
-import { tsFacetWorker, tsSyncWorker, tsAutocompleteWorker, tsHoverWorker } from '@valtown/codemirror-ts';
+import { tsFacetWorker, tsSyncWorker, tsAutocompleteWorker, tsHoverWorker, type HoverInfo } from '@valtown/codemirror-ts';
 import type { WorkerShape } from '@valtown/codemirror-ts/worker';
 import * as Comlink from 'comlink';
 import type { ProgramError } from '../shared/protocol.js';
@@ -70,6 +70,43 @@ function errorDiagnostic(view: EditorView, error: ProgramError): Diagnostic {
   return { from, to: to === from ? Math.min(doc.length, from + 1) : to, severity: 'error', source: 'kinema', message: `${where}: ${error.message}` };
 }
 
+/** Hover: the signature, then the TSDoc summary and its tags (`@example` as code). */
+function renderHover(info: HoverInfo): { dom: HTMLElement } {
+  const dom = document.createElement('div');
+  dom.className = 'kinema-hover';
+  const sig = document.createElement('pre');
+  sig.className = 'hover-signature';
+  for (const part of info.quickInfo?.displayParts ?? []) {
+    const span = sig.appendChild(document.createElement('span'));
+    span.className = `quick-info-${part.kind}`;
+    span.textContent = part.text;
+  }
+  dom.append(sig);
+  const doc = (info.quickInfo?.documentation ?? []).map((p) => p.text).join('');
+  if (doc) {
+    const p = document.createElement('div');
+    p.className = 'hover-doc';
+    // TSDoc is hard-wrapped in the source: keep paragraphs, join their lines.
+    p.textContent = doc.replace(/([^\n])\n(?!\n)/g, '$1 ');
+    dom.append(p);
+  }
+  for (const tag of info.quickInfo?.tags ?? []) {
+    const text = (tag.text ?? []).map((p) => p.text).join('');
+    if (tag.name === 'example') {
+      const pre = document.createElement('pre');
+      pre.className = 'hover-example';
+      pre.textContent = text.trim();
+      dom.append(pre);
+    } else {
+      const p = document.createElement('div');
+      p.className = 'hover-tag';
+      p.textContent = `@${tag.name} ${text}`;
+      dom.append(p);
+    }
+  }
+  return { dom };
+}
+
 /** Makes the editor in `parent`. */
 export function createEditor(parent: HTMLElement, initial: string, callbacks: EditorCallbacks): CodeEditor {
   const inner = new Worker(new URL('./ts-worker.ts', import.meta.url), { type: 'module' });
@@ -114,7 +151,7 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
         runtimeLint,
         lintGutter(),
         autocompletion({ override: [tsAutocompleteWorker()] }),
-        tsHoverWorker(),
+        tsHoverWorker({ renderTooltip: renderHover }),
         EditorView.updateListener.of((u) => {
           if (u.docChanged) callbacks.changed(u.state.doc.toString());
         }),
