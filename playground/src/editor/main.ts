@@ -243,12 +243,12 @@ function renderTransport(): void {
  * loopback address, and each is a site of its own): a process of its own, which the watchdog can
  * abandon for a fresh one. `?runner=same` turns this off.
  */
-function runnerLocation(n: number): string {
+function runnerLocation(n: number, sameSite: boolean): string {
   const url = new URL('./runner.html', location.href);
   url.search = '';
   url.hash = '';
   const loopback = url.hostname === '127.0.0.1' || url.hostname === 'localhost' || url.hostname.endsWith('.localhost');
-  if (loopback && params.get('runner') !== 'same') url.hostname = `r${n}.localhost`;
+  if (loopback && !sameSite && params.get('runner') !== 'same') url.hostname = `r${n}.localhost`;
   return url.href;
 }
 const host = new RunnerHost(runnerBox, runnerLocation, {

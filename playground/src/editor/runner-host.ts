@@ -9,6 +9,8 @@ import { TAG, isProtocolMessage, type Command, type FromRunner, type LoadCommand
 
 /** How long a command may wait for its acknowledgement. */
 export const WATCHDOG_MS = 2000;
+/** How long a new runner may take to say hello (a cold dev server compiles its modules first). */
+export const HELLO_TIMEOUT_MS = 20_000;
 
 /** Callbacks of a {@link RunnerHost}. */
 export interface RunnerHostEvents {
@@ -33,11 +35,18 @@ export class RunnerHost {
   private loadId = 0;
   /** Times restarted (for the UI and tests). */
   restarts = 0;
+  /** Whether any runner ever said hello. */
+  private everReady = false;
+  /** Load the runner from the editor's own site (the isolated site did not load). */
+  private sameSite = false;
 
   constructor(
     private readonly container: HTMLElement,
-    /** The runner page's URL for the n-th runner started (a fresh site per restart isolates hangs). */
-    private readonly url: (n: number) => string,
+    /**
+     * The runner page's URL for the n-th runner started (a fresh site per restart isolates hangs);
+     * `sameSite` asks for the plain same-site URL (used when the other site never answered).
+     */
+    private readonly url: (n: number, sameSite: boolean) => string,
     private readonly events: RunnerHostEvents,
   ) {
     window.addEventListener('message', (e: MessageEvent<unknown>) => this.onMessage(e));
@@ -93,7 +102,7 @@ export class RunnerHost {
     iframe.setAttribute('title', 'Program output');
     iframe.width = '640';
     iframe.height = '400';
-    iframe.src = this.url(this.restarts);
+    iframe.src = this.url(this.restarts, this.sameSite);
     this.iframe = iframe;
     this.lastBeat = performance.now();
     this.container.append(iframe);
@@ -106,6 +115,7 @@ export class RunnerHost {
     switch (msg.type) {
       case 'hello': {
         this.ready = true;
+        this.everReady = true;
         const queued = this.queue;
         this.queue = [];
         for (const c of queued) this.send(c);
@@ -132,14 +142,21 @@ export class RunnerHost {
     const now = performance.now();
     let hung = this.ready && now - this.lastBeat > WATCHDOG_MS + 500;
     for (const p of this.pending.values()) if (now - p.sentAt > WATCHDOG_MS) hung = true;
-    // A runner that never says hello (a crash while starting) counts as hung too.
-    if (!this.ready && now - this.lastBeat > WATCHDOG_MS * 4) hung = true;
+    // A runner that never says hello (a crash while starting, or a host name the browser does not
+    // resolve) counts as hung too; if none ever did, fall back to the editor's own site.
+    if (!this.ready && now - this.lastBeat > HELLO_TIMEOUT_MS) {
+      hung = true;
+      if (!this.everReady) this.sameSite = true;
+    }
     if (!hung) return;
     const pendingLoad = this.inFlight;
+    const neverStarted = !this.ready;
     this.inFlight = null;
     this.restarts++;
-    this.queue = [];
+    // Commands queued for a runner that never started are still wanted by the next one.
+    if (!neverStarted) this.queue = [];
     this.start();
+    if (neverStarted) return;
     if (this.lastGood) {
       // The last good program, at its frame, paused (if it was what hung, it must not hang again at once).
       this.send({ ...this.lastGood, id: ++this.loadId, frame: this.frame, playing: false });
