@@ -153,7 +153,11 @@ const transportBar = el(
 const errorPanel = el('div', { 'data-testid': 'error-panel', class: 'error-panel', role: 'alert' });
 const output = el('pre', { 'data-testid': 'output', class: 'output', 'aria-label': 'Output' });
 const plotsRoot = el('div', { 'data-testid': 'plots', class: 'plots' });
-const plotPanel = new PlotPanel(plotsRoot);
+const plotPanel = new PlotPanel(plotsRoot, (frame) => {
+  wantPlaying = false;
+  host.send({ type: 'pause' });
+  host.send({ type: 'seek', frame: Math.min(frame, scrubMax()) });
+});
 
 const side = el(
   'section',

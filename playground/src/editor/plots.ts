@@ -25,7 +25,11 @@ export class PlotPanel {
   private frame = 0;
   private playerLength = 1;
 
-  constructor(private readonly root: HTMLElement) {}
+  /** `onSeek(frame)` is called when a plot is clicked or dragged on. */
+  constructor(
+    private readonly root: HTMLElement,
+    private readonly onSeek: (frame: number) => void = () => {},
+  ) {}
 
   /** Replaces the plots. */
   set(plots: readonly PlotData[]): void {
@@ -94,6 +98,22 @@ export class PlotPanel {
       }
       this.root.append(box);
       this.drawn.push({ data, canvas, readouts, min, max });
+      // Clicking or dragging on a plot seeks the player to the frame under the pointer.
+      canvas.title = 'Click or drag to seek';
+      const seekAt = (e: PointerEvent): void => {
+        const r = canvas.getBoundingClientRect();
+        const u = Math.min(1, Math.max(0, (e.clientX - r.left - PAD) / (r.width - 2 * PAD)));
+        const plotFrame = u * Math.max(0, data.length - 1);
+        const frame = data.sameBase || this.playerLength <= 1 ? plotFrame : (plotFrame / Math.max(1, data.length - 1)) * (this.playerLength - 1);
+        this.onSeek(Math.round(frame));
+      };
+      canvas.addEventListener('pointerdown', (e) => {
+        canvas.setPointerCapture(e.pointerId);
+        seekAt(e);
+      });
+      canvas.addEventListener('pointermove', (e) => {
+        if (canvas.hasPointerCapture(e.pointerId)) seekAt(e);
+      });
     }
     this.redraw();
   }

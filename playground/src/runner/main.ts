@@ -197,6 +197,9 @@ function load(cmd: LoadCommand): boolean {
     }
     if (base !== undefined && !Array.isArray(base)) throw new TypeError(`plot: base must be an array of numbers, got ${safeString(base)}`);
     const existing = plots.findIndex((p) => p.name === name);
+    const prev = plots[existing];
+    // The same registration again (e.g. from a frame action) changes nothing.
+    if (prev && prev.stream === stream && prev.base === base) return;
     const req = { name, stream, base };
     if (existing >= 0) plots[existing] = req;
     else plots.push(req);
