@@ -9,7 +9,7 @@ import { examples, exampleBySlug, type Example } from '../shared/examples.js';
 import type { FromRunner, PlotData, ProgramError, TransportState } from '../shared/protocol.js';
 import { createEditor } from './editor.js';
 import { PlotPanel } from './plots.js';
-import { RunnerHost } from './runner-host.js';
+import { RunnerHost, WATCHDOG_MS } from './runner-host.js';
 
 /** Frames the scrubber spans for an infinite stream. */
 const INFINITE_SCRUB = 600;
@@ -189,6 +189,8 @@ let wantPlaying = true;
 let scrubbing = false;
 /** Set when the watchdog restarted the runner: its notice stays until the next run by the user. */
 let keepRestartNotice = false;
+/** Whether some program has run, i.e. whether there is a last good program on the canvas. */
+let anyGood = false;
 
 function showToast(text: string): void {
   toast.textContent = text;
@@ -211,7 +213,14 @@ function setError(e: ProgramError | null, extra: readonly string[] = []): void {
     message.addEventListener('click', () => editor.goToLine(line));
   }
   errorPanel.append(message);
-  const note = e.phase === 'timeout' ? '' : e.phase === 'frame' ? 'The player paused at this frame.' : 'The last good program keeps playing.';
+  const note =
+    e.phase === 'timeout'
+      ? ''
+      : e.phase === 'frame'
+        ? 'The player paused at this frame.'
+        : anyGood
+          ? 'The last good program keeps playing.'
+          : 'Nothing is running yet: fix the error to see the program.';
   if (note) errorPanel.append(el('div', { class: 'muted' }, note));
   if (extra.length) errorPanel.append(el('pre', { class: 'error-output' }, extra.slice(-50).join('\n')));
 }
@@ -261,7 +270,7 @@ const host = new RunnerHost(runnerBox, runnerLocation, {
     keepRestartNotice = true;
     setStatus('restarted');
     setError({
-      message: `The program did not respond for ${2} s (an endless loop?), so the runner was restarted${pendingLoad ? ' with the last good program' : ''}.`,
+      message: `The program did not respond for ${WATCHDOG_MS / 1000} s (an endless loop?), so the runner was restarted${pendingLoad ? ' with the last good program' : ''}.`,
       phase: 'timeout',
       line: null,
       column: null,
@@ -278,6 +287,7 @@ function onRunnerMessage(msg: FromRunner): void {
       break;
     case 'loaded':
       lastLoadOk = msg.ok;
+      if (msg.ok) anyGood = true;
       setStatus(msg.ok ? 'ok' : 'error');
       document.documentElement.dataset['lastLoad'] = msg.ok ? 'ok' : 'error';
       if (msg.ok) {
@@ -285,6 +295,7 @@ function onRunnerMessage(msg: FromRunner): void {
       } else setError(msg.error, msg.output);
       break;
     case 'error':
+      setStatus('error');
       setError(msg.error);
       break;
     case 'print':
