@@ -59,7 +59,9 @@ export class PlotPanel {
         key.className = 'plot-key';
         key.style.color = COLORS[k % COLORS.length] as string;
         const value = document.createElement('b');
-        key.append(`${s.label} `, value);
+        // A scalar's only series needs no label: its value says it all.
+        if (s.label !== 'value') key.append(`${s.label} `);
+        key.append(value);
         readouts.push(value);
         caption.append(' ', key);
       });
