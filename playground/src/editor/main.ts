@@ -356,16 +356,11 @@ function run(options: { frame?: number } = {}): void {
 // ---------------------------------------------------------------- editor
 
 let autorunTimer: number | undefined;
-let saveTimer: number | undefined;
 const editor = createEditor(editorHost, '', {
   changed(source) {
-    window.clearTimeout(saveTimer);
+    // Saved at once (a small synchronous write), so switching examples right after an edit keeps it.
     const slug = current?.slug;
-    saveTimer = window.setTimeout(() => {
-      if (!slug) return;
-      const original = exampleBySlug(slug)?.source;
-      writeStorage(storageKey(slug), source === original ? null : source);
-    }, 300);
+    if (slug && !suppressAutorun) writeStorage(storageKey(slug), source === exampleBySlug(slug)?.source ? null : source);
     if (suppressAutorun) return;
     window.clearTimeout(autorunTimer);
     if (autorun.checked) autorunTimer = window.setTimeout(() => run(), AUTORUN_DEBOUNCE_MS);
