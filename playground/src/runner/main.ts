@@ -18,6 +18,9 @@ import { exampleBySlug } from '../shared/examples.js';
 import { TAG, isProtocolMessage, type FromRunnerBody, type LoadCommand, type PlotData, type ProgramError, type ToRunner, type TransportState } from '../shared/protocol.js';
 import { ProgramFailure, evaluate, messageOf, toProgramError, transpile } from './evaluate.js';
 import { samplePlot } from './plots.js';
+import { Scope, currentScope, installScopes, native, setCurrentScope } from './scope.js';
+
+installScopes();
 
 /** Canvas size in CSS pixels (pixel ratio 1: deterministic screenshots). */
 export const WIDTH = 640;
@@ -46,6 +49,8 @@ interface Live {
   readonly plots: PlotRequest[];
   readonly runBase: () => Base | null;
   readonly unsubscribe: (() => void)[];
+  /** Timers and listeners the program registered. */
+  readonly scope: Scope;
 }
 
 let live: Live | null = null;
@@ -62,7 +67,7 @@ function queuePrint(lines: readonly string[], reset: boolean): void {
   printQueue.push(...lines);
   if (printScheduled) return;
   printScheduled = true;
-  setTimeout(() => {
+  native.setTimeout(() => {
     printScheduled = false;
     const lines = printQueue;
     const r = printReset;
@@ -146,6 +151,7 @@ function samplePlots(l: Live): void {
 
 function disposeLive(l: Live): void {
   for (const u of l.unsubscribe) u();
+  l.scope.dispose();
   try {
     if (l.handle && l.handle !== l.player) l.handle.stop();
   } catch {
@@ -160,7 +166,7 @@ function disposeLive(l: Live): void {
 }
 
 function afterTwoFrames(fn: () => void): void {
-  requestAnimationFrame(() => requestAnimationFrame(fn));
+  native.requestAnimationFrame(() => native.requestAnimationFrame(fn));
 }
 
 function fail(id: number, error: ProgramError, output: readonly string[]): void {
@@ -225,6 +231,10 @@ function load(cmd: LoadCommand): boolean {
   const shownForTests: { scene?: THREE.Scene; camera?: THREE.Camera } = {};
   let result: unknown;
   buildSink = (line) => output.push(line);
+  // What the program registers while it builds belongs to it (and goes if it fails).
+  const scope = new Scope();
+  const outerScope = currentScope();
+  setCurrentScope(scope);
   try {
     const code = transpile(cmd.source);
     const mod = evaluate(code, modules, plotGlobal);
@@ -314,6 +324,7 @@ function load(cmd: LoadCommand): boolean {
       plots,
       runBase: () => runBase,
       unsubscribe: [],
+      scope,
     };
   } catch (err) {
     if (stage) {
@@ -325,15 +336,19 @@ function load(cmd: LoadCommand): boolean {
         // The failed program's cleanup cannot fail the report of its error.
       }
     }
+    scope.dispose();
     fail(cmd.id, toProgramError(err, 'build'), output);
     return false;
   } finally {
     buildSink = null;
+    setCurrentScope(outerScope);
   }
 
   // Swap: the new canvas replaces the old one; the old program is disposed.
   const old = live;
   live = candidate;
+  // From now on, callbacks outside any program callback (runner commands) register for this one.
+  setCurrentScope(scope);
   // Test hook (tests/e2e): the live program's stage and the scene and camera it shows.
   (window as { __kinemaRunner?: unknown }).__kinemaRunner = { stage: candidate.stage, ...shownForTests };
   stageEl.replaceChildren(candidate.canvas);
@@ -443,7 +458,7 @@ if (embedded) {
       if (msg.type !== 'load' && msg.type !== 'export' && msg.type !== 'ping') reportState();
     }
   });
-  setInterval(() => post({ type: 'heartbeat' }), 500);
+  native.setInterval(() => post({ type: 'heartbeat' }), 500);
   post({ type: 'probe', localStorage: probeStorage() });
   post({ type: 'hello' });
 } else {
