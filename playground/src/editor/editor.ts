@@ -109,9 +109,27 @@ function renderHover(info: HoverInfo): { dom: HTMLElement } {
 
 /** Makes the editor in `parent`. */
 export function createEditor(parent: HTMLElement, initial: string, callbacks: EditorCallbacks): CodeEditor {
-  const inner = new Worker(new URL('./ts-worker.ts', import.meta.url), { type: 'module' });
-  const worker = Comlink.wrap(inner) as unknown as WorkerShape;
   let typesOk = false;
+  // The worker (TypeScript and all declarations, several MB) starts once the page is idle, so the
+  // editor and the runner load first; until it is ready the extensions get empty answers.
+  let remote: WorkerShape | null = null;
+  const started = new Promise<WorkerShape>((resolve) => {
+    const start = (): void => {
+      const inner = new Worker(new URL('./ts-worker.ts', import.meta.url), { type: 'module' });
+      remote = Comlink.wrap(inner) as unknown as WorkerShape;
+      resolve(remote);
+    };
+    if (typeof requestIdleCallback === 'function') requestIdleCallback(start, { timeout: 1500 });
+    else setTimeout(start, 300);
+  });
+  const ready = (): WorkerShape | null => (typesOk ? remote : null);
+  const worker = {
+    initialize: async () => (await started).initialize(),
+    updateFile: async (a: { path: string; code: string }) => ready()?.updateFile(a),
+    getLints: async (a: { path: string; diagnosticCodesToIgnore: number[] }) => (await ready()?.getLints(a)) ?? [],
+    getAutocompletion: async (a: Parameters<WorkerShape['getAutocompletion']>[0]) => (await ready()?.getAutocompletion(a)) ?? null,
+    getHover: async (a: { path: string; pos: number }) => (await ready()?.getHover(a)) ?? undefined,
+  } as unknown as WorkerShape;
 
   // Re-lints when the error changes (forceLinting alone only hurries a lint already scheduled).
   const runtimeLint = linter(
@@ -163,10 +181,12 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
   view.dom.setAttribute('data-testid', 'editor');
 
   const typesReady = (async () => {
-    await worker.initialize();
-    // The sync extension only sends edits; send the current text once the environment exists.
-    await worker.updateFile({ path: PROGRAM_PATH, code: view.state.doc.toString() });
+    const w = await started;
+    await w.initialize();
+    // The sync extension's edits were dropped until now: from here they go through (in order,
+    // after this), and the current text is sent once.
     typesOk = true;
+    await w.updateFile({ path: PROGRAM_PATH, code: view.state.doc.toString() });
     view.dispatch({ effects: relintEffect.of(null) });
     forceLinting(view);
     document.documentElement.dataset['types'] = 'ready';
