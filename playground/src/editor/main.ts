@@ -257,6 +257,10 @@ function renderTransport(): void {
  * abandon for a fresh one. `?runner=same` turns this off.
  */
 function runnerLocation(n: number, sameSite: boolean): string {
+  // A deployment can serve the runner from a site of its own (like a user-content domain):
+  // VITE_RUNNER_URL at build time, e.g. https://run.example.org/playground/runner.html.
+  const configured = import.meta.env['VITE_RUNNER_URL'] as string | undefined;
+  if (configured && !sameSite) return configured;
   const url = new URL('./runner.html', location.href);
   url.search = '';
   url.hash = '';
