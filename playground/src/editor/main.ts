@@ -257,10 +257,11 @@ function renderTransport(): void {
  * abandon for a fresh one. `?runner=same` turns this off.
  */
 function runnerLocation(n: number, sameSite: boolean): string {
-  // A deployment can serve the runner from a site of its own (like a user-content domain):
-  // VITE_RUNNER_URL at build time, e.g. https://run.example.org/playground/runner.html.
+  // A deployment can serve the runner from sites of its own (like a user-content domain):
+  // VITE_RUNNER_URL at build time, e.g. https://r{n}.run.example.org/runner.html ({n}: a fresh
+  // site per restart, since a new frame of a hung site would join its hung process).
   const configured = import.meta.env['VITE_RUNNER_URL'] as string | undefined;
-  if (configured && !sameSite) return configured;
+  if (configured && !sameSite) return configured.replace('{n}', String(n));
   const url = new URL('./runner.html', location.href);
   url.search = '';
   url.hash = '';
