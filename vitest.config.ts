@@ -1,8 +1,9 @@
 import { defineConfig } from 'vitest/config';
 
 /**
- * Two projects: `unit` (node: unit, property and type tests of core and webgl, demo values) and
- * `e2e` (node-side puppeteer against the built playground in Debian Chromium).
+ * Three projects: `unit` (node: unit, property and type tests of core and webgl, demo values),
+ * `playground` (node: the playground's pure parts: transpile/evaluate, plots, gallery metadata)
+ * and `e2e` (node-side puppeteer against the built playground in Debian Chromium).
  */
 export default defineConfig({
   resolve: { conditions: ['kinema-source'] },
@@ -16,6 +17,14 @@ export default defineConfig({
           environment: 'node',
           include: ['tests/unit/**/*.test.ts'],
           typecheck: { enabled: true, include: ['tests/unit/**/*.test-d.ts'], tsconfig: 'tests/tsconfig.json' },
+        },
+      },
+      {
+        extends: true,
+        test: {
+          name: 'playground',
+          environment: 'node',
+          include: ['playground/src/**/*.test.ts'],
         },
       },
       {

@@ -150,12 +150,22 @@ describe('editor page', () => {
 
     const panel = await page.$eval('[data-testid="error-panel"]', (el) => (el as HTMLElement).innerText);
     expect(panel).toContain(`line ${PLOT_LINE}`);
-    // The lint marker sits on that line (a range in the text or the gutter marker).
-    await page.waitForSelector('[data-testid="editor"] .cm-lintRange-error, [data-testid="editor"] .cm-lint-marker-error', { timeout: 30_000 });
+    // The lint marker sits on that line: an error range inside it, and a marker in the gutter.
+    const marked = await page
+      .waitForFunction(
+        (line: number) => document.querySelectorAll('[data-testid="editor"] .cm-line')[line - 1]?.querySelector('.cm-lintRange-error') != null,
+        { timeout: 30_000, polling: 50 },
+        PLOT_LINE,
+      )
+      .then(
+        () => true,
+        () => false,
+      );
     const markedLines = await page.$$eval('[data-testid="editor"] .cm-line', (lines) =>
       lines.flatMap((line, i) => (line.querySelector('.cm-lintRange-error') ? [i + 1] : [])),
     );
-    expect(markedLines).toContain(PLOT_LINE);
+    expect(marked, `an error range on line ${PLOT_LINE}; ranges are on lines [${markedLines.join(', ')}]`).toBe(true);
+    expect(await page.$('[data-testid="editor"] .cm-lint-marker-error')).not.toBeNull();
     // The runner still shows the last good program's frame.
     expect(compareImages(await canvasPixels(await runner(page)), good).differing).toBe(0);
 
