@@ -6,12 +6,16 @@
 import { createTimeline, frames, linear, numberInterp, vec3Interp, type Stream, type Vec3 } from '@kinema/core';
 import { gsap } from 'gsap';
 import { Group, Tween } from '@tweenjs/tween.js';
-import { createTimeline as animeTimeline, type AnimationParams } from 'animejs';
+import { createTimeline as animeTimeline, engine as animeEngine, type AnimationParams } from 'animejs';
 import type { Variant, Workload } from './harness.js';
 
 // GSAP's ticker would advance the global timeline in real time; the bench drives it instead.
 gsap.ticker.remove(gsap.updateRoot);
 gsap.ticker.sleep();
+// anime.js's engine would tick on setImmediate in Node, spinning between runs and keeping the
+// process alive; the bench seeks its timelines itself.
+animeEngine.useDefaultMainLoop = false;
+animeEngine.pause();
 
 const COUNT = 10_000;
 const FRAMES = 600;
@@ -251,6 +255,12 @@ function animations(props: 1 | 3): Workload {
       variant('anime.js v4 timeline .seek', 'peer', animePrepare, animeStep),
     ],
   };
+}
+
+/** Puts the peers' own tickers to sleep (GSAP wakes its ticker when tweens are made; it would keep Node alive). */
+export function stopPeerTickers(): void {
+  gsap.ticker.sleep();
+  animeEngine.pause();
 }
 
 export const w6a = (): Workload => animations(1);

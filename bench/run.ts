@@ -5,13 +5,20 @@
  *
  * Usage: `npm run bench` (all), `npm run bench -- W2 W6a` (some, no JSON written).
  * Environment: `BENCH_ROUNDS` (default 7), `BENCH_WARMUP` (default 2).
+ *
+ * The script builds the packages and compiles the bench with tsc, then runs plain Node on the
+ * output, so Kinema is measured as a consumer gets it (`dist/`, like the peers' published
+ * builds). Not through tsx: its esbuild transform keeps function names by wrapping every
+ * function expression in a `__name(…)` call, which costs about half a microsecond per closure
+ * created and would be charged to the generic path.
  */
 import { writeFileSync } from 'node:fs';
 import { cpus, totalmem } from 'node:os';
+import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { measure, table, type Workload, type WorkloadResult } from './harness.js';
 import { w1, w1n, w2, w2n, w3, w4, w5, w7, w7c } from './sampling.js';
-import { w6a, w6b } from './animations.js';
+import { stopPeerTickers, w6a, w6b } from './animations.js';
 import { w8 } from './access.js';
 
 const all: Record<string, () => Workload> = { W1: w1, W2: w2, W3: w3, W4: w4, W5: w5, W6a: w6a, W6b: w6b, W7: w7, W7c: w7c, W8: w8, W1n: w1n, W2n: w2n };
@@ -33,6 +40,7 @@ for (const id of ids) {
   const t0 = Date.now();
   const w = (all[id] as () => Workload)();
   const r = await measure(w, rounds, warmup, log);
+  stopPeerTickers();
   results.push(r);
   for (const line of table(r, id === 'W8' ? 'ratio to 1e3' : 'ratio to hand')) log(line);
   log(`  (${((Date.now() - t0) / 1000).toFixed(1)} s)\n`);
@@ -63,7 +71,9 @@ const seconds = (Date.now() - began) / 1000;
 log(`\ntotal ${seconds.toFixed(0)} s`);
 
 if (picked.length === 0) {
-  const file = fileURLToPath(new URL('./results.json', import.meta.url));
+  // `npm run bench` runs the tsc output in bench/.out; the results sit next to the sources.
+  const here = dirname(fileURLToPath(import.meta.url));
+  const file = join(basename(here) === '.out' ? dirname(here) : here, 'results.json');
   const json = {
     date: new Date().toISOString(),
     node: process.version,

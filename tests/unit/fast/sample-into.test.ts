@@ -56,6 +56,22 @@ function flatExact(x: NumericStream, base: readonly number[], out: ArrayLike<num
 }
 
 describe('linear kernels are bit-exact with the generic path', () => {
+  test('numberInterp on typed bases, ascending (split at 0.5, two plain loops) or in any order', () => {
+    fc.assert(
+      fc.property(finite, finite, params, fc.boolean(), (a, b, values, ascending) => {
+        const base = ascending ? [...values].sort((p, q) => p - q) : values;
+        const x = linear(numberInterp, a, b);
+        const out = sampleInto(x, typedBase(base), new Float64Array(base.length));
+        return flatExact(x, base, out);
+      }),
+    );
+    // The split sits exactly at 0.5 and at the ends.
+    for (const base of [[0.5, 0.5, 1], [0, 0.25, 0.4999999999999999], [0.5], [], [-3, 0.5, 9], [0.7, 0.2]]) {
+      const x = linear(numberInterp, 0.1, 0.7);
+      expect(flatExact(x, base, sampleInto(x, typedBase(base), new Float64Array(base.length)))).toBe(true);
+    }
+  });
+
   test.each([
     ['numberInterp', numberInterp, 1.5, -2.25],
     ['vec2Interp', vec2Interp, [0, 1], [3, -1]],

@@ -133,3 +133,128 @@ describe('errors name the function and the value', () => {
     expect(f).toThrow(message);
   });
 });
+
+describe('runs of linear bindings', () => {
+  /** A random binding: a linear scalar, a linear vec3, a Bézier vec3 or a mapped scalar, eased or not. */
+  const binding = fc.record({
+    kind: fc.constantFrom('lin1', 'lin3', 'bez3', 'map1'),
+    a: fc.double({ min: -5, max: 5, noNaN: true }),
+    b: fc.double({ min: -5, max: 5, noNaN: true }),
+    start: fc.double({ min: 0, max: 3, noNaN: true }),
+    duration: fc.double({ min: 0.1, max: 3, noNaN: true }),
+    eased: fc.boolean(),
+    target: fc.nat(3),
+  });
+  type B = { kind: string; a: number; b: number; start: number; duration: number; eased: boolean; target: number };
+  const streamOf = (b: B) =>
+    b.kind === 'lin1'
+      ? linear(numberInterp, b.a, b.b)
+      : b.kind === 'map1'
+        ? map(linear(numberInterp, b.a, b.b), (v: number) => 2 * v)
+        : b.kind === 'lin3'
+          ? linear(vec3Interp, [b.a, b.b, 1], [b.b, b.a, -1])
+          : bezier(vec3Interp, [b.a, 0, 0], [b.b, 1, 0], [0, b.a, 1], [1, 1, b.b]);
+
+  /** The reference: write every binding in order through frames(x, [u]). */
+  function reference(bs: readonly B[], t: number): Record<string, number>[] {
+    const objs = [0, 1, 2, 3].map(() => ({ x: NaN, y: NaN, z: NaN }) as Record<string, number>);
+    for (const b of bs) {
+      let v = u(t, b.start, b.duration);
+      if (b.eased) v = easings.cubicInOut(v);
+      const f = at(streamOf(b) as never, v) as number | Vec3;
+      const o = objs[b.target]!;
+      if (typeof f === 'number') o['x'] = f;
+      else [o['x'], o['y'], o['z']] = f;
+    }
+    return objs;
+  }
+
+  test('any mix of bindings, with removals, writes what frames(x, [u]) gives, in order', () => {
+    fc.assert(
+      fc.property(
+        fc.array(binding, { minLength: 1, maxLength: 30 }),
+        fc.array(fc.nat(29), { maxLength: 6 }),
+        fc.array(fc.double({ min: -1, max: 7, noNaN: true }), { minLength: 1, maxLength: 5 }),
+        (bs, removals, times) => {
+          const tl = createTimeline();
+          const objs = [0, 1, 2, 3].map(() => ({ x: NaN, y: NaN, z: NaN }) as Record<string, number>);
+          const handles = bs.map((b) => {
+            const opts = { start: b.start, duration: b.duration, ...(b.eased ? { ease: easings.cubicInOut } : {}) };
+            const x = streamOf(b);
+            return b.kind.endsWith('3')
+              ? tl.add(x as ReturnType<typeof linear<Vec3>>, objs[b.target]!, ['x', 'y', 'z'], opts)
+              : tl.add(x as ReturnType<typeof linear<number>>, objs[b.target]!, 'x', opts);
+          });
+          tl.seek(times[0]!); // builds the plan before the removals
+          const kept = bs.filter((_, i) => !removals.includes(i));
+          for (const i of new Set(removals)) if (i < handles.length) tl.remove(handles[i]!);
+          return times.every((t) => {
+            for (const o of objs) o['x'] = o['y'] = o['z'] = NaN;
+            tl.seek(t);
+            const want = reference(kept, t);
+            return objs.every((o, j) =>
+              (['x', 'y', 'z'] as const).every((k) => {
+                const got = o[k]!;
+                const w = want[j]![k]!;
+                return Object.is(got, w) || Math.abs(got - w) <= 1e-12; // exact for linear, 1e-15-ish for the Bézier kernel
+              }),
+            );
+          });
+        },
+      ),
+    );
+  });
+
+  test('linear bindings are exact, and bindings added after a seek join the plan', () => {
+    const tl = createTimeline();
+    const o = { x: NaN, y: NaN, z: NaN };
+    const x = linear(vec3Interp, [0.1, 0.2, 0.3], [0.7, -0.4, 3]);
+    tl.add(x, o, ['x', 'y', 'z'], { duration: 3 });
+    for (const t of [0, 0.3, 1.5, 1.6, 2.9, 3]) {
+      tl.seek(t);
+      expect([o.x, o.y, o.z]).toEqual(at(x, u(t, 0, 3)));
+    }
+    const p = { x: NaN };
+    tl.add(linear(numberInterp, 1, 2), p, 'x', { start: 1 });
+    tl.seek(1.5);
+    expect(p.x).toBe(1.5);
+    expect([o.x, o.y, o.z]).toEqual(at(x, 0.5));
+  });
+
+  test('keys that are not identifiers are written as they are', () => {
+    const tl = createTimeline();
+    const o: Record<string, number> = {};
+    const keys = ['a"b', "c'd\\", '0', 'line\nbreak'];
+    tl.add(linear(numberInterp, 0, 2), o, keys[0]!);
+    tl.add(linear({ ...vec3Interp }, [0, 0, 0], [2, 4, 6]), o, keys.slice(1));
+    tl.seek(0.5);
+    expect(o).toEqual({ 'a"b': 1, "c'd\\": 1, '0': 2, 'line\nbreak': 3 });
+  });
+
+  test('without code generation (a Content-Security-Policy) the same values are written', async () => {
+    const { vi } = await import('vitest');
+    const original = globalThis.Function;
+    vi.resetModules();
+    let refused = 0;
+    const blocked = function () {
+      refused++;
+      throw new EvalError('Refused to evaluate a string as JavaScript');
+    } as unknown as FunctionConstructor;
+    globalThis.Function = blocked;
+    try {
+      const core = await import('@kinema/core');
+      const tl = core.createTimeline();
+      const objs = [{ x: NaN, y: NaN }, { x: NaN, y: NaN }];
+      tl.add(core.linear(core.vec2Interp, [0, 10], [1, 20]), objs[0]!, ['x', 'y'], { duration: 2 });
+      tl.add(core.linear(core.numberInterp, 5, 6), objs[1]!, 'x', { ease: core.easings.quadIn });
+      tl.seek(1);
+      expect(objs).toEqual([{ x: 0.5, y: 15 }, { x: 6, y: NaN }]);
+      tl.seek(0.5);
+      expect(objs[1]!.x).toBe(5.25);
+      expect(refused).toBeGreaterThan(0);
+    } finally {
+      globalThis.Function = original;
+      vi.resetModules();
+    }
+  });
+});

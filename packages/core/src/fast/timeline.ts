@@ -11,13 +11,21 @@
  * the first value, after its end the last. Stagger by giving bindings different starts.
  *
  * Laws (tested): after `seek(t)`, `target[key]` equals `frames(x, [u]).at(0)` for each binding
- * (a tuple stream with a kernel agrees within about 1e-15 relative, as `sampleInto` does);
- * bindings are written in the order they were added; a removed binding is never written again.
+ * (exactly for `linear` streams; a curve stream with a kernel agrees within about 1e-15 relative,
+ * as `sampleInto` does); bindings are written in the order they were added; a removed binding is
+ * never written again.
+ *
+ * How a seek is fast: consecutive `linear` bindings over a flat dictionary with the same keys
+ * (the tween case) form a run whose starts, inverse durations and coefficients sit in flat arrays;
+ * one loop per run evaluates `lerp` inline and stores each key by name. The loop is generated once
+ * per key set with `new Function`, so every store is a monomorphic named store rather than a
+ * keyed store through a variable key; where a Content-Security-Policy forbids `new Function`, the
+ * same loop with keyed stores is used. Other bindings go through their kernel or `point`.
  * @module
  */
 import { checkFinite, checkFunction, show } from '../errors.js';
 import type { Easing } from '../stream/ease.js';
-import { kernelOf, type Kernel } from '../stream/fill.js';
+import { kernelOf, linearCoefficientsOf, type Kernel } from '../stream/fill.js';
 import { checkStream, type Fill, type Stream } from '../stream/stream.js';
 
 /** Timing of one binding (see {@link Timeline.add}). */
@@ -69,6 +77,75 @@ export interface Timeline {
 
 type Target = Record<string, unknown>;
 
+/** The loop of a linear run (see the module notes): writes the `n` bindings of a run at time `t`. */
+type RunWriter = (t: number, n: number, S: number[], I: number[], C: number[], T: Target[], E: (Easing | null)[]) => void;
+
+/** Consecutive linear bindings with the same keys and easing presence. */
+interface LinearRun {
+  readonly linear: true;
+  readonly signature: string;
+  readonly write: RunWriter;
+  readonly S: number[];
+  readonly I: number[];
+  readonly C: number[];
+  readonly T: Target[];
+  readonly E: (Easing | null)[];
+}
+
+/** Consecutive other bindings, written one by one. */
+interface SlotRun {
+  readonly linear: false;
+  readonly slots: Slot[];
+}
+
+const writers = new Map<string, RunWriter>();
+let generated: boolean | undefined;
+
+/** The loop for `keys`, generated once per key set (keyed stores when code generation is off). */
+function runWriter(keys: readonly string[], eased: boolean, signature: string): RunWriter {
+  const known = writers.get(signature);
+  if (known) return known;
+  const w = keys.length;
+  let write: RunWriter | undefined;
+  if (generated !== false) {
+    const lo: string[] = [];
+    const hi: string[] = [];
+    keys.forEach((key, k) => {
+      const name = JSON.stringify(key);
+      lo.push(`o[${name}] = C[c + ${3 * k}] + C[c + ${3 * k + 2}] * u;`);
+      hi.push(`o[${name}] = C[c + ${3 * k + 1}] - C[c + ${3 * k + 2}] * s;`);
+    });
+    const body = `"use strict";
+for (let i = 0; i < n; i++) {
+  let u = (t - S[i]) * I[i];
+  u = u <= 0 ? 0 : u >= 1 ? 1 : u;
+  ${eased ? 'const e = E[i]; if (e !== null) u = e(u);' : ''}
+  const o = T[i], c = ${3 * w} * i;
+  if (u < 0.5) { ${lo.join(' ')} } else { const s = 1 - u; ${hi.join(' ')} }
+}`;
+    try {
+      write = new Function('t', 'n', 'S', 'I', 'C', 'T', 'E', body) as RunWriter;
+      generated = true;
+    } catch {
+      generated = false;
+    }
+  }
+  write ??= (t, n, S, I, C, T, E) => {
+    for (let i = 0; i < n; i++) {
+      let u = (t - (S[i] as number)) * (I[i] as number);
+      u = u <= 0 ? 0 : u >= 1 ? 1 : u;
+      const e = E[i] as Easing | null;
+      if (e !== null) u = e(u);
+      const o = T[i] as Target;
+      for (let k = 0, c = 3 * w * i; k < w; k++, c += 3) {
+        o[keys[k] as string] = u < 0.5 ? (C[c] as number) + (C[c + 2] as number) * u : (C[c + 1] as number) - (C[c + 2] as number) * (1 - u);
+      }
+    }
+  };
+  writers.set(signature, write);
+  return write;
+}
+
 /** One binding; every instance has the same shape so the seek loop stays monomorphic. */
 class Slot implements Binding {
   index: number;
@@ -82,6 +159,7 @@ class Slot implements Binding {
     readonly fill: Fill | null,
     readonly kernel: Kernel | null,
     readonly width: number,
+    readonly linear: Float64Array | null,
     readonly target: Target,
     readonly key: string,
     readonly keys: readonly string[],
@@ -112,6 +190,8 @@ export function createTimeline(): Timeline {
   const oneArray: number[] = [0];
   let scratch = new Float64Array(4);
   let time = 0;
+  // Null after a removal until the next seek rebuilds it.
+  let runs: (LinearRun | SlotRun)[] | null = [];
 
   function add(stream: Stream<number> | Stream<ArrayLike<number>>, target: object, keyOrKeys: string | readonly string[], options: BindingOptions = {}): Binding {
     checkStream('Timeline.add', 'stream', stream);
@@ -152,9 +232,44 @@ export function createTimeline(): Timeline {
       if (width > scratch.length) scratch = new Float64Array(width);
     }
     const kernel = fill !== null ? (kernelOf(fill) ?? null) : null;
-    const slot = new Slot(start, duration, ease, point, fill, kernel, width, target as Target, key, keys, slots.length);
+    const C = s.fill ? linearCoefficientsOf(s.fill) : undefined;
+    const linear = C !== undefined && C.length === 3 * keys.length ? C : null;
+    const slot = new Slot(start, duration, ease, point, fill, kernel, width, linear, target as Target, key, keys, slots.length);
     slots.push(slot);
+    if (runs !== null) place(runs, slot);
     return slot;
+  }
+
+  /** Appends `slot` to the plan: to the last run when it fits, else as a new run. */
+  function place(plan: (LinearRun | SlotRun)[], slot: Slot): void {
+    const last = plan[plan.length - 1];
+    if (slot.linear === null) {
+      if (last !== undefined && !last.linear) last.slots.push(slot);
+      else plan.push({ linear: false, slots: [slot] });
+      return;
+    }
+    const eased = slot.ease !== null;
+    const signature = `${eased ? 'e' : 'p'}${JSON.stringify(slot.keys)}`;
+    let run: LinearRun;
+    if (last !== undefined && last.linear && last.signature === signature) run = last;
+    else {
+      run = { linear: true, signature, write: runWriter(slot.keys, eased, signature), S: [], I: [], C: [], T: [], E: [] };
+      plan.push(run);
+    }
+    run.S.push(slot.start);
+    run.I.push(slot.inv);
+    for (let k = 0; k < slot.linear.length; k++) run.C.push(slot.linear[k] as number);
+    run.T.push(slot.target);
+    run.E.push(slot.ease);
+  }
+
+  /** The plan of runs, rebuilt after a removal. */
+  function plan(): (LinearRun | SlotRun)[] {
+    if (runs === null) {
+      runs = [];
+      for (const slot of slots) place(runs, slot);
+    }
+    return runs;
   }
 
   function remove(binding: Binding): boolean {
@@ -165,20 +280,29 @@ export function createTimeline(): Timeline {
     slots.splice(i, 1);
     for (let j = i; j < slots.length; j++) (slots[j] as Slot).index = j;
     binding.index = -1;
+    runs = null;
     return true;
   }
 
   function clear(): void {
     for (const s of slots) s.index = -1;
     slots.length = 0;
+    runs = [];
   }
 
   function seek(t: number): void {
     checkFinite('Timeline.seek', 't', t);
     time = t;
-    const n = slots.length;
+    for (const run of plan()) {
+      if (run.linear) run.write(t, run.T.length, run.S, run.I, run.C, run.T, run.E);
+      else writeSlots(run.slots, t);
+    }
+  }
+
+  function writeSlots(list: Slot[], t: number): void {
+    const n = list.length;
     for (let i = 0; i < n; i++) {
-      const s = slots[i] as Slot;
+      const s = list[i] as Slot;
       let u = (t - s.start) * s.inv;
       u = u <= 0 ? 0 : u >= 1 ? 1 : u;
       if (s.ease !== null) u = s.ease(u);

@@ -148,11 +148,26 @@ export type Vec3 = readonly [number, number, number];
 export type Vec4 = readonly [number, number, number, number];
 
 function vecInterp<V extends readonly number[]>(size: number): Interp<V> {
-  const interp = (t: number, a: V, b: V): V => {
-    const out = new Array<number>(size);
-    for (let k = 0; k < size; k++) out[k] = lerp(t, a[k] as number, b[k] as number);
-    return out as unknown as V;
-  };
+  // Array literals for the common sizes: packed double arrays, allocated in one step.
+  const interp =
+    size === 2
+      ? (t: number, a: V, b: V): V => [lerp(t, a[0] as number, b[0] as number), lerp(t, a[1] as number, b[1] as number)] as unknown as V
+      : size === 3
+        ? (t: number, a: V, b: V): V =>
+            [lerp(t, a[0] as number, b[0] as number), lerp(t, a[1] as number, b[1] as number), lerp(t, a[2] as number, b[2] as number)] as unknown as V
+        : size === 4
+          ? (t: number, a: V, b: V): V =>
+              [
+                lerp(t, a[0] as number, b[0] as number),
+                lerp(t, a[1] as number, b[1] as number),
+                lerp(t, a[2] as number, b[2] as number),
+                lerp(t, a[3] as number, b[3] as number),
+              ] as unknown as V
+          : (t: number, a: V, b: V): V => {
+              const out: number[] = [];
+              for (let k = 0; k < size; k++) out.push(lerp(t, a[k] as number, b[k] as number));
+              return out as unknown as V;
+            };
   const interpInto = (out: V, t: number, a: V, b: V): V => {
     const o = out as unknown as number[];
     for (let k = 0; k < size; k++) o[k] = lerp(t, a[k] as number, b[k] as number);

@@ -16,6 +16,7 @@
  * and de Casteljau round differently; `sample` stays the reference for exact endpoints).
  * @module
  */
+import { splitAtHalf } from '../fast/typed-base.js';
 import type { Interp } from '../interp/interp.js';
 import type { Base, Fill, NumericArray } from './stream.js';
 
@@ -39,6 +40,17 @@ export function markKernel(fill: Kernel): Fill {
 /** The fill as a {@link Kernel} when it is one of this library's, else `undefined` (a user's). */
 export function kernelOf(fill: Fill): Kernel | undefined {
   return kernels.has(fill) ? (fill as Kernel) : undefined;
+}
+
+const linears = new WeakMap<object, Float64Array>();
+
+/**
+ * The coefficients `[a0, b0, d0, a1, b1, d1, …]` (`d = b - a`, one triple per component) of a
+ * `linear` kernel over a flat dictionary, else `undefined`. `createTimeline` evaluates such
+ * bindings inline, with exactly the formula of `lerp`.
+ */
+export function linearCoefficientsOf(fill: Fill): Float64Array | undefined {
+  return linears.get(fill);
 }
 
 /** Component-major flat values of `points` (`V[k * n + j]` is component `k` of point `j`). */
@@ -77,6 +89,7 @@ export function linearFill<A>(I: Interp<A>, a: A, b: A): FillExtras {
   }
   const kernel = w === 1 ? lin1 : w === 2 ? lin2 : w === 3 ? lin3 : w === 4 ? lin4 : linN;
   const fill = markKernel((base, out, offset, stride) => kernel(base, out, offset, stride, C, w));
+  linears.set(fill, C);
   return { fill, width: w };
 }
 
@@ -85,9 +98,20 @@ function lin1(base: BaseLike, out: NumericArray, offset: number, stride: number,
   const n = base.length;
   if (offset === 0 && stride === 1) {
     // Indexing both arrays by i lets the compiler drop work that a separate out index keeps.
+    const h = splitAtHalf(base);
+    if (h >= 0) {
+      // A typed base split at 0.5: each side of lerp in a loop of its own, no test per sample.
+      let i = 0;
+      for (; i < h; i++) out[i] = a + d * (base[i] as number);
+      for (; i < n; i++) out[i] = b - d * (1 - (base[i] as number));
+      return;
+    }
+    // Both sides computed, then selected: a conditional move instead of a branch.
     for (let i = 0; i < n; i++) {
       const t = base[i] as number;
-      out[i] = t < 0.5 ? a + d * t : b - d * (1 - t);
+      const lo = a + d * t;
+      const hi = b - d * (1 - t);
+      out[i] = t < 0.5 ? lo : hi;
     }
     return;
   }
