@@ -13,6 +13,11 @@
  * V8 embed those exact arrays (length and data pointer become constants): about 3× faster for
  * W1, a benchmark artefact rather than reusable code; W1 and W2 show it as an `info` row that
  * is not used as the reference.
+ *
+ * `sample()` returns a JS array of frames, and building one of 10^6 entries is itself far slower
+ * than filling a typed array (a large array of numbers, or 10^6 fresh `[x, y, z]` arrays that
+ * survive into the old generation). W1 and W2 show a hand loop that builds that same output as
+ * an `info` row: the floor of the generic path, against which its own overhead can be read.
  */
 import {
   baseWith,
@@ -81,7 +86,7 @@ export function w1(): Workload {
   const o = (): Float64Array => new Float64Array(N);
   const x = linear(numberInterp, a, b);
   const d3f = interpolateNumber(a, b);
-  const hand = o(), handC = o(), kin = o(), kinF = o(), gen = o(), d3o = o(), pop = o(), thr = o();
+  const hand = o(), handC = o(), kin = o(), kinF = o(), gen = o(), floor = o(), d3o = o(), pop = o(), thr = o();
   return {
     id: 'W1',
     title: 'linear scalar, 10^6 samples → Float64Array',
@@ -97,6 +102,12 @@ export function w1(): Workload {
       call('kinema sampleInto (typedBase)', 'kinema', kin, () => sampleInto(x, tb, kin)),
       call('kinema sampleInto (Float64Array, checked per call)', 'kinema', kinF, () => sampleInto(x, baseF64, kinF)),
       call('kinema generic: sample()', 'generic', gen, () => flatten(sample(x, base), gen, 1)),
+      call("hand loop in sample()'s output format (a new number[], then copied)", 'info', floor, () => {
+        const d = b - a;
+        const frames = new Array<number>(N);
+        for (let i = 0; i < N; i++) frames[i] = a + d * (base[i] as number);
+        flatten(frames, floor, 1);
+      }),
       looped('d3 interpolateNumber', 'peer', d3o, (bs, out) => {
         for (let i = 0; i < bs.length; i++) out[i] = d3f(bs[i]!);
       }),
@@ -211,7 +222,8 @@ function tweenPoints(f: (v: number[], k: number) => number, map: (t: number) => 
 export function w2(): Workload {
   const x = bezier(vec3Interp, P0, P1, P2, P3);
   const curve = new CubicBezierCurve3(v3(P0), v3(P1), v3(P2), v3(P3));
-  const horner = vec3Out(), handC = vec3Out(), cast = vec3Out(), kin = vec3Out(), kinF = vec3Out(), gen = vec3Out(), thr = vec3Out(), tw = vec3Out();
+  const horner = vec3Out(), handC = vec3Out(), cast = vec3Out(), kin = vec3Out(), kinF = vec3Out(), gen = vec3Out(), floor = vec3Out(), thr = vec3Out(), tw = vec3Out();
+  const coefficients = bezierCoefficients(flatPts);
   const id = (t: number): number => t;
   return {
     id: 'W2',
@@ -235,6 +247,19 @@ export function w2(): Workload {
       call('kinema sampleInto (typedBase)', 'kinema', kin, () => sampleInto(x, tb, kin)),
       call('kinema sampleInto (Float64Array, checked per call)', 'kinema', kinF, () => sampleInto(x, baseF64, kinF)),
       call('kinema generic: sample()', 'generic', gen, () => flatten(sample(x, base), gen, 3)),
+      call("hand loop in sample()'s output format (a new [x, y, z] per frame in an array, then copied)", 'info', floor, () => {
+        const c = coefficients;
+        const frames: Vec3[] = [];
+        for (let i = 0; i < N; i++) {
+          const t = base[i] as number;
+          frames.push([
+            c[0]! + t * (c[1]! + t * (c[2]! + t * c[3]!)),
+            c[4]! + t * (c[5]! + t * (c[6]! + t * c[7]!)),
+            c[8]! + t * (c[9]! + t * (c[10]! + t * c[11]!)),
+          ]);
+        }
+        flatten(frames, floor, 3);
+      }),
       looped('three CubicBezierCurve3.getPoint', 'peer', thr, threePoints(curve, id)),
       looped('tween.js Interpolation.Bezier', 'peer', tw, tweenPoints(Interpolation.Bezier, id)),
     ],

@@ -104,7 +104,21 @@ export function makeStream<A>(framesOf: (base: Base) => Frames<A>, extras: Strea
  * sample(pointwise((t) => 2 * t), baseWith(2)); // [0, 1, 2]
  */
 export function pointwise<A>(f: (t: number) => A, extras: Omit<StreamExtras<A>, 'point' | 'infinite'> = {}): Stream<A> {
-  return makeStream((base) => ({ length: base.length, at: (i) => f(base[i] as number) }), { ...extras, point: f });
+  return makeStream((base) => new PointFrames(f, base), { ...extras, point: f });
+}
+
+/** The frames of a pointwise stream: one object, no closure, per application. */
+class PointFrames<A> implements Frames<A> {
+  readonly length: number;
+  constructor(
+    private readonly f: (t: number) => A,
+    private readonly base: Base,
+  ) {
+    this.length = base.length;
+  }
+  at(i: number): A {
+    return this.f(this.base[i] as number);
+  }
 }
 
 /** Throws a `RangeError` naming `fn` when a base is not an array of finite numbers. */
@@ -125,17 +139,21 @@ export function checkStream(fn: string, name: string, x: unknown): asserts x is 
   }
 }
 
-function checkedFrames<A>(fn: string, inner: Frames<A>): Frames<A> {
-  const length = inner.length;
-  return {
-    length,
-    at(i: number): A {
-      if (!Number.isInteger(i) || i < 0 || i >= length) {
-        throw new RangeError(`${fn}: frame index must be an integer in [0, ${length}), got ${show(i)}`);
-      }
-      return inner.at(i);
-    },
-  };
+/** Frames whose `at` checks its index (what {@link frames} returns). */
+class CheckedFrames<A> implements Frames<A> {
+  readonly length: number;
+  constructor(
+    private readonly fn: string,
+    private readonly inner: Frames<A>,
+  ) {
+    this.length = inner.length;
+  }
+  at(i: number): A {
+    if (!Number.isInteger(i) || i < 0 || i >= this.length) {
+      throw new RangeError(`${this.fn}: frame index must be an integer in [0, ${this.length}), got ${show(i)}`);
+    }
+    return this.inner.at(i);
+  }
 }
 
 /**
@@ -147,7 +165,7 @@ function checkedFrames<A>(fn: string, inner: Frames<A>): Frames<A> {
 export function frames<A>(x: Stream<A>, base: Base): Frames<A> {
   checkStream('frames', 'x', x);
   checkBase('frames', base);
-  return checkedFrames('frames', x.frames(base));
+  return new CheckedFrames('frames', x.frames(base));
 }
 
 /**
