@@ -22,7 +22,7 @@ export {
   mapInterp,
   smoothInterp,
 } from './interp/interp.js';
-export { type Rgba, oklabInterp, srgbToOklab, oklabToSrgb } from './interp/oklab.js';
+export { type Rgba, oklabInterp, srgbToOklab, oklabToSrgb, srgbToOklabInto, oklabToSrgbInto } from './interp/oklab.js';
 export { type Quat, qscale, qadd, qdot, qnormalize, qmul, quatFromAxisAngle, quatSlerp, quatSlerpShortest } from './quat/quat.js';
 export { baseWith, baseBy, baseTranslate, baseScale, baseRotate, baseDownSample } from './base/base.js';
 export type { Base, Frames, Stream, StreamValue, StreamExtras, Fill, NumericArray } from './stream/stream.js';

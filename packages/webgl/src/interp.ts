@@ -13,7 +13,10 @@
  * - quaternion outputs have unit length.
  * @module
  */
-import { lerp, oklabToSrgb, srgbToOklab, type FlatLayout, type Interp } from '@kinema/core';
+import { lerp, oklabToSrgb, oklabToSrgbInto, srgbToOklab, srgbToOklabInto, type FlatLayout, type Interp } from '@kinema/core';
+
+/** Core's allocation-free OKLab conversions, re-exported for adapter users. */
+export { oklabToSrgbInto, srgbToOklabInto };
 import { Color, Euler, Quaternion, SRGBColorSpace, Vector2, Vector3, Vector4 } from 'three';
 import { show } from './errors.js';
 
@@ -290,44 +293,6 @@ export const colorInterp: Interp<Color> = {
   },
   flat: colorFlat,
 };
-
-// An allocation-free copy of core's srgbToOklab / oklabToSrgb (same constants, same operation
-// order; a test checks they agree to 1e-12), for `colorOklabInterp.interpInto`.
-function toLinear(c: number): number {
-  const a = Math.abs(c);
-  const v = a <= 0.04045 ? a / 12.92 : ((a + 0.055) / 1.055) ** 2.4;
-  return c < 0 ? -v : v;
-}
-
-function fromLinear(c: number): number {
-  const a = Math.abs(c);
-  const v = a <= 0.0031308 ? a * 12.92 : 1.055 * a ** (1 / 2.4) - 0.055;
-  return c < 0 ? -v : v;
-}
-
-/** Writes OKLab `[L, a, b]` of the sRGB colour `(r, g, b)` into `out`. */
-export function srgbToOklabInto(out: Float64Array | number[], r0: number, g0: number, b0: number): void {
-  const r = toLinear(r0);
-  const g = toLinear(g0);
-  const b = toLinear(b0);
-  const l = Math.cbrt(0.4122214708 * r + 0.5363325363 * g + 0.0514459929 * b);
-  const m = Math.cbrt(0.2119034982 * r + 0.6806995451 * g + 0.1073969566 * b);
-  const s = Math.cbrt(0.0883024619 * r + 0.2817188376 * g + 0.6299787005 * b);
-  out[0] = 0.2104542553 * l + 0.793617785 * m - 0.0040720468 * s;
-  out[1] = 1.9779984951 * l - 2.428592205 * m + 0.4505937099 * s;
-  out[2] = 0.0259040371 * l + 0.7827717662 * m - 0.808675766 * s;
-}
-
-/** Writes sRGB `[r, g, b]` (not clamped) of the OKLab colour `(L, A, B)` into `out`. */
-export function oklabToSrgbInto(out: Float64Array | number[], L: number, A: number, B: number): void {
-  // Core's exact double inverses of the forward matrices (not Ottosson's rounded ones).
-  const l = (0.9999999984505199 * L + 0.39633779217376786 * A + 0.2158037580607588 * B) ** 3;
-  const m = (1.0000000088817607 * L - 0.10556134232365634 * A - 0.0638541747717059 * B) ** 3;
-  const s = (1.000000054672411 * L - 0.08948418209496577 * A - 1.291485537864092 * B) ** 3;
-  out[0] = fromLinear(4.076741661347994 * l - 3.3077115904081933 * m + 0.23096992872942784 * s);
-  out[1] = fromLinear(-1.268438004092176 * l + 2.6097574006633715 * m - 0.34131939631021946 * s);
-  out[2] = fromLinear(-0.004196086541837046 * l - 0.7034186144594494 * m + 1.7076147009309446 * s);
-}
 
 const rgbA = { r: 0, g: 0, b: 0 };
 const rgbB = { r: 0, g: 0, b: 0 };

@@ -23,22 +23,51 @@ function fromLinear(c: number): number {
 }
 
 /**
+ * Writes OKLab `[L, a, b]` of the sRGB colour `(r, g, b)` (0..1) into `out`, allocating nothing
+ * (Björn Ottosson's matrices). The allocation-free form of {@link srgbToOklab}.
+ * @example
+ * const lab = new Float64Array(3);
+ * srgbToOklabInto(lab, 1, 1, 1); // lab ≈ [1, 0, 0]
+ */
+export function srgbToOklabInto(out: Float64Array | number[], r0: number, g0: number, b0: number): void {
+  const r = toLinear(r0);
+  const g = toLinear(g0);
+  const b = toLinear(b0);
+  const l = Math.cbrt(0.4122214708 * r + 0.5363325363 * g + 0.0514459929 * b);
+  const m = Math.cbrt(0.2119034982 * r + 0.6806995451 * g + 0.1073969566 * b);
+  const s = Math.cbrt(0.0883024619 * r + 0.2817188376 * g + 0.6299787005 * b);
+  out[0] = 0.2104542553 * l + 0.793617785 * m - 0.0040720468 * s;
+  out[1] = 1.9779984951 * l - 2.428592205 * m + 0.4505937099 * s;
+  out[2] = 0.0259040371 * l + 0.7827717662 * m - 0.808675766 * s;
+}
+
+/**
+ * Writes sRGB `[r, g, b]` (not clamped) of the OKLab colour `(L, A, B)` into `out`, allocating
+ * nothing. The allocation-free form of {@link oklabToSrgb}.
+ * @example
+ * const rgb = new Float64Array(3);
+ * oklabToSrgbInto(rgb, 1, 0, 0); // rgb ≈ [1, 1, 1]
+ */
+export function oklabToSrgbInto(out: Float64Array | number[], L: number, A: number, B: number): void {
+  // The exact (double) inverses of the forward matrices above: Ottosson's published inverses are
+  // rounded to about 1e-8, which alone breaks the 1e-9 round trip by up to 2e-6 in dark channels.
+  const l = (0.9999999984505199 * L + 0.39633779217376786 * A + 0.2158037580607588 * B) ** 3;
+  const m = (1.0000000088817607 * L - 0.10556134232365634 * A - 0.0638541747717059 * B) ** 3;
+  const s = (1.000000054672411 * L - 0.08948418209496577 * A - 1.291485537864092 * B) ** 3;
+  out[0] = fromLinear(4.076741661347994 * l - 3.3077115904081933 * m + 0.23096992872942784 * s);
+  out[1] = fromLinear(-1.268438004092176 * l + 2.6097574006633715 * m - 0.34131939631021946 * s);
+  out[2] = fromLinear(-0.004196086541837046 * l - 0.7034186144594494 * m + 1.7076147009309446 * s);
+}
+
+/**
  * sRGB (0..1) to OKLab `[L, a, b]` (Björn Ottosson's matrices).
  * @example
  * srgbToOklab([1, 1, 1]); // ≈ [1, 0, 0]
  */
 export function srgbToOklab(rgb: readonly [number, number, number] | Rgba): [number, number, number] {
-  const r = toLinear(rgb[0]);
-  const g = toLinear(rgb[1]);
-  const b = toLinear(rgb[2]);
-  const l = Math.cbrt(0.4122214708 * r + 0.5363325363 * g + 0.0514459929 * b);
-  const m = Math.cbrt(0.2119034982 * r + 0.6806995451 * g + 0.1073969566 * b);
-  const s = Math.cbrt(0.0883024619 * r + 0.2817188376 * g + 0.6299787005 * b);
-  return [
-    0.2104542553 * l + 0.793617785 * m - 0.0040720468 * s,
-    1.9779984951 * l - 2.428592205 * m + 0.4505937099 * s,
-    0.0259040371 * l + 0.7827717662 * m - 0.808675766 * s,
-  ];
+  const out: [number, number, number] = [0, 0, 0];
+  srgbToOklabInto(out, rgb[0], rgb[1], rgb[2]);
+  return out;
 }
 
 /**
@@ -47,17 +76,9 @@ export function srgbToOklab(rgb: readonly [number, number, number] | Rgba): [num
  * oklabToSrgb([1, 0, 0]); // ≈ [1, 1, 1]
  */
 export function oklabToSrgb(lab: readonly [number, number, number]): [number, number, number] {
-  const [L, A, B] = lab;
-  // The exact (double) inverses of the forward matrices above: Ottosson's published inverses are
-  // rounded to about 1e-8, which alone breaks the 1e-9 round trip by up to 2e-6 in dark channels.
-  const l = (0.9999999984505199 * L + 0.39633779217376786 * A + 0.2158037580607588 * B) ** 3;
-  const m = (1.0000000088817607 * L - 0.10556134232365634 * A - 0.0638541747717059 * B) ** 3;
-  const s = (1.000000054672411 * L - 0.08948418209496577 * A - 1.291485537864092 * B) ** 3;
-  return [
-    fromLinear(4.076741661347994 * l - 3.3077115904081933 * m + 0.23096992872942784 * s),
-    fromLinear(-1.268438004092176 * l + 2.6097574006633715 * m - 0.34131939631021946 * s),
-    fromLinear(-0.004196086541837046 * l - 0.7034186144594494 * m + 1.7076147009309446 * s),
-  ];
+  const out: [number, number, number] = [0, 0, 0];
+  oklabToSrgbInto(out, lab[0], lab[1], lab[2]);
+  return out;
 }
 
 function oklabAt(t: number, a: Rgba, b: Rgba, la: readonly number[], lb: readonly number[]): Rgba {
