@@ -20,7 +20,7 @@ export const REFERENCE_DIR = fileURLToPath(new URL('./__reference__/', import.me
 export const OUTPUT_DIR = fileURLToPath(new URL('./__output__/', import.meta.url));
 
 /** pixelmatch's per-pixel colour threshold. */
-export const PIXEL_THRESHOLD = 0.1;
+export const PIXEL_THRESHOLD = 0.05;
 /** Largest fraction of differing pixels that still counts as the same image. */
 export const PIXEL_BUDGET = 0.001;
 
