@@ -146,6 +146,41 @@ describe('cubicBezierEasing (CSS cubic-bezier())', () => {
     }
     fc.assert(fc.property(unit, (t) => Math.abs(e(t) - reference(x1, y1, x2, y2, t)) <= 1e-6), { numRuns: 200 });
   });
+  /**
+   * Exact reference for curves on a grid (x1, x2 multiples of 2^-10, x a multiple of 2^-30): x(s)
+   * compared with x in integers (BigInt) while s = k / 2^60 is bisected, so the root is known to
+   * 2^-60 even where x(s) is flat, which no floating-point bisection achieves; then y(s).
+   */
+  function exactReference(X1: number, y1: number, X2: number, y2: number, M: number): number {
+    const D = 1n << 60n;
+    const x1 = BigInt(X1), x2 = BigInt(X2), m = BigInt(M);
+    const target = m << (180n + 10n - 30n);
+    const xOf = (S: bigint) => 3n * (D - S) ** 2n * S * x1 + 3n * (D - S) * S * S * x2 + S ** 3n * 1024n;
+    let lo = 0n, hi = D;
+    while (hi - lo > 1n) {
+      const mid = (lo + hi) >> 1n;
+      if (xOf(mid) < target) lo = mid;
+      else hi = mid;
+    }
+    const s = Number(lo) / 2 ** 60;
+    return 3 * (1 - s) ** 2 * s * y1 + 3 * (1 - s) * s * s * y2 + s ** 3;
+  }
+  const grid = fc.integer({ min: 0, max: 1024 });
+  const yGrid = fc.integer({ min: -2048, max: 3072 }).map((k) => k / 1024);
+  test('within 1e-9 of the exact root on any curve, flat ones included (x1 = 0, x1 = 1 and x2 = 0, …)', () => {
+    const flat = fc.constantFrom([0, 0], [1024, 0], [0, 1024], [1024, 1024], [0, 512], [1024, 512]);
+    fc.assert(
+      fc.property(fc.oneof(fc.tuple(grid, grid), flat), yGrid, yGrid, fc.integer({ min: 1, max: 2 ** 30 - 1 }), ([X1, X2], y1, y2, M) => {
+        const got = cubicBezierEasing(X1 / 1024, y1, X2 / 1024, y2)(M / 2 ** 30);
+        const want = exactReference(X1, y1, X2, y2, M);
+        return Math.abs(got - want) <= 1e-9;
+      }),
+      { numRuns: 2000 },
+    );
+    // The middle of the flattest curve is exact; the start of x1 = x2 = 0 follows the cube root.
+    expect(cubicBezierEasing(1, 0, 0, 1)(0.5)).toBe(0.5);
+    expect(Math.abs(cubicBezierEasing(0, 2, 0, -1)(2 ** -30) - exactReference(0, 2, 0, -1, 1))).toBeLessThan(1e-12);
+  });
   test('ease(0.5) is about 0.8024 (CSS ease)', () => {
     expect(Math.abs(cubicBezierEasing(0.25, 0.1, 0.25, 1)(0.5) - 0.8024033877399112)).toBeLessThan(1e-6);
   });

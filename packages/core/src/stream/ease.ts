@@ -125,25 +125,72 @@ export function cubicBezierEasing(x1: number, y1: number, x2: number, y2: number
   const X = (s: number) => ((ax * s + bx) * s + cx) * s;
   const Y = (s: number) => ((ay * s + by) * s + cy) * s;
   const dX = (s: number) => (3 * ax * s + 2 * bx) * s + cx;
+  // x(s) = x is solved in closed form, then polished by Newton where x(s) is not flat. The closed
+  // form keeps its accuracy where an iterative solver cannot: where x(s) is flat (x1 = 0 at the
+  // start, x1 = 1 and x2 = 0 in the middle) an error of 1e-16 in x is one of 1e-6 in s, and in y.
+  // Depressed cubic (a cubic x(s)): s = u - a / 3 with u^3 + p u + q = 0, q = q0 - x / ax.
+  const a = bx / ax, b = cx / ax;
+  const p = b - (a * a) / 3;
+  const q0 = (2 * a * a * a) / 27 - (a * b) / 3;
+  const closed = (x: number): number => {
+    if (Math.abs(ax) < 1e-12) {
+      // At most quadratic: bx s^2 + cx s = x, in the form without cancellation (cx >= 0).
+      if (Math.abs(bx) < 1e-12) return x / cx;
+      return (2 * x) / (cx + Math.sqrt(Math.max(0, cx * cx + 4 * bx * x)));
+    }
+    const q = q0 - x / ax;
+    const disc = (q * q) / 4 + (p * p * p) / 27;
+    if (disc >= 0) {
+      const A = -Math.sign(q) * Math.cbrt(Math.abs(q) / 2 + Math.sqrt(disc));
+      return A + (A === 0 ? 0 : -p / (3 * A)) - a / 3;
+    }
+    // Three real roots: the one in [0, 1] (the nearest, against rounding at the ends).
+    const r = 2 * Math.sqrt(-p / 3);
+    const phi = Math.acos(Math.min(1, Math.max(-1, (3 * q) / (p * r)))) / 3;
+    let best = NaN, gap = Infinity;
+    for (let k = 0; k < 3; k++) {
+      const root = r * Math.cos(phi - (2 * Math.PI * k) / 3) - a / 3;
+      const g = root < 0 ? -root : root > 1 ? root - 1 : 0;
+      if (g < gap) {
+        gap = g;
+        best = root;
+      }
+    }
+    return best;
+  };
   const solve = (x: number): number => {
+    // Newton from s = x first (three or four steps on most curves), trusted only where x(s) is
+    // steep enough (|x'(s)| >= 0.01) for its residual to bound the error in s.
     let s = x;
     for (let i = 0; i < 8; i++) {
-      const e = X(s) - x;
-      if (Math.abs(e) < 1e-12) return s;
       const d = dX(s);
-      if (Math.abs(d) < 1e-9) break;
-      s -= e / d;
+      if (!(Math.abs(d) >= 1e-2)) break;
+      const step = (X(s) - x) / d;
+      s -= step;
+      if (!(s >= 0 && s <= 1)) break;
+      if (Math.abs(step) < 1e-14) return s;
     }
+    // The closed form, kept when its residual is at rounding level (near a double root, at an end
+    // where x(s) is flat, the sign of its discriminant is not reliable), then Newton-polished.
+    s = Math.min(1, Math.max(0, closed(x)));
+    if (Math.abs(X(s) - x) <= 1e-15) {
+      for (let i = 0; i < 2; i++) {
+        const d = dX(s);
+        if (!(Math.abs(d) > 1e-3)) break;
+        const next = s - (X(s) - x) / d;
+        if (!(next >= 0 && next <= 1) || !(Math.abs(X(next) - x) <= Math.abs(X(s) - x))) break;
+        s = next;
+      }
+      return s;
+    }
+    // Else bisection to 2^-60 in s.
     let lo = 0, hi = 1;
-    s = x;
     for (let i = 0; i < 60; i++) {
-      const v = X(s);
-      if (Math.abs(v - x) < 1e-12) return s;
-      if (v < x) lo = s;
-      else hi = s;
-      s = (lo + hi) / 2;
+      const mid = (lo + hi) / 2;
+      if (X(mid) < x) lo = mid;
+      else hi = mid;
     }
-    return s;
+    return (lo + hi) / 2;
   };
   return (t) => {
     // Outside [0, 1], CSS extends the curve along the end tangent: through P1 (else P2) at the start,
