@@ -78,18 +78,31 @@ export interface Timeline {
 type Target = Record<string, unknown>;
 
 /** The loop of a linear run (see the module notes): writes the `n` bindings of a run at time `t`. */
-type RunWriter = (t: number, n: number, S: number[], I: number[], C: number[], T: Target[], E: (Easing | null)[]) => void;
+type RunWriter = (t: number, n: number, S: Float64Array, I: Float64Array, C: Float64Array, T: Target[], E: (Easing | null)[]) => void;
 
 /** Consecutive linear bindings with the same keys and easing presence. */
 interface LinearRun {
   readonly linear: true;
   readonly signature: string;
   readonly write: RunWriter;
-  readonly S: number[];
-  readonly I: number[];
-  readonly C: number[];
+  /** Components per binding. */
+  readonly w: number;
+  /** Bindings in the run; the typed arrays have room for more (grown by doubling). */
+  n: number;
+  /** Starts. */
+  S: Float64Array;
+  /** Inverse durations. */
+  I: Float64Array;
+  /** Coefficients, `3 * w` per binding (see `linearCoefficientsOf`). */
+  C: Float64Array;
   readonly T: Target[];
   readonly E: (Easing | null)[];
+}
+
+function grown(a: Float64Array, size: number): Float64Array {
+  const b = new Float64Array(Math.max(size, 2 * a.length));
+  b.set(a);
+  return b;
 }
 
 /** Consecutive other bindings, written one by one. */
@@ -253,12 +266,19 @@ export function createTimeline(): Timeline {
     let run: LinearRun;
     if (last !== undefined && last.linear && last.signature === signature) run = last;
     else {
-      run = { linear: true, signature, write: runWriter(slot.keys, eased, signature), S: [], I: [], C: [], T: [], E: [] };
+      const w = slot.keys.length;
+      run = { linear: true, signature, write: runWriter(slot.keys, eased, signature), w, n: 0, S: new Float64Array(8), I: new Float64Array(8), C: new Float64Array(24 * w), T: [], E: [] };
       plan.push(run);
     }
-    run.S.push(slot.start);
-    run.I.push(slot.inv);
-    for (let k = 0; k < slot.linear.length; k++) run.C.push(slot.linear[k] as number);
+    const i = run.n++;
+    if (i === run.S.length) {
+      run.S = grown(run.S, i + 1);
+      run.I = grown(run.I, i + 1);
+    }
+    if (3 * run.w * (i + 1) > run.C.length) run.C = grown(run.C, 3 * run.w * (i + 1));
+    run.S[i] = slot.start;
+    run.I[i] = slot.inv;
+    run.C.set(slot.linear, 3 * run.w * i);
     run.T.push(slot.target);
     run.E.push(slot.ease);
   }
@@ -294,7 +314,7 @@ export function createTimeline(): Timeline {
     checkFinite('Timeline.seek', 't', t);
     time = t;
     for (const run of plan()) {
-      if (run.linear) run.write(t, run.T.length, run.S, run.I, run.C, run.T, run.E);
+      if (run.linear) run.write(t, run.n, run.S, run.I, run.C, run.T, run.E);
       else writeSlots(run.slots, t);
     }
   }
