@@ -231,6 +231,18 @@ describe('runs of linear bindings', () => {
     expect(o).toEqual({ 'a"b': 1, "c'd\\": 1, '0': 2, 'line\nbreak': 3 });
   });
 
+  test('hundreds of distinct key sets (past the cache of generated loops) are all written', () => {
+    const tl = createTimeline();
+    const o: Record<string, number> = {};
+    for (let i = 0; i < 300; i++) {
+      tl.add(linear(numberInterp, i, i + 1), o, `k${i}`);
+      tl.add(linear(numberInterp, 0, 10), o, 'shared'); // breaks the run: every k<i> gets a run of its own
+    }
+    tl.seek(0.25);
+    for (let i = 0; i < 300; i++) expect(o[`k${i}`]).toBe(i + 0.25);
+    expect(o['shared']).toBe(2.5);
+  });
+
   test('without code generation (a Content-Security-Policy) the same values are written', async () => {
     const { vi } = await import('vitest');
     const original = globalThis.Function;

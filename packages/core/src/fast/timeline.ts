@@ -112,6 +112,8 @@ interface SlotRun {
 }
 
 const writers = new Map<string, RunWriter>();
+/** Generated loops kept at most (key sets are few in practice; past this, keyed-store loops). */
+const MAX_GENERATED = 256;
 let generated: boolean | undefined;
 
 /** The loop for `keys`, generated once per key set (keyed stores when code generation is off). */
@@ -120,7 +122,8 @@ function runWriter(keys: readonly string[], eased: boolean, signature: string): 
   if (known) return known;
   const w = keys.length;
   let write: RunWriter | undefined;
-  if (generated !== false) {
+  const generate = generated !== false && writers.size < MAX_GENERATED;
+  if (generate) {
     const lo: string[] = [];
     const hi: string[] = [];
     keys.forEach((key, k) => {
@@ -155,7 +158,7 @@ for (let i = 0; i < n; i++) {
       }
     }
   };
-  writers.set(signature, write);
+  if (generate) writers.set(signature, write);
   return write;
 }
 
