@@ -6,6 +6,7 @@
 import { describe, expect, test } from 'vitest';
 import fc from 'fast-check';
 import { Color, Euler, Quaternion, SRGBColorSpace, Vector2, Vector3, Vector4 } from 'three';
+import * as core from '@kinema/core';
 import { oklabInterp, oklabToSrgb, quatSlerp, quatSlerpShortest, srgbToOklab, type Interp, type Quat } from '@kinema/core';
 import {
   colorInterp,
@@ -264,7 +265,9 @@ describe('colorInterp (linear working space)', () => {
 const srgbColor = (r: number, g: number, b: number): Color => new Color().setRGB(r, g, b, SRGBColorSpace);
 
 describe('colorOklabInterp', () => {
-  test('the allocation-free OKLab transforms equal core srgbToOklab / oklabToSrgb', () => {
+  test("the allocation-free OKLab transforms are core's and equal srgbToOklab / oklabToSrgb", () => {
+    expect(srgbToOklabInto).toBe(core.srgbToOklabInto);
+    expect(oklabToSrgbInto).toBe(core.oklabToSrgbInto);
     const c = fc.double({ min: -0.2, max: 1.2, noNaN: true });
     fc.assert(
       fc.property(c, c, c, (r, g, b) => {

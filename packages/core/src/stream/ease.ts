@@ -125,9 +125,10 @@ export function cubicBezierEasing(x1: number, y1: number, x2: number, y2: number
   const X = (s: number) => ((ax * s + bx) * s + cx) * s;
   const Y = (s: number) => ((ay * s + by) * s + cy) * s;
   const dX = (s: number) => (3 * ax * s + 2 * bx) * s + cx;
-  // x(s) = x is solved in closed form, then polished by Newton where x(s) is not flat. The closed
-  // form keeps its accuracy where an iterative solver cannot: where x(s) is flat (x1 = 0 at the
-  // start, x1 = 1 and x2 = 0 in the middle) an error of 1e-16 in x is one of 1e-6 in s, and in y.
+  // x(s) = x is solved by Newton where x(s) is steep, else in closed form, else by bisection (see
+  // `solve`). The closed form keeps its accuracy where an iterative solver cannot: where x(s) is
+  // flat (x1 = 0 at the start, x1 = 1 and x2 = 0 in the middle) an error of 1e-16 in x is one of
+  // 1e-6 in s, and in y.
   // Depressed cubic (a cubic x(s)): s = u - a / 3 with u^3 + p u + q = 0, q = q0 - x / ax.
   const a = bx / ax, b = cx / ax;
   const p = b - (a * a) / 3;
