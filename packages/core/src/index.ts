@@ -3,6 +3,7 @@
  * the Haskell library *Motion*. No DOM, no three.js, no run-time imports.
  * @packageDocumentation
  */
+export type { VectorSpace, Metric, AnyVectorSpace, AnyMetric } from './interp/structure.js';
 export type { Interp, FlatLayout, AnyInterp, InterpValue, Vec2, Vec3, Vec4, Color4 } from './interp/interp.js';
 export {
   interpF,
@@ -23,7 +24,22 @@ export {
   smoothInterp,
 } from './interp/interp.js';
 export { type Rgba, oklabInterp, srgbToOklab, oklabToSrgb, srgbToOklabInto, oklabToSrgbInto } from './interp/oklab.js';
-export { type Quat, qscale, qadd, qdot, qnormalize, qmul, quatFromAxisAngle, quatSlerp, quatSlerpShortest } from './quat/quat.js';
+export {
+  type Quat,
+  qscale,
+  qadd,
+  qdot,
+  qnormalize,
+  qmul,
+  qconjugate,
+  qinverse,
+  qlog,
+  qexp,
+  quatAngle,
+  quatFromAxisAngle,
+  quatSlerp,
+  quatSlerpShortest,
+} from './quat/quat.js';
 export { baseWith, baseBy, baseTranslate, baseScale, baseRotate, baseDownSample } from './base/base.js';
 export type { Base, Frames, Stream, StreamValue, StreamExtras, Fill, NumericArray } from './stream/stream.js';
 export { makeStream, pointwise, frames, sample, take } from './stream/stream.js';

@@ -13,6 +13,7 @@
 import { show } from '../errors.js';
 import type { Fill } from '../stream/stream.js';
 import { byteColorFill } from '../fast/bytes.js';
+import type { Metric, VectorSpace } from './structure.js';
 
 /**
  * A dictionary that says how to interpolate values of type `A` (Haskell: `class Interp a`).
@@ -101,10 +102,21 @@ const numberFlat: FlatLayout<number> = {
 
 /**
  * `Interp Double` (and `GLfloat`, `GLdouble`): linear, exact at both ends, extrapolating outside [0, 1].
+ * Also the real numbers as a vector space (`zero`, `add`, `sub`, `scale`) with the metric
+ * `distance(a, b) = |a − b|`.
  * @example
  * numberInterp.interp(0.5, 0, 5); // 2.5
+ * numberInterp.distance(2, -1); // 3
  */
-export const numberInterp: Interp<number> = { interp: lerp, flat: numberFlat };
+export const numberInterp: Interp<number> & VectorSpace<number> & Metric<number> = {
+  interp: lerp,
+  flat: numberFlat,
+  zero: 0,
+  add: (a, b) => a + b,
+  sub: (a, b) => a - b,
+  scale: (s, a) => s * a,
+  distance: (a, b) => Math.abs(a - b),
+};
 
 /**
  * `Interp Integer`: the paper's formula `x + (y - x) * t`, rounded half to even once per call

@@ -9,6 +9,7 @@
  */
 import { show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
+import type { Metric, VectorSpace } from '../interp/structure.js';
 import { slerpFill } from '../fast/slerp.js';
 
 /** A quaternion `[w, x, y, z]` (the paper's `Quat (w, x, y, z)`). */
@@ -82,6 +83,91 @@ export function quatFromAxisAngle(axis: readonly [number, number, number], angle
   return [Math.cos(angle / 2), axis[0] * s, axis[1] * s, axis[2] * s];
 }
 
+/**
+ * The conjugate `[w, −x, −y, −z]`; for a unit quaternion, the inverse rotation.
+ * @example
+ * qconjugate([1, 2, 3, 4]); // [1, -2, -3, -4]
+ */
+export function qconjugate(q: Quat): Quat {
+  return [q[0], -q[1], -q[2], -q[3]];
+}
+
+/**
+ * The multiplicative inverse `conj(q) / |q|²`, so `qmul(q, qinverse(q))` is `[1, 0, 0, 0]`
+ * (to rounding); a `RangeError` for the zero quaternion (or a non-finite one).
+ * @example
+ * qinverse([1, 1, 1, 1]); // [0.25, -0.25, -0.25, -0.25]
+ */
+export function qinverse(q: Quat): Quat {
+  const n2 = qdot(q, q);
+  if (!(n2 > 0) || !Number.isFinite(n2)) throw new RangeError(`qinverse: cannot invert ${show(q)} (squared length ${n2})`);
+  return [q[0] / n2, -q[1] / n2, -q[2] / n2, -q[3] / n2];
+}
+
+/** `ln |q|`, exactly 0 when the squared length rounds to 1, without overflow for huge inputs. */
+function logNorm(w: number, x: number, y: number, z: number): number {
+  const s = w * w + x * x + y * y + z * z;
+  return s >= 1e-300 && s <= 1e300 ? 0.5 * Math.log(s) : Math.log(Math.hypot(w, x, y, z));
+}
+
+/**
+ * The quaternion logarithm, the inverse of {@link qexp}: for `q = |q|·[cos φ, sin φ·n̂]` with a
+ * unit axis `n̂` and `φ ∈ [0, π]`, `qlog(q) = [ln |q|, φ·n̂]`. For a unit quaternion (a rotation
+ * by `θ` about `n̂`, `φ = θ/2`) it is the pure quaternion `[0, θ/2·n̂]`: the rotation's tangent
+ * vector at the identity, halved. The scalar part `ln |q|` is exactly 0 when `|q|²` rounds to 1.
+ *
+ * Numerics: `φ = atan2(|v|, w)` and the axis `v/|v|` are accurate for every `|v|`, with no
+ * cancellation near the identity (`|v| → 0`: no series is needed, `φ·v/|v| → v/w`); tiny and
+ * subnormal vector parts are rescaled before the axis is taken.
+ * At the antipode (`v = 0`, `w < 0`) the axis is undetermined and the x axis is taken:
+ * `qlog([-1, 0, 0, 0])` is `[0, π, 0, 0]`. A `RangeError` for the zero quaternion or a
+ * non-finite one.
+ * @example
+ * qlog([Math.SQRT1_2, Math.SQRT1_2, 0, 0]); // ≈ [0, 0.7853981633974483, 0, 0]
+ * qlog([1, 0, 0, 0]); // [0, 0, 0, 0]
+ */
+export function qlog(q: Quat): Quat {
+  const [w, x, y, z] = q;
+  const v = Math.hypot(x, y, z);
+  const n = Math.hypot(w, v);
+  if (!(n > 0) || !Number.isFinite(n)) throw new RangeError(`qlog: the logarithm needs a non-zero finite quaternion, got ${show(q)}`);
+  const l = logNorm(w, x, y, z);
+  if (v === 0) {
+    if (w > 0) return [l, 0, 0, 0];
+    return [l, Math.PI, 0, 0];
+  }
+  const phi = Math.atan2(v, w);
+  if (v < 1e-150) {
+    // Tiny (even subnormal) vector parts: take the axis from a rescaled copy, keeping its digits.
+    const X = x * 2 ** 600, Y = y * 2 ** 600, Z = z * 2 ** 600;
+    const V = Math.hypot(X, Y, Z);
+    return [l, phi * (X / V), phi * (Y / V), phi * (Z / V)];
+  }
+  return [l, phi * (x / v), phi * (y / v), phi * (z / v)];
+}
+
+/**
+ * The quaternion exponential: `qexp([a, v]) = e^a·[cos |v|, sin |v|·v/|v|]`, the inverse of
+ * {@link qlog} (`qexp(qlog(q))` is `q` to rounding, and `qlog(qexp(p))` is `p` when `|v| < π`).
+ * For a pure quaternion `[0, θ/2·n̂]` it is the unit quaternion of the rotation by `θ` about `n̂`.
+ * `sin |v| / |v|` is accurate for every `|v|` (the limit 1 at `|v| = 0`). A `RangeError` for a
+ * non-finite input.
+ * @example
+ * qexp([0, Math.PI / 4, 0, 0]); // ≈ [0.7071067811865476, 0.7071067811865475, 0, 0]
+ * qexp([0, 0, 0, 0]); // [1, 0, 0, 0]
+ */
+export function qexp(p: Quat): Quat {
+  const [a, x, y, z] = p;
+  if (!Number.isFinite(a) || !Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) {
+    throw new RangeError(`qexp: the exponential needs a finite quaternion, got ${show(p)}`);
+  }
+  const r = Math.hypot(x, y, z);
+  const e = a === 0 ? 1 : Math.exp(a);
+  if (r === 0) return [e, 0, 0, 0];
+  const k = (e * Math.sin(r)) / r;
+  return [e * Math.cos(r), k * x, k * y, k * z];
+}
+
 /** Precomputes the slerp between two quaternions: the angle is computed once per pair. */
 function slerpPair(a: Quat, b: Quat, shortest: boolean): (u: number) => Quat {
   const p = qnormalize(a);
@@ -123,14 +209,68 @@ function slerpPair(a: Quat, b: Quat, shortest: boolean): (u: number) => Quat {
 }
 
 /**
+ * The rotation angle between the rotations of `p` and `q` (either need not be unit), in
+ * radians in `[0, π]`: `2·acos(|p̂·q̂|)`, computed stably as `4·atan2(|q̂ − p̂|, |q̂ + p̂|)` after
+ * turning `q̂` into `p̂`'s hemisphere (acos loses half the digits near 1). `q` and `−q` are the
+ * same rotation, at distance 0. A metric on rotations.
+ * @example
+ * quatAngle([1, 0, 0, 0], [0, 0, 0, 1]); // ≈ 3.141592653589793
+ * quatAngle([1, 0, 0, 0], [-1, 0, 0, 0]); // 0
+ */
+export function quatAngle(p: Quat, q: Quat): number {
+  const np = Math.hypot(p[0], p[1], p[2], p[3]);
+  let nq = Math.hypot(q[0], q[1], q[2], q[3]);
+  if (p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3] < 0) nq = -nq;
+  const a0 = p[0] / np, a1 = p[1] / np, a2 = p[2] / np, a3 = p[3] / np;
+  const b0 = q[0] / nq, b1 = q[1] / nq, b2 = q[2] / nq, b3 = q[3] / nq;
+  const d = Math.hypot(b0 - a0, b1 - a1, b2 - a2, b3 - a3);
+  const s = Math.hypot(b0 + a0, b1 + a1, b2 + a2, b3 + a3);
+  return 4 * Math.atan2(d, s);
+}
+
+/**
+ * Quaternions as a vector space through the logarithm chart at the identity, and the rotation
+ * angle as their metric: `zero` is the identity `[1, 0, 0, 0]`, `add(p, q) = qexp(qlog p + qlog q)`,
+ * `sub(p, q) = qexp(qlog p − qlog q)`, `scale(s, q) = qexp(s·qlog q)` (for a unit `q`, the
+ * rotation about the same axis by `s` times the angle), `distance` is {@link quatAngle}.
+ * The axioms hold (to 1e-9) on quaternions whose logarithms, and the sums of them a law forms,
+ * stay inside the chart (vector part of length below π: every quaternion off the negative real
+ * axis); `add` is the chart's sum, commutative, not the Hamilton product.
+ */
+const quatStructure: VectorSpace<Quat> & Metric<Quat> = {
+  zero: [1, 0, 0, 0],
+  add: (p, q) => {
+    const a = qlog(p);
+    const b = qlog(q);
+    return qexp([a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]]);
+  },
+  sub: (p, q) => {
+    const a = qlog(p);
+    const b = qlog(q);
+    return qexp([a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]);
+  },
+  scale: (s, q) => {
+    const a = qlog(q);
+    return qexp([s * a[0], s * a[1], s * a[2], s * a[3]]);
+  },
+  distance: quatAngle,
+};
+
+/**
  * The paper's `instance Interp Quaternion where interp = slerp`, with numerical guards
  * (decision 8): inputs normalised, dot clamped to [-1, 1], normalised lerp for (near-)identical
  * inputs, a perpendicular great circle for antipodal ones, no hemisphere flip (it may turn the
  * long way, as the paper's does).
+ *
+ * Also a vector space through the logarithm chart at the identity (`zero = [1, 0, 0, 0]`,
+ * `add(p, q) = qexp(qlog p + qlog q)`, `sub` likewise, `scale(s, q) = qexp(s·qlog q)`: the
+ * rotation about the same axis by `s` times the angle; the axioms hold while the logarithms stay
+ * below π in length), with the rotation angle {@link quatAngle} as its metric.
  * @example
  * quatSlerp.interp(0.5, [1, 0, 0, 0], [0, 1, 0, 0]); // [0.7071…, 0.7071…, 0, 0]
  */
-export const quatSlerp: Interp<Quat> = {
+export const quatSlerp: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
+  ...quatStructure,
   interp: (t, a, b) => slerpPair(a, b, false)(t),
   prepare: (a, b) => slerpPair(a, b, false),
   prepareFill: (a, b) => slerpFill(a, b, false),
@@ -142,7 +282,8 @@ export const quatSlerp: Interp<Quat> = {
  * @example
  * quatSlerpShortest.interp(0.5, [1, 0, 0, 0], [-0.8, 0.6, 0, 0]); // [0.9487, -0.3162, 0, 0]
  */
-export const quatSlerpShortest: Interp<Quat> = {
+export const quatSlerpShortest: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
+  ...quatStructure,
   interp: (t, a, b) => slerpPair(a, b, true)(t),
   prepare: (a, b) => slerpPair(a, b, true),
   prepareFill: (a, b) => slerpFill(a, b, true),
