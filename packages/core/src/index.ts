@@ -93,3 +93,4 @@ export {
   timerTime,
   callbackTime,
 } from './time/time.js';
+export { type Keyframe, keyframes } from './motion/keyframes.js';
