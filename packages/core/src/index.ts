@@ -73,6 +73,15 @@ export {
 } from './stream/combinators.js';
 export { type Easing, type EasingName, type StepPosition, ease, easings, steps, cubicBezierEasing } from './stream/ease.js';
 export { type NumericStream, sampleInto } from './stream/sample-into.js';
+export {
+  type FramePolicy,
+  type AmplitudePolicy,
+  type ReduceMotionPolicy,
+  reduceMotion,
+  reduceFrames,
+  onReducedMotion,
+  reducedMotionFrames,
+} from './stream/reduce-motion.js';
 export { type Timeline, type Binding, type BindingOptions, createTimeline } from './fast/timeline.js';
 export { slerpFill } from './fast/slerp.js';
 export { byteColorFill } from './fast/bytes.js';

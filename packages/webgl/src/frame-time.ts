@@ -17,22 +17,38 @@
  * At the end of a finite stream, `repeat` wraps (`k mod length`); otherwise the player holds the
  * last frame (frame 0 backward), stops and emits `'end'` once. Infinite streams never end forward.
  *
- * A run executes and renders its first frame at once (the last one when `speed < 0`), or
- * `reducedMotionFrame`, paused, under reduced motion. The loop runs only while playing and
- * visible. `play()` after the end starts again from the first frame; `stop()` is `dispose()`.
+ * A run executes and renders its first frame at once (the last one when `speed < 0`). The loop
+ * runs only while playing and visible. `play()` after the end starts again from the first frame;
+ * `stop()` is `dispose()`.
  *
- * Each `frameTime` owns its loop and has at most one live run: a new run disposes the previous
- * player (as the paper's Callback replaces its state). Two `frameTime`s never share state.
+ * Reduced motion is a transform of the run, not a kill switch. When `reducedMotion` holds at the
+ * start of a run (default: the page's `prefers-reduced-motion: reduce`, read through
+ * `prefersReducedMotion()` at each run; never in Node), the player plays, with the same transport
+ * and events, the frames of:
+ * 1. the stream's own reduced form, when the action stream carries one (`onReducedMotion` in core);
+ * 2. else frame `reducedMotionFrame`, held for the run's whole length, when that option is given;
+ * 3. else `reduceFrames(actions, reducedMotionPolicy)`, default `{ kind: 'jump' }`: every frame is
+ *    the last one, so the end state shows at once and `'end'` and `done` still come after the
+ *    run's duration. `{ kind: 'hold', at }` holds a frame part of the way, `{ kind: 'shorten',
+ *    by }` plays the same path `by` times faster, `{ kind: 'none' }` plays the run as it is.
+ * An infinite stream has no end, so under any policy but `'none'` it holds frame
+ * `reducedMotionFrame ?? 0` and does not start its loop. `player.reducedMotion` tells which way
+ * a run went. The query is not watched: a change applies from the next run.
+ *
+ * Each `frameTime` has at most one live run: a new run disposes the previous player (as the
+ * paper's Callback replaces its state). Two `frameTime`s never share state, and may share one
+ * loop: a player subscribes its own callback and stops only that one (`loop.stop(tick)`), so on a
+ * multiplexing loop (`rafLoop`, `rendererLoop`) pausing or disposing one never stops another.
  *
  * Allocation: a display frame allocates nothing in the player (its clock state lives in unboxed
  * number fields, listeners are iterated by index); what the frame's action allocates is the
  * action's business (see `bind.ts`).
  * @module
  */
-import type { Action, Frames } from '@kinema/core';
+import { reduceFrames, reducedMotionFrames, type Action, type FramePolicy, type Frames } from '@kinema/core';
 import type { FrameLoop, FrameTime, FrameTimeOptions, HiddenPolicy, Player, PlayerEvents, VisibilitySource } from './types.js';
 import { checkInteger, checkNumber, show } from './errors.js';
-import { documentVisibility } from './loops.js';
+import { documentVisibility, prefersReducedMotion } from './loops.js';
 
 /** Tolerance (in frames) against floating-point error at frame boundaries. */
 const EPS = 1e-7;
@@ -49,7 +65,8 @@ interface Config {
   readonly maxStep: number;
   readonly visibility: VisibilitySource | undefined;
   readonly reducedMotion: boolean | (() => boolean);
-  readonly reducedMotionFrame: number;
+  readonly reducedMotionPolicy: FramePolicy;
+  readonly reducedMotionFrame: number | undefined;
   readonly onRender: (() => void) | undefined;
 }
 
@@ -90,12 +107,20 @@ function readConfig(options: FrameTimeOptions): Config {
   if (visibility !== undefined && (typeof visibility !== 'object' || visibility === null || typeof visibility.onChange !== 'function')) {
     throw new TypeError(`${fn}: visibility must be a VisibilitySource ({ hidden, onChange(fn) }), got ${show(visibility)}`);
   }
-  const reducedMotion = options.reducedMotion ?? false;
+  // Default: the page's `prefers-reduced-motion`, read when each run starts (false without a DOM).
+  const reducedMotion = options.reducedMotion ?? prefersReducedMotion();
   if (typeof reducedMotion !== 'boolean' && typeof reducedMotion !== 'function') {
     throw new TypeError(`${fn}: reducedMotion must be a boolean or a function, got ${show(reducedMotion)}`);
   }
-  const reducedMotionFrame = options.reducedMotionFrame ?? 0;
-  checkInteger(fn, 'reducedMotionFrame', reducedMotionFrame, 0);
+  const reducedMotionPolicy = options.reducedMotionPolicy ?? DEFAULT_REDUCED_MOTION;
+  try {
+    reduceFrames(NO_FRAMES, reducedMotionPolicy); // validates the policy now, not at a run
+  } catch (e) {
+    const message = `${fn}: reducedMotionPolicy is not a policy (${e instanceof Error ? e.message : String(e)})`;
+    throw e instanceof TypeError ? new TypeError(message) : new RangeError(message);
+  }
+  const reducedMotionFrame = options.reducedMotionFrame;
+  if (reducedMotionFrame !== undefined) checkInteger(fn, 'reducedMotionFrame', reducedMotionFrame, 0);
   const onRender = options.onRender;
   if (onRender !== undefined && typeof onRender !== 'function') throw new TypeError(`${fn}: onRender must be a function, got ${show(onRender)}`);
   return {
@@ -111,9 +136,41 @@ function readConfig(options: FrameTimeOptions): Config {
     // The default source looks at `document` now (a call, never at import); none in Node.
     visibility: visibility ?? (hidden === 'clamp' ? undefined : documentVisibility()),
     reducedMotion,
+    reducedMotionPolicy,
     reducedMotionFrame,
     onRender,
   };
+}
+
+/** The policy `frameTime` applies under reduced motion unless told otherwise: show the end state. */
+const DEFAULT_REDUCED_MOTION: FramePolicy = { kind: 'jump' };
+const NO_FRAMES: Frames<never> = { length: 0, at: () => undefined as never };
+
+/** Frames that all run frame `k` of `actions` (fetched once, on first use). */
+function stillFrames(actions: Frames<Action>, k: number): Frames<Action> {
+  let action: Action | null = null;
+  return { length: actions.length, at: () => (action ??= actions.at(k)) };
+}
+
+/**
+ * What a run plays under reduced motion: the stream's own reduced form (`onReducedMotion`), else
+ * `reducedMotionFrame` held, else the policy; an infinite stream has no end, so under any policy
+ * but `'none'` it holds `reducedMotionFrame ?? 0`. `still` runs change nothing when played.
+ */
+function reducedRun(actions: Frames<Action>, cfg: Config): { frames: Frames<Action>; still: boolean } {
+  const own = reducedMotionFrames(actions);
+  if (own !== undefined) {
+    checkFrames(own);
+    return { frames: own, still: false };
+  }
+  const policy = cfg.reducedMotionPolicy;
+  if (policy.kind === 'none') return { frames: actions, still: false };
+  const L = actions.length;
+  if (cfg.reducedMotionFrame !== undefined || L === Infinity) {
+    const k = cfg.reducedMotionFrame ?? 0;
+    return { frames: L === 0 ? actions : stillFrames(actions, L === Infinity ? k : Math.min(k, L - 1)), still: true };
+  }
+  return { frames: reduceFrames(actions, policy), still: policy.kind !== 'shorten' };
 }
 
 function checkFrames(actions: unknown): asserts actions is Frames<Action> {
@@ -142,10 +199,12 @@ export function frameTime(options: FrameTimeOptions): FrameTime {
   return {
     start(actions) {
       checkFrames(actions);
-      // One loop per time, so one live run: the new run replaces the old (spec §8.4).
+      // One live run per time: the new run replaces the old (spec §8.4).
       current?.dispose();
+      const reduced = typeof cfg.reducedMotion === 'function' ? cfg.reducedMotion() === true : cfg.reducedMotion;
+      const played = reduced ? reducedRun(actions, cfg) : { frames: actions, still: false };
       let player: Player | null = null; // `let`: a failing first frame disposes before assignment
-      player = createPlayer(actions, cfg, () => {
+      player = createPlayer(played.frames, cfg, reduced, played.still, () => {
         if (current === player) current = null;
       });
       current = player;
@@ -154,7 +213,7 @@ export function frameTime(options: FrameTimeOptions): FrameTime {
   };
 }
 
-function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => void): Player {
+function createPlayer(actions: Frames<Action>, cfg: Config, reduced: boolean, still: boolean, onDisposed: () => void): Player {
   const { loop, mode, frameMs, hidden: policy, maxStep, visibility, onRender } = cfg;
   const length = actions.length;
   const finite = length !== Infinity;
@@ -204,7 +263,7 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
     c.anchorWall = Number.NaN;
     if (looping) {
       looping = false;
-      loop.stop();
+      loop.stop(tick); // only this player's callback: other times may share the loop
     }
   };
 
@@ -287,6 +346,9 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
     },
     get fps() {
       return cfg.fps;
+    },
+    get reducedMotion() {
+      return reduced;
     },
     get playing() {
       return playing;
@@ -420,16 +482,12 @@ function createPlayer(actions: Frames<Action>, cfg: Config, onDisposed: () => vo
     return player;
   }
   try {
-    const reduced = typeof cfg.reducedMotion === 'function' ? cfg.reducedMotion() === true : cfg.reducedMotion;
-    if (reduced) {
-      present(finite ? Math.min(cfg.reducedMotionFrame, length - 1) : cfg.reducedMotionFrame);
-    } else {
-      // A backward player starts on its last frame; otherwise frame 0 is shown at once.
-      present(speed < 0 && finite ? length - 1 : 0);
-      if (cfg.autoplay && !disposed) {
-        playing = true;
-        startLoop();
-      }
+    // A backward player starts on its last frame; otherwise frame 0 is shown at once. A still
+    // infinite run (reduced motion) never changes and never ends, so it does not start the loop.
+    present(speed < 0 && finite ? length - 1 : 0);
+    if (cfg.autoplay && !disposed && !(still && !finite)) {
+      playing = true;
+      startLoop();
     }
   } catch (error) {
     // The caller never gets this player, so release what it holds (visibility, loop) now.

@@ -18,12 +18,54 @@ export interface AnimationLoopHost {
   setAnimationLoop(callback: ((timeMs: number) => void) | null): void;
 }
 
+type FrameCallback = (timeMs: number) => void;
+
+/**
+ * The subscribers of one loop: an array replaced on (un)subscribe and iterated by index, so a
+ * display frame allocates nothing. A callback removed during a dispatch is not called later in
+ * that dispatch; one that throws does not keep the others from running (the first error is
+ * rethrown after them, so the host still reports it).
+ */
+class Subscribers {
+  list: readonly FrameCallback[] = [];
+  private removed = false;
+  add(cb: FrameCallback): void {
+    if (!this.list.includes(cb)) this.list = [...this.list, cb];
+  }
+  remove(cb: FrameCallback | undefined): void {
+    if (this.list.length === 0) return;
+    this.list = cb === undefined ? [] : this.list.filter((f) => f !== cb);
+    this.removed = true;
+  }
+  dispatch(timeMs: number): void {
+    const cbs = this.list;
+    this.removed = false;
+    let failed = false;
+    let error: unknown;
+    for (let j = 0; j < cbs.length; j++) {
+      const cb = cbs[j] as FrameCallback;
+      if (this.removed && !this.list.includes(cb)) continue;
+      try {
+        cb(timeMs);
+      } catch (e) {
+        if (!failed) {
+          failed = true;
+          error = e;
+        }
+      }
+    }
+    if (failed) throw error;
+  }
+}
+
 /**
  * A frame loop on `requestAnimationFrame` (of `win`, default the global one, looked up now).
- * The next frame is requested before the callback runs, so a throwing callback does not stop the
- * loop and `stop()` inside the callback cancels it.
+ * Several callbacks share it (one animation-frame request per display frame for all of them), so
+ * several `frameTime`s can run on one `rafLoop`. The next frame is requested before the callbacks
+ * run, so a throwing callback does not stop the loop, and removing the last callback (`stop`, also
+ * inside a callback) cancels the pending request: a stopped loop holds no animation-frame callback.
  * @example
- * const loop = rafLoop(); loop.start((t) => console.log(t)); loop.stop();
+ * const loop = rafLoop(); const log = (t: number) => console.log(t); loop.start(log); loop.stop(log);
  */
 export function rafLoop(win?: AnimationFrameHost): FrameLoop {
   const host = (win ?? (globalThis as Partial<AnimationFrameHost>)) as Partial<AnimationFrameHost>;
@@ -32,20 +74,21 @@ export function rafLoop(win?: AnimationFrameHost): FrameLoop {
   }
   const w = host as AnimationFrameHost;
   let handle: number | null = null;
-  let callback: ((timeMs: number) => void) | null = null;
+  const subs = new Subscribers();
   const frame = (timeMs: number): void => {
     handle = w.requestAnimationFrame(frame);
-    callback?.(timeMs);
+    subs.dispatch(timeMs);
   };
   return {
     start(cb) {
       if (typeof cb !== 'function') throw new TypeError(`rafLoop.start: callback must be a function, got ${show(cb)}`);
-      callback = cb;
+      subs.add(cb);
       if (handle === null) handle = w.requestAnimationFrame(frame);
     },
-    stop() {
-      callback = null;
-      if (handle !== null) {
+    stop(cb) {
+      if (cb !== undefined && typeof cb !== 'function') throw new TypeError(`rafLoop.stop: callback must be a function or omitted, got ${show(cb)}`);
+      subs.remove(cb);
+      if (subs.list.length === 0 && handle !== null) {
         w.cancelAnimationFrame(handle);
         handle = null;
       }
@@ -55,6 +98,8 @@ export function rafLoop(win?: AnimationFrameHost): FrameLoop {
 
 /**
  * A frame loop on `renderer.setAnimationLoop` (three.js's own loop, which also drives WebXR).
+ * Several callbacks share it, as with {@link rafLoop}; the renderer's loop is cleared
+ * (`setAnimationLoop(null)`) when the last one stops.
  * @example
  * const loop = rendererLoop(renderer); loop.start((t) => renderer.render(scene, camera));
  */
@@ -63,16 +108,24 @@ export function rendererLoop(renderer: AnimationLoopHost): FrameLoop {
     throw new TypeError(`rendererLoop: renderer must have setAnimationLoop, got ${show(renderer)}`);
   }
   let running = false;
+  const subs = new Subscribers();
+  const dispatch = (timeMs: number): void => subs.dispatch(timeMs);
   return {
     start(cb) {
       if (typeof cb !== 'function') throw new TypeError(`rendererLoop.start: callback must be a function, got ${show(cb)}`);
-      running = true;
-      renderer.setAnimationLoop((timeMs: number) => cb(timeMs));
+      subs.add(cb);
+      if (!running) {
+        running = true;
+        renderer.setAnimationLoop(dispatch);
+      }
     },
-    stop() {
-      if (!running) return;
-      running = false;
-      renderer.setAnimationLoop(null);
+    stop(cb) {
+      if (cb !== undefined && typeof cb !== 'function') throw new TypeError(`rendererLoop.stop: callback must be a function or omitted, got ${show(cb)}`);
+      subs.remove(cb);
+      if (running && subs.list.length === 0) {
+        running = false;
+        renderer.setAnimationLoop(null);
+      }
     },
   };
 }

@@ -94,7 +94,9 @@ export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {
       disposed = true;
       player?.dispose();
       player = null;
-      loop.stop();
+      // The stage's own loop is stopped outright; an injected one may drive other times, and the
+      // player has already removed its callback from it.
+      if (options.loop === undefined) loop.stop();
       shown = null;
       renderer.dispose();
     },

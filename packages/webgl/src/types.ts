@@ -3,15 +3,21 @@
  * gallery examples, the playground and the tests. Implementations live beside this file.
  * @module
  */
-import type { Base, RunHandle, Stream, Time } from '@kinema/core';
+import type { Base, FramePolicy, RunHandle, Stream, Time } from '@kinema/core';
 import type { Camera, Scene, WebGLRenderer } from 'three';
 
-/** A source of display frames: `renderer.setAnimationLoop`, `requestAnimationFrame`, or a fake in tests. */
+/**
+ * A source of display frames: `renderer.setAnimationLoop`, `requestAnimationFrame`, or a fake in
+ * tests. A loop may serve several subscribers (`rafLoop` and `rendererLoop` do): `start(cb)` adds
+ * `cb`, `stop(cb)` removes only `cb`, `stop()` removes them all. A player always stops with its
+ * own callback, so any number of `frameTime`s can share one such loop. A loop that keeps a single
+ * callback (ignoring the argument of `stop`) must drive one `frameTime` only.
+ */
 export interface FrameLoop {
-  /** Starts calling `callback(timeMs)` once per display frame (timeMs: a monotonic clock, ms). */
+  /** Starts calling `callback(timeMs)` once per display frame (timeMs: a monotonic clock, ms). Starting a callback twice is one subscription. */
   start(callback: (timeMs: number) => void): void;
-  /** Stops calling the callback. Idempotent. */
-  stop(): void;
+  /** Stops calling `callback`, or every callback when it is omitted. Idempotent. */
+  stop(callback?: (timeMs: number) => void): void;
 }
 
 /** Whether the page is hidden, and a way to hear when that changes (`document.visibilityState`, or a fake). */
@@ -51,9 +57,22 @@ export interface FrameTimeOptions {
   readonly maxStep?: number;
   /** The visibility source; default `document` when there is one. */
   readonly visibility?: VisibilitySource;
-  /** When `true` (or a function returning `true`, e.g. a `prefers-reduced-motion` query), start paused on `reducedMotionFrame`. */
+  /**
+   * Whether reduced motion applies to a run: a boolean, or a function asked at the start of each
+   * run. Default `prefersReducedMotion()`: the page's `(prefers-reduced-motion: reduce)` media
+   * query (false where there is no `matchMedia`, e.g. Node). Pass `false` to always play as written.
+   */
   readonly reducedMotion?: boolean | (() => boolean);
-  /** The frame shown when reduced motion applies. Default 0. */
+  /**
+   * What a run plays under reduced motion, unless its action stream carries its own reduced form
+   * (core's `onReducedMotion`): core's `reduceFrames(actions, policy)`. Default `{ kind: 'jump' }`
+   * (every frame is the last frame: the end state at once, events at their usual times).
+   */
+  readonly reducedMotionPolicy?: FramePolicy;
+  /**
+   * When given, reduced motion holds this frame (clamped to the stream) for the whole run, instead
+   * of the policy. Also the frame an infinite stream holds (default 0).
+   */
   readonly reducedMotionFrame?: number;
   /** Called after each executed frame action (a stage renders its scene here). */
   readonly onRender?: () => void;
@@ -93,6 +112,8 @@ export interface Player extends RunHandle {
   readonly fps: number;
   /** `true` while playing. */
   readonly playing: boolean;
+  /** `true` when reduced motion applied at the start of this run, so it plays its reduced form. */
+  readonly reducedMotion: boolean;
   /** Subscribes to an event; returns an unsubscribe function. */
   on<E extends keyof PlayerEvents>(event: E, fn: PlayerEvents[E]): () => void;
   /** Stops the loop, removes every listener and releases the frames. Idempotent. */

@@ -258,7 +258,9 @@ function load(cmd: LoadCommand): boolean {
       width: WIDTH,
       height: HEIGHT,
       pixelRatio: 1,
-      time: { fps, autoplay: false, repeat: cmd.repeat, speed: cmd.speed, hidden: 'pause' },
+      // reducedMotion: false: the editor's transport is user-initiated motion, and `frame=k` must
+      // show frame k (the stage's default would honour prefers-reduced-motion by showing the end).
+      time: { fps, autoplay: false, repeat: cmd.repeat, speed: cmd.speed, hidden: 'pause', reducedMotion: false },
       print,
       plot: registerPlot,
     });

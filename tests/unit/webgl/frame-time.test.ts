@@ -449,23 +449,29 @@ describe('hidden-tab policies', () => {
 });
 
 describe('reduced motion', () => {
-  test('true: start paused on reducedMotionFrame', () => {
-    const r = rig(10, { reducedMotion: true, reducedMotionFrame: 7 });
+  test('true with reducedMotionFrame: that frame is held for the whole run, which still ends on time', () => {
+    const r = rig(10, { fps: 10, reducedMotion: true, reducedMotionFrame: 7 });
     expect(r.log).toEqual([7]);
-    expect(r.player.frame).toBe(7);
-    expect(r.player.playing).toBe(false);
-    expect(r.loop.running).toBe(false);
-    r.player.play();
+    expect(r.player.frame).toBe(0);
+    expect(r.player.reducedMotion).toBe(true);
     expect(r.player.playing).toBe(true);
+    const ends: number[] = [];
+    r.player.on('end', () => void ends.push(r.loop.now));
+    for (let t = 0; t <= 1000; t += 100) r.loop.at(t);
+    expect(new Set(r.log)).toEqual(new Set([7])); // nothing but frame 7 ever runs
+    expect(r.player.frame).toBe(9);
+    expect(ends).toEqual([1000]); // as without reduced motion: frame 9 covers [900, 1000)
   });
-  test('a function is asked when the run starts; the frame is clamped to the stream', () => {
+  test('a function is asked when each run starts; the held frame is clamped to the stream', () => {
     let reduce = false;
     const loop = new FakeLoop();
     const log: number[] = [];
     const time = frameTime({ loop, reducedMotion: () => reduce, reducedMotionFrame: 50 });
+    expect(time.start(loggingFrames(10, log)).reducedMotion).toBe(false);
     reduce = true;
+    log.length = 0;
     const player = time.start(loggingFrames(10, log));
-    expect(player.playing).toBe(false);
+    expect(player.reducedMotion).toBe(true);
     expect(log).toEqual([9]);
   });
   test('prefersReducedMotion reads matchMedia each time, false without it', () => {

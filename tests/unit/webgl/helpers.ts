@@ -20,7 +20,8 @@ export class FakeLoop implements FrameLoop {
     this.starts += 1;
     this.callback = callback;
   }
-  stop(): void {
+  stop(callback?: (timeMs: number) => void): void {
+    if (callback !== undefined && callback !== this.callback) return; // another subscriber's
     if (this.callback) this.stops += 1;
     this.callback = null;
   }
@@ -37,6 +38,57 @@ export class FakeLoop implements FrameLoop {
   /** Advances the clock without a display frame (a hidden tab gets none). */
   skip(ms: number): void {
     this.now += ms;
+  }
+}
+
+/**
+ * A window on a fake clock that counts what is registered on it: animation-frame requests,
+ * `matchMedia` change listeners, timers. `frame(ms)` advances the clock and runs the pending
+ * animation-frame callbacks (those requested during it wait for the next frame).
+ */
+export class FakeWindow {
+  now = 0;
+  private nextId = 1;
+  readonly frames = new Map<number, (timeMs: number) => void>();
+  readonly mediaListeners = new Set<() => void>();
+  readonly timers = new Set<number>();
+  reduce = false;
+  requestAnimationFrame(cb: (timeMs: number) => void): number {
+    const id = this.nextId++;
+    this.frames.set(id, cb);
+    return id;
+  }
+  cancelAnimationFrame(id: number): void {
+    this.frames.delete(id);
+  }
+  matchMedia(query: string): { readonly matches: boolean; addEventListener(type: 'change', fn: () => void): void; removeEventListener(type: 'change', fn: () => void): void } {
+    const win = this;
+    return {
+      get matches() {
+        return query === '(prefers-reduced-motion: reduce)' && win.reduce;
+      },
+      addEventListener: (_type, fn) => void win.mediaListeners.add(fn),
+      removeEventListener: (_type, fn) => void win.mediaListeners.delete(fn),
+    };
+  }
+  setTimeout(_fn: () => void, _ms: number): number {
+    const id = this.nextId++;
+    this.timers.add(id);
+    return id;
+  }
+  clearTimeout(id: number): void {
+    this.timers.delete(id);
+  }
+  /** Advances the clock by `ms` and runs one display frame. */
+  frame(ms: number): void {
+    this.now += ms;
+    const due = [...this.frames];
+    this.frames.clear();
+    for (const [, cb] of due) cb(this.now);
+  }
+  /** Everything still registered: animation-frame callbacks, media listeners, timers. */
+  get registrations(): number {
+    return this.frames.size + this.mediaListeners.size + this.timers.size;
   }
 }
 

@@ -159,8 +159,9 @@ describe('frame loops', () => {
     };
     const loop = rafLoop(win);
     const times: number[] = [];
-    loop.start((t) => void times.push(t));
-    loop.start((t) => void times.push(t)); // already running: no second request
+    const cb = (t: number) => void times.push(t);
+    loop.start(cb);
+    loop.start(cb); // already subscribed and running: no second request, no second call
     expect(pending.size).toBe(1);
     const fire = (t: number) => {
       const [id, cb] = [...pending][0]!;
