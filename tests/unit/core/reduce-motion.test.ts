@@ -22,6 +22,8 @@ import {
   type Base,
   type FramePolicy,
   type Stream,
+  type Vec3,
+  type VectorSpace,
 } from '@kinema/core';
 import { anyBase, composedStream, unitParam, vec3 } from '../arbitraries.js';
 import { expectRangeError } from './helpers.js';
@@ -111,7 +113,35 @@ describe('laws', () => {
       runs,
     );
   });
-  test('amplitude over a vector dictionary scales each excursion around the end, or around a given centre', () => {
+  test('amplitude through a vector space: c + limit (x - c) per component, end kept, 0 = jump, 1 = identity (to 1e-9)', () => {
+    const v3: VectorSpace<Vec3> = {
+      zero: [0, 0, 0],
+      add: (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]],
+      sub: (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]],
+      scale: (s, a) => [s * a[0], s * a[1], s * a[2]],
+    };
+    fc.assert(
+      fc.property(vec3, vec3, fc.option(vec3, { nil: undefined }), unitParam, fc.integer({ min: 1, max: 30 }), (a, e, c, limit, n) => {
+        const x = linear(vec3Interp, a, e);
+        const b = baseWith(n);
+        const src = sample(x, b);
+        const centre = c ?? src.at(-1)!;
+        const policy = c === undefined ? { kind: 'amplitude' as const, limit, space: v3 } : { kind: 'amplitude' as const, limit, space: v3, around: c };
+        const out = sample(reduceMotion(x, policy), b);
+        expect(out.length).toBe(src.length);
+        out.forEach((v, i) => v.forEach((vk, k) => expect(Math.abs(vk - (centre[k]! + limit * (src[i]![k]! - centre[k]!)))).toBeLessThanOrEqual(1e-9 * (1 + Math.abs(vk)))));
+        if (c === undefined) expect(out.at(-1)).toEqual(src.at(-1));
+        const id = sample(reduceMotion(x, { kind: 'amplitude', limit: 1, space: v3 }), b);
+        id.forEach((v, i) => v.forEach((vk, k) => expect(Math.abs(vk - src[i]![k]!)).toBeLessThanOrEqual(1e-9 * (1 + Math.abs(vk)))));
+        expect(sample(reduceMotion(x, { kind: 'amplitude', limit: 0, space: v3 }), b).every((v) => v.every((vk, k) => vk === src.at(-1)![k]))).toBe(true);
+        // numberInterp is a vector space too: through it the numeric policy is the interp one.
+        const s = linear(numberInterp, a[0], e[0]);
+        expect(sample(reduceMotion(s, { kind: 'amplitude', limit, space: numberInterp }), b).every((v, i) => Math.abs(v - sample(reduceMotion(s, { kind: 'amplitude', limit, interp: numberInterp }), b)[i]!) <= 1e-9 * (1 + Math.abs(v)))).toBe(true);
+      }),
+      { numRuns: 100 },
+    );
+  });
+  test('amplitude over an interpolation dictionary scales each excursion around the end, or around a given centre', () => {
     fc.assert(
       fc.property(vec3, vec3, vec3, unitParam, fc.integer({ min: 1, max: 30 }), (a, e, c, limit, n) => {
         const x = linear(vec3Interp, a, e);
@@ -164,7 +194,7 @@ describe('examples', () => {
     expect(sample(reduceMotion(linear(numberInterp, 0, 10), { kind: 'jump' }), baseWith(2))).toEqual([10, 10, 10]);
     expect(sample(reduceMotion(linear(numberInterp, 0, 10), { kind: 'hold', at: 0.5 }), baseWith(2))).toEqual([5, 5, 5]);
     expect(sample(reduceMotion(linear(numberInterp, 0, 8), { kind: 'shorten', by: 4 }), baseWith(8))).toEqual([0, 4, 8]);
-    expect(sample(reduceMotion(linear(numberInterp, 0, 10), { kind: 'amplitude', limit: 0.1, interp: numberInterp }), baseWith(2))).toEqual([9, 9.5, 10]);
+    expect(sample(reduceMotion(linear(numberInterp, 0, 10), { kind: 'amplitude', limit: 0.1, space: numberInterp }), baseWith(2))).toEqual([9, 9.5, 10]);
     expect(reduceFrames({ length: 3, at: (i) => i }, { kind: 'jump' }).at(0)).toBe(2);
     const calm = onReducedMotion(linear(numberInterp, 0, 10), { kind: 'amplitude', limit: 0.2, interp: numberInterp });
     expect(sample(calm, baseWith(2))).toEqual([0, 5, 10]);
@@ -198,7 +228,8 @@ describe('errors at construction', () => {
     expectRangeError(() => reduceMotion(x, { kind: 'hold', at: Number.NaN }), 'reduceMotion: policy.at', 'NaN');
     expectRangeError(() => reduceMotion(x, { kind: 'shorten', by: 0.5 }), 'reduceMotion: policy.by must be >= 1', '0.5');
     expectRangeError(() => reduceMotion(x, { kind: 'amplitude', limit: -0.1, interp: numberInterp }), 'reduceMotion: policy.limit', '-0.1');
-    expect(() => reduceMotion(x, { kind: 'amplitude', limit: 0.5, interp: {} as never })).toThrow(/^reduceMotion: policy\.interp must be an Interp dictionary/);
+    expect(() => reduceMotion(x, { kind: 'amplitude', limit: 0.5, interp: {} as never })).toThrow(/^reduceMotion: policy\.space \(a VectorSpace\) or policy\.interp \(an Interp dictionary\) is needed, got \{\}/);
+    expect(() => reduceMotion(x, { kind: 'amplitude', limit: 0.5, space: { add: () => 0 } as never })).toThrow(/^reduceMotion: policy\.space must be a VectorSpace dictionary/);
     expect(() => reduceMotion({} as never, { kind: 'jump' })).toThrow(/^reduceMotion: x must be a stream, got \{\}/);
     expectRangeError(() => reduceFrames({ length: 1, at: () => 0 }, { kind: 'amplitude', limit: 1, interp: numberInterp } as never), 'reduceFrames: policy.kind', '"amplitude"');
     expect(() => reduceFrames(null as never, { kind: 'jump' })).toThrow(/^reduceFrames: frames must be Frames/);

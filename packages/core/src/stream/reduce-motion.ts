@@ -12,18 +12,20 @@
  * - `{ kind: 'shorten', by: k }` (`k >= 1`): `L' = max(2, round((L - 1) / k) + 1)` frames when
  *   `L >= 2` (else `L`); frame `j` is `at(round(j * (L - 1) / (L' - 1)))`: the same path, `k`
  *   times faster, from the same first frame to the same last frame.
- * - `{ kind: 'amplitude', limit: a, interp: I, around?: c }` (`a` in [0, 1]): frame `i` is
- *   `I.interp(a, c, at(i))`, `c` defaulting to `end`; over a vector space that is
- *   `c + a * (at(i) - c)`: every excursion from the end value scaled by `a`.
+ * - `{ kind: 'amplitude', limit: a, space: V, around?: c }` (`a` in [0, 1]): frame `i` is
+ *   `V.add(c, V.scale(a, V.sub(at(i), c)))`, `c` defaulting to `end`: every excursion from the
+ *   end value scaled by `a`. With `interp: I` instead of a vector space, frame `i` is
+ *   `I.interp(a, c, at(i))` (the same over a linear dictionary; along the geodesic for slerp).
  *
  * Laws (property-tested in `tests/unit/core/reduce-motion.test.ts`), on every base:
  * - jump gives the end value everywhere and keeps the length; jump = hold at 1;
  * - hold gives one value everywhere and keeps the length; hold at 0 gives the first frame;
  * - shorten keeps the first and the last frame, never lengthens, and `by: 1` is the identity;
  *   every frame of the result is a frame of `x` (no new values), in the same order;
- * - amplitude keeps the length and the end value (for an `interp` with `interp(t, a, a) = a`),
- *   `limit: 0` is jump, `limit: 1` is the identity (for an `interp` with `interp(1, a, b) = b`),
- *   and over numbers `|frame - end| = limit * |at(i) - end|`;
+ * - amplitude keeps the length and the end value, `limit: 0` is jump, `limit: 1` is the identity
+ *   (exactly through `interp` when `interp(t, a, a) = a` and `interp(1, a, b) = b`, as for
+ *   `numberInterp`; within floating-point error through a vector space), and
+ *   `|frame - end| = limit * |at(i) - end|` (per component over a vector space);
  * - `reduceFrames(x.frames(b), p)` is `reduceMotion(x, p).frames(b)` for the frame policies;
  * - `onReducedMotion(x, r)` has the frames of `x`; `reducedMotionFrames` of them is `r` on the
  *   same base (`reduceMotion(x, r)` when `r` is a policy).
@@ -35,6 +37,7 @@
  */
 import { checkFinite, show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
+import type { VectorSpace } from '../interp/structure.js';
 import { checkStream, makeStream, type Base, type Frames, type Stream } from './stream.js';
 
 /** A reduced-motion policy that needs no dictionary: it only re-indexes frames (so it applies to action streams too). */
@@ -44,16 +47,29 @@ export type FramePolicy =
   | { readonly kind: 'hold'; readonly at: number }
   | { readonly kind: 'shorten'; readonly by: number };
 
-/** Limits the motion of a stream to `limit` times its excursion around `around` (default: the end value). */
-export interface AmplitudePolicy<A> {
-  readonly kind: 'amplitude';
-  /** The fraction of every excursion kept, in [0, 1]. */
-  readonly limit: number;
-  /** The dictionary that scales a value around the centre: `interp(limit, centre, value)`. */
-  readonly interp: Interp<A>;
-  /** The centre of the motion; default the stream's last frame on each base. */
-  readonly around?: A;
-}
+/**
+ * Limits the motion of a stream to `limit` times its excursion around `around` (default: the end
+ * value), scaling through a vector space (`space`) or an interpolation dictionary (`interp`).
+ */
+export type AmplitudePolicy<A> =
+  | {
+      readonly kind: 'amplitude';
+      /** The fraction of every excursion kept, in [0, 1]. */
+      readonly limit: number;
+      /** Scales a value around the centre: `add(centre, scale(limit, sub(value, centre)))`. */
+      readonly space: VectorSpace<A>;
+      /** The centre of the motion; default the stream's last frame on each base. */
+      readonly around?: A;
+    }
+  | {
+      readonly kind: 'amplitude';
+      /** The fraction of every excursion kept, in [0, 1]. */
+      readonly limit: number;
+      /** Scales a value around the centre: `interp(limit, centre, value)`. */
+      readonly interp: Interp<A>;
+      /** The centre of the motion; default the stream's last frame on each base. */
+      readonly around?: A;
+    };
 
 /** A policy for {@link reduceMotion}. */
 export type ReduceMotionPolicy<A> = FramePolicy | AmplitudePolicy<A>;
@@ -69,7 +85,7 @@ type Checked<A> =
 function checkPolicy<A>(fn: string, policy: unknown, allowAmplitude: boolean): Checked<A> {
   const kinds = allowAmplitude ? "'none', 'jump', 'hold', 'shorten' or 'amplitude'" : "'none', 'jump', 'hold' or 'shorten'";
   if (typeof policy !== 'object' || policy === null) throw new TypeError(`${fn}: policy must be an object with a kind (${kinds}), got ${show(policy)}`);
-  const p = policy as { kind?: unknown; at?: unknown; by?: unknown; limit?: unknown; interp?: unknown; around?: unknown };
+  const p = policy as { kind?: unknown; at?: unknown; by?: unknown; limit?: unknown; interp?: unknown; space?: unknown; around?: unknown };
   switch (p.kind) {
     case 'none':
     case 'jump':
@@ -86,11 +102,21 @@ function checkPolicy<A>(fn: string, policy: unknown, allowAmplitude: boolean): C
       if (!allowAmplitude) break;
       checkFinite(fn, 'policy.limit', p.limit);
       if (p.limit < 0 || p.limit > 1) throw new RangeError(`${fn}: policy.limit must be in [0, 1], got ${show(p.limit)}`);
-      const I = p.interp as { interp?: unknown } | null | undefined;
-      if (typeof I !== 'object' || I === null || typeof I.interp !== 'function') {
-        throw new TypeError(`${fn}: policy.interp must be an Interp dictionary (with interp(t, a, b)), got ${show(p.interp)}`);
+      let lerp: (t: number, a: A, b: A) => A;
+      if (p.space !== undefined) {
+        const V = p.space as Partial<VectorSpace<A>> | null;
+        if (typeof V !== 'object' || V === null || typeof V.add !== 'function' || typeof V.sub !== 'function' || typeof V.scale !== 'function') {
+          throw new TypeError(`${fn}: policy.space must be a VectorSpace dictionary (with add, sub, scale), got ${show(p.space)}`);
+        }
+        const { add, sub, scale } = V as VectorSpace<A>;
+        lerp = (t, c, v) => add(c, scale(t, sub(v, c)));
+      } else {
+        const I = p.interp as { interp?: unknown } | null | undefined;
+        if (typeof I !== 'object' || I === null || typeof I.interp !== 'function') {
+          throw new TypeError(`${fn}: policy.space (a VectorSpace) or policy.interp (an Interp dictionary) is needed, got ${show(p.interp)}`);
+        }
+        lerp = I.interp as (t: number, a: A, b: A) => A;
       }
-      const lerp = I.interp as (t: number, a: A, b: A) => A;
       return { kind: 'amplitude', limit: p.limit, lerp, around: 'around' in p && p.around !== undefined ? { value: p.around as A } : null };
     }
     default:
@@ -186,7 +212,7 @@ function applyChecked<A>(fn: string, fx: Frames<A>, p: Checked<A>): Frames<A> {
  * sample(reduceMotion(linear(numberInterp, 0, 10), { kind: 'jump' }), baseWith(2)); // [10, 10, 10]
  * sample(reduceMotion(linear(numberInterp, 0, 10), { kind: 'hold', at: 0.5 }), baseWith(2)); // [5, 5, 5]
  * sample(reduceMotion(linear(numberInterp, 0, 8), { kind: 'shorten', by: 4 }), baseWith(8)); // [0, 4, 8]
- * sample(reduceMotion(linear(numberInterp, 0, 10), { kind: 'amplitude', limit: 0.1, interp: numberInterp }), baseWith(2)); // [9, 9.5, 10]
+ * sample(reduceMotion(linear(numberInterp, 0, 10), { kind: 'amplitude', limit: 0.1, space: numberInterp }), baseWith(2)); // [9, 9.5, 10]
  */
 export function reduceMotion<A>(x: Stream<A>, policy: ReduceMotionPolicy<A>): Stream<A> {
   const fn = 'reduceMotion';
