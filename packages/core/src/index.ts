@@ -25,6 +25,22 @@ export {
 } from './interp/interp.js';
 export { type Rgba, oklabInterp, srgbToOklab, oklabToSrgb, srgbToOklabInto, oklabToSrgbInto } from './interp/oklab.js';
 export {
+  type HueInterpolation,
+  type GamutMapping,
+  type ColorInterpOptions,
+  type OklchInterpOptions,
+  OKLCH_ACHROMATIC_EPSILON,
+  oklchInterp,
+  oklabInterpWith,
+  srgbInterp,
+  gamutMapSrgb,
+  inSrgbGamut,
+  fixHues,
+  srgbToOklch,
+  srgbToOklchInto,
+  oklchToSrgb,
+} from './interp/oklch.js';
+export {
   type Quat,
   qscale,
   qadd,
