@@ -209,7 +209,7 @@ describe('premultiplied alpha (CSS Color 4 §12.3)', () => {
               { mode: 'rgb', r: a[0], g: a[1], b: a[2], alpha: a[3] },
               { mode: 'rgb', r: b[0], g: b[1], b: b[2], alpha: b[3] },
             ],
-            mode as 'rgb',
+            mode,
           );
           const ref = toCuloriRgb(f(t));
           const got = I.interp(t, a, b);

@@ -11,6 +11,7 @@ import * as bezCurve from '../../../playground/examples/bez-curve.ts';
 import * as cameraFlight from '../../../playground/examples/camera-flight.ts';
 import * as easingsEx from '../../../playground/examples/easings.ts';
 import * as oklabRamp from '../../../playground/examples/oklab-ramp.ts';
+import * as oklchRamp from '../../../playground/examples/oklch-ramp.ts';
 import * as pendulum from '../../../playground/examples/pendulum.ts';
 import * as proceduralTexture from '../../../playground/examples/procedural-texture.ts';
 import * as sceneInteraction from '../../../playground/examples/scene-interaction.ts';
@@ -37,6 +38,7 @@ const examples: Record<string, ExampleModule> = {
   texture,
   'camera-flight': cameraFlight,
   'oklab-ramp': oklabRamp,
+  'oklch-ramp': oklchRamp,
   easings: easingsEx,
   stagger,
   pendulum,
