@@ -19,7 +19,7 @@ import {
   type EasingName,
   type StepPosition,
 } from '@kinema/core';
-import { expectApprox, expectRangeError } from './helpers.js';
+import { close, expectApprox, expectRangeError } from './helpers.js';
 
 const names = Object.keys(easings) as EasingName[];
 const unit = fc.double({ min: 0, max: 1, noNaN: true });
@@ -51,6 +51,77 @@ describe('easings', () => {
     const out = easings[name];
     const inn = easings[name.replace(/Out$/, 'In') as EasingName];
     fc.assert(fc.property(unit, (t) => Math.abs(out(t) - (1 - inn(1 - t))) <= 1e-12));
+  });
+
+  describe('outside [0, 1]: the tangent at the nearer end (held where it is vertical)', () => {
+    const finite = fc.double({ noNaN: true, noDefaultInfinity: true });
+    // Snapshot of the formulas inside [0, 1], independent of the extension code.
+    const slopes = (name: EasingName): [number, number] => {
+      const e = easings[name];
+      const h = 1e-7;
+      return [(e(h) - e(0)) / h, (e(1) - e(1 - h)) / h];
+    };
+    test.each(names)('%s is finite for every finite input', (name) => {
+      const e = easings[name];
+      fc.assert(fc.property(finite, (t) => Number.isFinite(e(t))), { numRuns: 300 });
+      for (const t of [-Number.MAX_VALUE, -1e300, -1, 2, 1e300, Number.MAX_VALUE]) expect(Number.isFinite(e(t)), `${name}(${t})`).toBe(true);
+    });
+    test.each(names)('%s is continuous at 0 and 1, and a straight line beyond', (name) => {
+      const e = easings[name];
+      for (const d of [1e-12, 1e-9]) {
+        expect(Math.abs(e(-d) - e(0)), `${name}(-${d})`).toBeLessThanOrEqual(10 * d);
+        expect(Math.abs(e(1 + d) - e(1)), `${name}(1 + ${d})`).toBeLessThanOrEqual(10 * d);
+      }
+      const out = fc.double({ min: 1e-3, max: 1e3, noNaN: true });
+      fc.assert(
+        fc.property(out, out, (a, b) => close(e(-a) * b, e(-b) * a, 1e-9) && close((e(1 + a) - 1) * b, (e(1 + b) - 1) * a, 1e-9)),
+        { numRuns: 100 },
+      );
+    });
+    const smoothEnds: readonly EasingName[] = names.filter((n) => !/^(circ|expo|elastic)/.test(n));
+    test.each(smoothEnds)('%s keeps its slope across 0 and 1 (C1 there)', (name) => {
+      const e = easings[name];
+      const [s0, s1] = slopes(name);
+      expect(Math.abs(e(-1) - -s0), `${name} below 0`).toBeLessThanOrEqual(1e-5 * Math.max(1, Math.abs(s0)));
+      expect(Math.abs(e(2) - (1 + s1)), `${name} above 1`).toBeLessThanOrEqual(1e-5 * Math.max(1, Math.abs(s1)));
+    });
+    test('expo and elastic continue with the slope of their formula (their ends are pinned to 0 and 1)', () => {
+      const ln = 10 * Math.LN2;
+      expectApprox(easings.expoIn(-1), -ln * 2 ** -10);
+      expectApprox(easings.expoIn(2), 1 + ln);
+      expectApprox(easings.expoOut(-1), -ln);
+      expectApprox(easings.expoOut(2), 1 + ln * 2 ** -10);
+      expectApprox(easings.elasticIn(2), 1 + ln);
+      expectApprox(easings.elasticOut(-1), -ln);
+      // Slope of -2^(10t-10) sin((10t - 10.75) 2π/3) at 0, by a finite difference of the formula.
+      const f = (t: number) => -(2 ** (10 * t - 10)) * Math.sin((t * 10 - 10.75) * ((2 * Math.PI) / 3));
+      const h = 1e-7;
+      expect(Math.abs(easings.elasticIn(-1) + (f(h) - f(0)) / h)).toBeLessThan(1e-6);
+    });
+    test("circ holds its end where its tangent is vertical (the issue's base gives finite values)", () => {
+      expect(easings.circIn(1.5)).toBe(1);
+      expect(easings.circIn(-0.5)).toBe(0);
+      expect(easings.circOut(-0.5)).toBe(0);
+      expect(easings.circOut(1.5)).toBe(1);
+      expect(easings.circInOut(-0.5)).toBe(0);
+      expect(easings.circInOut(1.5)).toBe(1);
+      const x = linear(numberInterp, 0, 10);
+      const b = baseTranslate(baseWith(4), 0.5);
+      for (const e of [easings.circIn, easings.circOut, easings.circInOut]) {
+        const got = sample(ease(x, e), b);
+        expect(got.every(Number.isFinite), got.join()).toBe(true);
+        expect(got.slice(2)).toEqual([10, 10, 10]);
+      }
+      expect(sample(ease(x, easings.circIn), b).map((v) => Math.round(v * 100) / 100)).toEqual([1.34, 3.39, 10, 10, 10]);
+    });
+    test('the examples of the docs', () => {
+      expect(easings.quadIn(2)).toBe(3);
+      expect(easings.quadIn(-1)).toBe(0);
+      expect(easings.circIn(1.5)).toBe(1);
+      expect([-0.5, 1.5].map(steps(2))).toEqual([-0.5, 1.5]);
+      expect(cubicBezierEasing(0, 1.5, 1, 1.5)(2)).toBe(1);
+      expect(cubicBezierEasing(0, 0, 0, 0)(-1)).toBe(-1);
+    });
   });
 
   test('known values (Penner / easings.net formulas)', () => {
@@ -104,6 +175,14 @@ describe('steps (CSS steps())', () => {
     expect([0, 0.49, 0.5, 1].map(steps(1, 'jump-start'))).toEqual([1, 1, 1, 1]);
     expect([0, 0.49, 0.5, 1].map(steps(1, 'jump-both'))).toEqual([0.5, 0.5, 0.5, 1]);
     expect([0, 0.49, 0.5, 1].map(steps(2, 'jump-none'))).toEqual([0, 0, 1, 1]);
+  });
+  test('outside [0, 1]: the step algorithm with the before flag unset (the staircase goes on)', () => {
+    expect([-1, -0.5, -0.25, -0.1, 1.1, 1.25, 1.5, 2].map(steps(4))).toEqual([-1, -0.5, -0.25, -0.25, 1, 1.25, 1.5, 2]);
+    expect([-0.5, -0.25, -0.1, 1.1, 1.5].map(steps(4, 'jump-start'))).toEqual([-0.25, 0, 0, 1.25, 1.75]);
+    expect([-0.5, -0.1, 1.1, 1.5].map(steps(4, 'jump-both'))).toEqual([-0.2, 0, 1, 1.4]);
+    expect([-0.5, -0.1, 1.1, 1.5].map(steps(4, 'jump-none'))).toEqual([-2 / 3, -1 / 3, 4 / 3, 2]);
+    expect(steps(3)(Number.MAX_VALUE)).toBe(Number.MAX_VALUE);
+    expect(steps(3)(-Number.MAX_VALUE)).toBe(-Number.MAX_VALUE);
   });
   test('bad arguments throw a RangeError naming steps and the value', () => {
     expectRangeError(() => steps(0), 'steps', '0');
@@ -184,16 +263,63 @@ describe('cubicBezierEasing (CSS cubic-bezier())', () => {
   test('ease(0.5) is about 0.8024 (CSS ease)', () => {
     expect(Math.abs(cubicBezierEasing(0.25, 0.1, 0.25, 1)(0.5) - 0.8024033877399112)).toBeLessThan(1e-6);
   });
-  test('outside [0, 1] the curve continues along the CSS end tangents', () => {
-    // t < 0: through P1 if x1 > 0, else through P2 if x2 > 0, else 0.
+  test("outside [0, 1] the curve continues along Blink's end gradients (cubic_bezier.cc InitGradients)", () => {
+    // t < 0: y1/x1 if x1 > 0; else y2/x2 if y1 = 0 and x2 > 0; else 1 if y1 = y2 = 0; else 0.
     expectApprox(cubicBezierEasing(0.25, 0.1, 0.25, 1)(-0.5), (0.1 / 0.25) * -0.5);
     expectApprox(cubicBezierEasing(0, 0, 0.58, 1)(-0.5), (1 / 0.58) * -0.5);
-    expect(cubicBezierEasing(0, 0.5, 0, 1)(-0.5) === 0).toBe(true);
-    // t > 1: through P2 if x2 < 1, else through P1 if x1 < 1, else 1.
+    expect(cubicBezierEasing(0, 0.5, 0, 1)(-0.5)).toBe(0);
+    // P1 shares only the x of P0: the tangent is vertical, held flat (not through P2 as css-easing-1's text says).
+    expect(cubicBezierEasing(0, 1.5, 1, 1.5)(-0.5)).toBe(0);
+    expect(cubicBezierEasing(0, -0.5, 1, -0.5)(-0.5)).toBe(0);
+    // Linear-equivalent curves continue with slope 1.
+    expect(cubicBezierEasing(0, 0, 0, 0)(-0.5)).toBe(-0.5);
+    expect(cubicBezierEasing(0, 0, 0, 0)(1.5)).toBe(1.5);
+    expect(cubicBezierEasing(1, 1, 1, 1)(-0.5)).toBe(-0.5);
+    expect(cubicBezierEasing(1, 1, 1, 1)(1.5)).toBe(1.5);
+    expect(cubicBezierEasing(0, 0, 1, 1)(-2)).toBe(-2);
+    // t > 1: (y2-1)/(x2-1) if x2 < 1; else (y1-1)/(x1-1) if y2 = 1 and x1 < 1; else 1 if y1 = y2 = 1; else 0.
     expectApprox(cubicBezierEasing(0.25, 0.1, 0.25, 1)(1.5), 1);
     expectApprox(cubicBezierEasing(0.42, 0, 1, 1)(1.5), 1 + (1 / 0.58) * 0.5);
     expectApprox(cubicBezierEasing(0.68, -0.55, 0.265, 1.55)(2), 1 + ((1 - 1.55) / (1 - 0.265)) * 1);
     expect(cubicBezierEasing(1, 0, 1, 0.5)(1.5)).toBe(1);
+    expect(cubicBezierEasing(0, 1.5, 1, 1.5)(1.5)).toBe(1);
+    expect(cubicBezierEasing(0.5, 1, 0.5, 0)(1.5)).toBe(1 + 2 * 0.5);
+    expect(cubicBezierEasing(0, -0.5, 1, -0.5)(1.5)).toBe(1);
+  });
+  test('the extension is the gradient rule for every curve, and continuous at 0 and 1', () => {
+    const gradients = (x1: number, y1: number, x2: number, y2: number): [number, number] => [
+      x1 > 0 ? y1 / x1 : y1 === 0 && x2 > 0 ? y2 / x2 : y1 === 0 && y2 === 0 ? 1 : 0,
+      x2 < 1 ? (y2 - 1) / (x2 - 1) : y2 === 1 && x1 < 1 ? (y1 - 1) / (x1 - 1) : y2 === 1 && y1 === 1 ? 1 : 0,
+    ];
+    const cx = fc.oneof(fc.constantFrom(0, 1, 0.5), unit);
+    const cy = fc.oneof(fc.constantFrom(0, 1, 1.5, -0.5), fc.double({ min: -3, max: 3, noNaN: true }));
+    const out = fc.double({ min: 1e-6, max: 1e6, noNaN: true });
+    fc.assert(
+      fc.property(cx, cy, cx, cy, out, (x1, y1, x2, y2, d) => {
+        const e = cubicBezierEasing(x1, y1, x2, y2);
+        const [g0, g1] = gradients(x1, y1, x2, y2);
+        return close(e(-d), g0 === 0 ? 0 : g0 * -d) && close(e(1 + d), g1 === 0 ? 1 : 1 + g1 * d) && e(0) === 0 && e(1) === 1;
+      }),
+      { numRuns: 500 },
+    );
+  });
+  test('huge finite control points give finite values, never NaN (Bernstein form; extensions saturate)', () => {
+    const ts = [-1e308, -2, -0.5, 0, 1e-9, 0.25, 0.5, 0.75, 1 - 1e-9, 1, 1.5, 1e308];
+    for (const [y1, y2] of [[1e308, -1e308], [Number.MAX_VALUE, Number.MAX_VALUE], [-Number.MAX_VALUE, Number.MAX_VALUE], [1e308, 1]]) {
+      for (const [x1, x2] of [[0.5, 0.5], [5e-324, 1 - 2 ** -53], [0, 1], [1, 0]]) {
+        const e = cubicBezierEasing(x1!, y1!, x2!, y2!);
+        for (const t of ts) expect(Number.isFinite(e(t)), `cubicBezierEasing(${x1}, ${y1}, ${x2}, ${y2})(${t}) = ${e(t)}`).toBe(true);
+      }
+    }
+    // The issue's curve: y(1/2) = 3/8 (y1 + y2) + 1/8 = 1/8, x(1/2) = 1/2.
+    expectApprox(cubicBezierEasing(0.5, 1e308, 0.5, -1e308)(0.5), 0.125);
+    expect(cubicBezierEasing(1e-300, 1e308, 0.5, 1)(-1)).toBe(-Number.MAX_VALUE);
+  });
+  test('NaN input throws a RangeError naming the curve (never a made-up number)', () => {
+    expectRangeError(() => cubicBezierEasing(0.25, 0.1, 0.25, 1)(NaN), 'cubicBezierEasing(0.25, 0.1, 0.25, 1)', 'NaN');
+    expectRangeError(() => steps(3)(NaN), 'steps(3, jump-end)', 'NaN');
+    expectRangeError(() => easings.linear(NaN), 'easings.linear', 'NaN');
+    for (const name of names) expectRangeError(() => easings[name](NaN), `easings.${name}`, 'NaN');
   });
   test('x1 or x2 outside [0, 1], or non-finite, throws a RangeError naming it', () => {
     expectRangeError(() => cubicBezierEasing(-0.1, 0, 1, 1), 'cubicBezierEasing', '-0.1');

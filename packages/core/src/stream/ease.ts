@@ -5,6 +5,21 @@
  * Laws: every easing maps 0 to 0 and 1 to 1 (`steps` with `'jump-start'`/`'jump-both'` and
  * the CSS `'start'` jump excepted at 0); `ease(x, t => t)` equals `x`; `inOut` variants are
  * symmetric: `e(1 - t) = 1 - e(t)`.
+ *
+ * Outside [0, 1] (the input an overshooting easing feeds another), every easing here is defined
+ * and finite for every finite input, and meets its value at 0 and at 1 (continuous there):
+ * - the named {@link easings} continue along their tangent at the nearer end, as CSS extends
+ *   `cubic-bezier()`: `e(t) = e'(0) t` below 0 and `e(t) = 1 + e'(1) (t - 1)` above 1, with the
+ *   one-sided derivative of the formula inside; where that tangent is vertical (`circIn` at 1,
+ *   `circOut` at 0, `circInOut` at both) the end value is held, as CSS does for a vertical end
+ *   tangent. So `easings.quadIn(-1)` is 0 and `easings.quadIn(2)` is 3;
+ * - {@link cubicBezierEasing} follows Blink's endpoint-gradient rule (see there);
+ * - {@link steps} follows css-easing-1 with the before flag unset (the staircase continues);
+ * - results beyond ±`Number.MAX_VALUE` saturate there (Chromium's `ToFinite`).
+ *
+ * NaN input is a caller's bug (streams refuse NaN base values where they are sampled): every
+ * easing here throws a `RangeError` naming itself for it, rather than returning a number made up
+ * from NaN. The check is one comparison on the path the value already takes.
  * @module
  */
 import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
@@ -28,13 +43,40 @@ export function ease<A>(x: Stream<A>, easing: Easing): Stream<A> {
   );
 }
 
-/** Pins the endpoints exactly: `1 - cos(π/2)` and friends miss 0 and 1 by an ulp or two. */
-const exactEnds = (f: Easing): Easing => (t) => (t === 0 ? 0 : t === 1 ? 1 : f(t));
+const MAX = Number.MAX_VALUE;
+/** Chromium's `ToFinite`: ±Infinity saturates at ±`Number.MAX_VALUE`. */
+const toFinite = (v: number): number => (v > MAX ? MAX : v < -MAX ? -MAX : v);
+/** The tangent below 0: `g t` (0 when flat, even for t = -Infinity). */
+const below = (g: number, t: number): number => (g === 0 ? 0 : toFinite(g * t));
+/** The tangent above 1: `1 + g (t - 1)` (1 when flat). */
+const above = (g: number, t: number): number => (g === 0 ? 1 : toFinite(1 + g * (t - 1)));
 
-const inOf = (f: Easing): { in: Easing; out: Easing; inOut: Easing } => ({
-  in: exactEnds(f),
-  out: exactEnds((t) => 1 - f(1 - t)),
-  inOut: exactEnds((t) => (t < 0.5 ? f(2 * t) / 2 : 1 - f(2 - 2 * t) / 2)),
+/** The error for a NaN (or non-numeric) input to the easing `name`. */
+export function easingInputError(name: string, t: unknown): RangeError {
+  return new RangeError(`${name}: input must be a number, got ${show(t)}`);
+}
+
+/**
+ * `f` on (0, 1), exactly 0 at 0 and 1 at 1 (`1 - cos(π/2)` and friends miss them by an ulp or
+ * two), the tangents of slope `g0` below 0 and `g1` above 1 (a non-finite slope holds the end),
+ * and a `RangeError` for NaN.
+ */
+const extended = (name: string, f: Easing, g0: number, g1: number): Easing => {
+  const s0 = Number.isFinite(g0) ? g0 : 0;
+  const s1 = Number.isFinite(g1) ? g1 : 0;
+  return (t) => {
+    if (t > 0 && t < 1) return f(t);
+    if (t <= 0) return t === 0 ? 0 : below(s0, t);
+    if (t >= 1) return t === 1 ? 1 : above(s1, t);
+    throw easingInputError(name, t);
+  };
+};
+
+/** The in/out/inOut variants of the in-form `f`, whose one-sided slopes are `d0` at 0 and `d1` at 1. */
+const inOf = (name: string, f: Easing, d0: number, d1: number): { in: Easing; out: Easing; inOut: Easing } => ({
+  in: extended(`easings.${name}In`, f, d0, d1),
+  out: extended(`easings.${name}Out`, (t) => 1 - f(1 - t), d1, d0),
+  inOut: extended(`easings.${name}InOut`, (t) => (t < 0.5 ? f(2 * t) / 2 : 1 - f(2 - 2 * t) / 2), d0, d0),
 });
 
 const C1 = 1.70158;
@@ -48,24 +90,46 @@ const bounceOut: Easing = (t) => {
   return n1 * (t -= 2.625 / d1) * t + 0.984375;
 };
 
-const quad = inOf((t) => t * t);
-const cubic = inOf((t) => t * t * t);
-const quart = inOf((t) => t * t * t * t);
-const quint = inOf((t) => t * t * t * t * t);
-const sine = inOf((t) => 1 - Math.cos((t * Math.PI) / 2));
-const expo = inOf((t) => (t === 0 ? 0 : 2 ** (10 * t - 10)));
-const circ = inOf((t) => 1 - Math.sqrt(1 - t * t));
-const back = inOf((t) => C3 * t * t * t - C1 * t * t);
-const elastic = inOf((t) => (t === 0 ? 0 : t === 1 ? 1 : -(2 ** (10 * t - 10)) * Math.sin((t * 10 - 10.75) * ((2 * Math.PI) / 3))));
-const bounce = inOf((t) => 1 - bounceOut(1 - t));
+const W = (2 * Math.PI) / 3;
+/** The slope of Penner's elastic in-form `-2^(10t-10) sin((10t - 10.75) W)` at `t`. */
+const elasticSlope = (t: number): number => {
+  const a = (10 * t - 10.75) * W;
+  return -(2 ** (10 * t - 10)) * (10 * Math.LN2 * Math.sin(a) + 10 * W * Math.cos(a));
+};
+/** bounceOut's slope at 1 (its last parabola), = the in-form's slope at 0. */
+const BOUNCE_SLOPE = 2 * 7.5625 * (1 - 2.625 / 2.75);
+
+const quad = inOf('quad', (t) => t * t, 0, 2);
+const cubic = inOf('cubic', (t) => t * t * t, 0, 3);
+const quart = inOf('quart', (t) => t * t * t * t, 0, 4);
+const quint = inOf('quint', (t) => t * t * t * t * t, 0, 5);
+const sine = inOf('sine', (t) => 1 - Math.cos((t * Math.PI) / 2), 0, Math.PI / 2);
+const expo = inOf('expo', (t) => (t === 0 ? 0 : 2 ** (10 * t - 10)), 10 * Math.LN2 * 2 ** -10, 10 * Math.LN2);
+// circ's tangent at 1 is vertical: the end value is held beyond it.
+const circ = inOf('circ', (t) => 1 - Math.sqrt(1 - t * t), 0, Infinity);
+const back = inOf('back', (t) => C3 * t * t * t - C1 * t * t, 0, 3 * C3 - 2 * C1);
+const elastic = inOf(
+  'elastic',
+  (t) => (t === 0 ? 0 : t === 1 ? 1 : -(2 ** (10 * t - 10)) * Math.sin((t * 10 - 10.75) * W)),
+  elasticSlope(0),
+  elasticSlope(1),
+);
+const bounce = inOf('bounce', (t) => 1 - bounceOut(1 - t), BOUNCE_SLOPE, 0);
 
 /**
  * The usual easing set (Penner's, as in CSS and every tweening library), each in/out/inOut.
+ * Outside [0, 1] each continues along its end tangent (held where that is vertical), see the
+ * module header; NaN throws a `RangeError`.
  * @example
  * easings.cubicOut(0.5); // 0.875
+ * easings.quadIn(2); // 3
+ * easings.circIn(1.5); // 1
  */
 export const easings = {
-  linear: ((t: number) => t) as Easing,
+  linear: ((t: number) => {
+    if (t === t) return t;
+    throw easingInputError('easings.linear', t);
+  }) as Easing,
   quadIn: quad.in, quadOut: quad.out, quadInOut: quad.inOut,
   cubicIn: cubic.in, cubicOut: cubic.out, cubicInOut: cubic.inOut,
   quartIn: quart.in, quartOut: quart.out, quartInOut: quart.inOut,
@@ -86,8 +150,14 @@ export type StepPosition = 'jump-start' | 'jump-end' | 'jump-none' | 'jump-both'
 
 /**
  * CSS `steps(n, position)`: a staircase of `n` steps (default `'jump-end'`).
+ *
+ * Outside [0, 1] it is css-easing-1's step algorithm with the before flag unset (what Blink
+ * computes for a keyframe easing fed an overshooting effect easing in the active phase): the
+ * staircase goes on, `floor(t n)` (+ 1 for a start jump) over the number of jumps, not clamped
+ * below 0 for t < 0 nor above the last jump for t > 1. NaN throws a `RangeError`.
  * @example
  * [0, 0.3, 0.6, 1].map(steps(2)); // [0, 0, 0.5, 1]
+ * [-0.5, 1.5].map(steps(2)); // [-0.5, 1.5]
  */
 export function steps(n: number, position: StepPosition = 'jump-end'): Easing {
   const pos = position === 'start' ? 'jump-start' : position === 'end' ? 'jump-end' : position;
@@ -97,12 +167,14 @@ export function steps(n: number, position: StepPosition = 'jump-end'): Easing {
   checkInteger('steps', 'n', n, pos === 'jump-none' ? 2 : 1);
   const jumps = pos === 'jump-both' ? n + 1 : pos === 'jump-none' ? n - 1 : n;
   const startJump = pos === 'jump-start' || pos === 'jump-both';
+  const name = `steps(${n}, ${position})`;
   return (t) => {
+    if (!(t === t)) throw easingInputError(name, t);
     let step = Math.floor(t * n);
     if (startJump) step += 1;
     if (t >= 0 && step < 0) step = 0;
     if (t <= 1 && step > jumps) step = jumps;
-    return step / jumps;
+    return toFinite(step / jumps);
   };
 }
 
@@ -110,8 +182,24 @@ export function steps(n: number, position: StepPosition = 'jump-end'): Easing {
  * CSS `cubic-bezier(x1, y1, x2, y2)`: the timing curve through (0, 0), (x1, y1), (x2, y2),
  * (1, 1), solved for x by Newton's method with a bisection fallback (error below 1e-7).
  * `x1` and `x2` must lie in [0, 1], as CSS requires.
+ *
+ * Outside [0, 1] the curve continues along a straight line through its end point, with Blink's
+ * end gradients (`ui/gfx/geometry/cubic_bezier.cc`, which Gecko, WebKit and the css-easing
+ * web-platform-tests agree with):
+ * - below 0: `y1 / x1` if `x1 > 0`; else `y2 / x2` if `y1 = 0` and `x2 > 0`; else 1 if
+ *   `y1 = y2 = 0` (`cubic-bezier(0, 0, 0, 0)` is linear); else 0 (a vertical tangent is held flat);
+ * - above 1: `(y2 - 1) / (x2 - 1)` if `x2 < 1`; else `(y1 - 1) / (x1 - 1)` if `y2 = 1` and
+ *   `x1 < 1`; else 1 if `y1 = y2 = 1`; else 0.
+ *
+ * So `cubic-bezier(0, 1.5, 1, 1.5)` holds 0 below 0 and 1 above 1. Huge finite control points
+ * (up to `Number.MAX_VALUE`) give finite values: the curve's y is evaluated in a form that
+ * cannot overflow (Blink instead saturates its polynomial coefficients, so beyond about 1e307
+ * it differs), and an extension beyond ±`Number.MAX_VALUE` saturates there, as in Blink. NaN
+ * input throws a `RangeError`.
  * @example
  * cubicBezierEasing(0.25, 0.1, 0.25, 1)(0.5); // ≈ 0.8024 (CSS `ease`)
+ * cubicBezierEasing(0, 1.5, 1, 1.5)(2); // 1
+ * cubicBezierEasing(0, 0, 0, 0)(-1); // -1
  */
 export function cubicBezierEasing(x1: number, y1: number, x2: number, y2: number): Easing {
   checkFinite('cubicBezierEasing', 'x1', x1);
@@ -120,10 +208,19 @@ export function cubicBezierEasing(x1: number, y1: number, x2: number, y2: number
   checkFinite('cubicBezierEasing', 'y2', y2);
   if (x1 < 0 || x1 > 1) throw new RangeError(`cubicBezierEasing: x1 must be in [0, 1], got ${show(x1)}`);
   if (x2 < 0 || x2 > 1) throw new RangeError(`cubicBezierEasing: x2 must be in [0, 1], got ${show(x2)}`);
+  const name = `cubicBezierEasing(${show(x1)}, ${show(y1)}, ${show(x2)}, ${show(y2)})`;
+  // Blink's InitGradients, branch for branch.
+  const g0 = x1 > 0 ? y1 / x1 : y1 === 0 && x2 > 0 ? y2 / x2 : y1 === 0 && y2 === 0 ? 1 : 0;
+  const g1 = x2 < 1 ? (y2 - 1) / (x2 - 1) : y2 === 1 && x1 < 1 ? (y1 - 1) / (x1 - 1) : y2 === 1 && y1 === 1 ? 1 : 0;
+  // y(s) = 3 s (1 - s) ((1 - s) y1 + s y2) + s^3: a convex combination of y1 and y2 times at most
+  // 3/4, so finite for every finite y1, y2 (halved first: (1 - s) + s may round above 1).
+  const h1 = y1 / 2, h2 = y2 / 2;
+  const Y = (s: number) => {
+    const r = 1 - s;
+    return 6 * s * r * (r * h1 + s * h2) + s * s * s;
+  };
   const cx = 3 * x1, bx = 3 * (x2 - x1) - cx, ax = 1 - cx - bx;
-  const cy = 3 * y1, by = 3 * (y2 - y1) - cy, ay = 1 - cy - by;
   const X = (s: number) => ((ax * s + bx) * s + cx) * s;
-  const Y = (s: number) => ((ay * s + by) * s + cy) * s;
   const dX = (s: number) => (3 * ax * s + 2 * bx) * s + cx;
   // x(s) = x is solved by Newton where x(s) is steep, else in closed form, else by bisection (see
   // `solve`). The closed form keeps its accuracy where an iterative solver cannot: where x(s) is
@@ -194,10 +291,9 @@ export function cubicBezierEasing(x1: number, y1: number, x2: number, y2: number
     return (lo + hi) / 2;
   };
   return (t) => {
-    // Outside [0, 1], CSS extends the curve along the end tangent: through P1 (else P2) at the start,
-    // through P2 (else P1) at the end, flat when both control points sit on the end's x.
-    if (t <= 0) return t === 0 ? 0 : (x1 > 0 ? y1 / x1 : x2 > 0 ? y2 / x2 : 0) * t;
-    if (t >= 1) return t === 1 ? 1 : 1 + (x2 < 1 ? (1 - y2) / (1 - x2) : x1 < 1 ? (1 - y1) / (1 - x1) : 0) * (t - 1);
-    return Y(solve(t));
+    if (t > 0 && t < 1) return Y(solve(t));
+    if (t <= 0) return t === 0 ? 0 : below(g0, t);
+    if (t >= 1) return t === 1 ? 1 : above(g1, t);
+    throw easingInputError(name, t);
   };
 }
