@@ -239,7 +239,12 @@ function linearFromPoints(name: string, { inputs, outputs }: LinearPoints): Easi
     const xa = inputs[lo] ?? 0, xb = inputs[lo + 1] ?? 0;
     const ya = outputs[lo] ?? 0, yb = outputs[lo + 1] ?? 0;
     if (xa === xb) return yb;
-    const v = ya + ((t - xa) / (xb - xa)) * (yb - ya);
+    const dx = xb - xa, dy = yb - ya;
+    if (dy === 0) return ya;
+    // NaN-free for finite t: u may be ±Infinity only where dy is a finite nonzero; differences of
+    // points beyond ±MAX_VALUE / 2 are taken in halves.
+    const u = Number.isFinite(dx) ? (t - xa) / dx : (t / 2 - xa / 2) / (xb / 2 - xa / 2);
+    const v = Number.isFinite(dy) ? ya + u * dy : ya + 2 * (u * (yb / 2 - ya / 2));
     return v > Number.MAX_VALUE ? Number.MAX_VALUE : v < -Number.MAX_VALUE ? -Number.MAX_VALUE : v;
   };
 }
@@ -276,7 +281,7 @@ export function linearEasing(stops: readonly LinearStop[]): Easing {
     if (typeof value !== 'number' || !Number.isFinite(value)) bad('needs a finite value');
     const inputs = at === undefined ? [] : typeof at === 'number' ? [at] : Array.isArray(at) ? (at as unknown[]) : bad('has an at that is not a number or a pair');
     if (inputs.length > 2 || (Array.isArray(at) && inputs.length !== 2)) bad('needs at to be one input or a pair');
-    for (const x of inputs) if (typeof x !== 'number' || !Number.isFinite(x)) bad('needs finite inputs');
+    for (const x of inputs) if (typeof x !== 'number' || !Number.isFinite(x)) bad(`needs finite inputs (not ${show(x)})`);
     return { value: value as number, at: inputs as number[] };
   });
   return linearFromPoints('linearEasing', linearPoints(canonical));
