@@ -9,6 +9,7 @@
  * - {@link animatedValues} / {@link animatedValuesBatch}: `el.animate(keyframes, { duration: 1000,
  *   fill: 'both', ...options })`, paused, `currentTime` set to each time (ms), the property read
  *   back with `getComputedStyle(el).getPropertyValue(property)`; many values per page evaluation.
+ * - {@link cssSupports}: `CSS.supports(property, value)` for many values (a parser oracle).
  * - {@link colorMix} / {@link colorMixes}: `getComputedStyle(el).color` of a CSS colour (e.g. a
  *   `color-mix()`), with {@link parseCssColor} to split the serialisation into numbers.
  *
@@ -148,6 +149,12 @@ export async function animatedValues(
 ): Promise<number[]> {
   const [values] = await animatedValuesBatch(page, [{ keyframes, options, times, property }]);
   return values ?? [];
+}
+
+/** `CSS.supports(property, value)` for each value, in one page evaluation (a parser oracle). */
+export async function cssSupports(page: Page, property: string, values: readonly string[]): Promise<boolean[]> {
+  const src = `((property, values) => values.map((v) => CSS.supports(property, v)))(${JSON.stringify(property)}, ${JSON.stringify(values)})`;
+  return (await page.evaluate(src)) as boolean[];
 }
 
 // Page side: the computed `color` of each CSS colour text, or null when the text is not a colour.
