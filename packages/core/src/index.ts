@@ -120,3 +120,11 @@ export {
   callbackTime,
 } from './time/time.js';
 export { type Keyframe, keyframes } from './motion/keyframes.js';
+export {
+  type SpringOptions,
+  type SpringParameters,
+  type SpringRegime,
+  type SpringEasing,
+  springEasing,
+  springParameters,
+} from './motion/spring.js';

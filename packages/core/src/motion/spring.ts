@@ -1,0 +1,286 @@
+/**
+ * Springs: easings and streams that follow the damped harmonic oscillator
+ * m·x″ + d·x′ + k·(x − target) = 0 from x(0) = start with x′(0) = `velocity`, in closed form
+ * (`motion/oscillator.ts`: all three regimes as one formula, continuous through critical damping),
+ * plus `retarget`, which interrupts a spring mid-flight with a new target, keeping value and
+ * velocity.
+ *
+ * Options are physical (`{ stiffness, damping, mass }`, Motion's and anime.js's defaults 100, 10
+ * and 1) or perceptual, never both:
+ *
+ * - `{ duration, bounce }` is anime.js 4's mapping (its `duration` in seconds here, not ms):
+ *   mass 1, stiffness (2π / duration)², damping ratio ζ = 1 − bounce for bounce ≥ 0 and
+ *   ζ = 1 / (1 + bounce) for bounce < 0, so damping = 2ζ·2π / duration. `duration` is the period
+ *   of the undamped spring (default 0.628 s), bounce is in (−1, 1) (default 0.5).
+ * - `{ visualDuration, bounce }` is Motion's: the same with duration = 1.2 × visualDuration
+ *   (Motion: stiffness (2π / (1.2 visualDuration))², damping 2(1 − bounce)√stiffness), defaults
+ *   0.3 s and bounce 0.3. Motion clamps ζ to [0.05, 1]; here bounce < 0 over-damps, as in anime.js.
+ * - The way back, for any mass (see {@link springParameters}): ω0 = √(k/m), ζ = d / (2√(km)),
+ *   duration = 2π / ω0, bounce = 1 − ζ for ζ ≤ 1 and 1/ζ − 1 for ζ > 1 (anime.js's
+ *   `calculateBDFromSD`, which assumes m = 1).
+ *
+ * Differences from the peers: anime.js rounds stiffness and damping to three decimals, clamps
+ * damping to 300 and ignores `velocity` for perceptual options; Motion's own `duration` option
+ * (Framer's, a Newton search for the stiffness whose envelope falls to 0.001 at `duration`) is not
+ * offered (use `visualDuration`). Kinema keeps `velocity` with every kind of option: it is an
+ * initial condition, and `retarget` needs it.
+ *
+ * Settling and landing. A spring is *settled* from its `settleTime` Ts on: the last time at which
+ * a rigorous envelope of |x − target| reaches `restDelta` or one of |x′| reaches `restSpeed`
+ * (both found exactly, see `motion/oscillator.ts`); after Ts both stay below their thresholds
+ * forever. Its `duration` is T = Ts + π/ω0 (half an undamped period): over [Ts, T] the
+ * displacement is faded out by the quintic smootherstep h(s) = 6s⁵ − 15s⁴ + 10s³,
+ * s = (t − Ts) / (T − Ts), so the spring lands exactly on its target at T and rests there. The
+ * fade changes the motion by at most `restDelta` and keeps it C2: value, velocity and
+ * acceleration are continuous at Ts and at T (where all three are those of the resting target).
+ * Before Ts the values are the exact solution.
+ *
+ * Laws (property-tested in `tests/unit/motion/spring.test.ts`):
+ * - values and velocities on [0, Ts] match a fine RK4 integration of the ODE within 1e-6 of the
+ *   motion's scale; within `restDelta` on [Ts, T];
+ * - base 0 gives the start exactly, base ≥ 1 the target exactly; time T is base 1;
+ * - continuity in ζ through 1 (no precision lost near critical damping);
+ * - seeking is O(1): every value is a pure function of its base value (O(log n) for a chain of
+ *   n retargets);
+ * - `retarget(s, τ, c)` equals `s` before τ, and its value and velocity at τ are those of `s`.
+ * @module
+ */
+import { show } from '../errors.js';
+import type { Easing } from '../stream/ease.js';
+import { Oscillator, type SpringRegime } from './oscillator.js';
+
+export type { SpringRegime } from './oscillator.js';
+
+/** Spring shape options: physical or perceptual (never both), and the rest thresholds. */
+export interface SpringOptions {
+  /** Spring constant k (default 100). Physical. */
+  readonly stiffness?: number;
+  /** Damping coefficient d, > 0 (default 10). Physical. */
+  readonly damping?: number;
+  /** Mass m (default 1). Physical. */
+  readonly mass?: number;
+  /** anime.js's perceptual duration in seconds: the undamped period 2π/ω0 (default 0.628). Perceptual. */
+  readonly duration?: number;
+  /** Motion's visual duration in seconds: `duration` = 1.2 × `visualDuration`. Perceptual. */
+  readonly visualDuration?: number;
+  /** Bounciness in (−1, 1): 0 is critically damped, > 0 oscillates, < 0 over-damps. Perceptual. */
+  readonly bounce?: number;
+  /** Displacement below which the spring counts as settled (see the module comment). */
+  readonly restDelta?: number;
+  /** Speed (per second) below which the spring counts as settled. */
+  readonly restSpeed?: number;
+}
+
+/** The physical parameters of a spring and their perceptual equivalents. */
+export interface SpringParameters {
+  readonly stiffness: number;
+  readonly damping: number;
+  readonly mass: number;
+  /** ζ = d / (2√(km)): below 1 the spring oscillates. */
+  readonly dampingRatio: number;
+  /** √(k/m), radians per second. */
+  readonly naturalFrequency: number;
+  /** anime.js's perceptual duration 2π/ω0, seconds. */
+  readonly duration: number;
+  /** 1 − ζ for ζ ≤ 1, 1/ζ − 1 for ζ > 1. */
+  readonly bounce: number;
+  readonly regime: SpringRegime;
+}
+
+const PHYSICAL = ['stiffness', 'damping', 'mass'] as const;
+const PERCEPTUAL = ['duration', 'visualDuration', 'bounce'] as const;
+
+function positive(fn: string, name: string, v: unknown): number {
+  if (typeof v !== 'number' || !Number.isFinite(v) || !(v > 0)) {
+    throw new RangeError(`${fn}: ${name} must be a finite number > 0, got ${show(v)}`);
+  }
+  return v;
+}
+
+/** Resolves options to stiffness, damping and mass, checking them (`fn` names the caller). */
+export function resolveSpring(fn: string, options: unknown): { stiffness: number; damping: number; mass: number } {
+  if (typeof options !== 'object' || options === null) throw new TypeError(`${fn}: options must be an object, got ${show(options)}`);
+  const o = options as Record<string, unknown>;
+  const has = (k: string) => o[k] !== undefined;
+  const physical = PHYSICAL.some(has);
+  const perceptual = PERCEPTUAL.some(has);
+  if (physical && perceptual) {
+    throw new RangeError(
+      `${fn}: give physical options (stiffness, damping, mass) or perceptual ones (duration or visualDuration, bounce), not both, got ${show(options)}`,
+    );
+  }
+  if (perceptual) {
+    if (has('duration') && has('visualDuration')) {
+      throw new RangeError(`${fn}: give duration (anime.js) or visualDuration (Motion), not both, got ${show(options)}`);
+    }
+    const period = has('duration')
+      ? positive(fn, 'duration', o.duration)
+      : has('visualDuration')
+        ? 1.2 * positive(fn, 'visualDuration', o.visualDuration)
+        : 0.628;
+    const bounce = has('bounce') ? o.bounce : has('visualDuration') ? 0.3 : 0.5;
+    if (typeof bounce !== 'number' || !(bounce > -1 && bounce < 1)) {
+      throw new RangeError(`${fn}: bounce must be a number in (-1, 1), got ${show(bounce)}`);
+    }
+    const w0 = (2 * Math.PI) / period;
+    const zeta = bounce >= 0 ? 1 - bounce : 1 / (1 + bounce);
+    return { stiffness: w0 * w0, damping: 2 * zeta * w0, mass: 1 };
+  }
+  return {
+    stiffness: has('stiffness') ? positive(fn, 'stiffness', o.stiffness) : 100,
+    damping: has('damping') ? positive(fn, 'damping', o.damping) : 10,
+    mass: has('mass') ? positive(fn, 'mass', o.mass) : 1,
+  };
+}
+
+/**
+ * The physical parameters that spring options resolve to, with their perceptual equivalents (the
+ * mapping of the module comment, both ways).
+ * @example
+ * springParameters({ duration: 1, bounce: 0 }).dampingRatio; // 1
+ * springParameters({ stiffness: 100, damping: 10 }).bounce; // 0.5
+ * springParameters({ visualDuration: 0.5, bounce: 0.25 }).duration; // 0.6
+ */
+export function springParameters(options: SpringOptions = {}): SpringParameters {
+  const { stiffness, damping, mass } = resolveSpring('springParameters', options);
+  return describe(new Oscillator(stiffness, damping, mass));
+}
+
+function describe(o: Oscillator): SpringParameters {
+  const w0 = Math.sqrt(o.omega2);
+  const z = o.zeta;
+  return {
+    stiffness: o.stiffness,
+    damping: o.damping,
+    mass: o.mass,
+    dampingRatio: z,
+    naturalFrequency: w0,
+    duration: (2 * Math.PI) / w0,
+    bounce: z <= 1 ? 1 - z : 1 / z - 1,
+    regime: o.regime,
+  };
+}
+
+/** Default thresholds, as fractions of the motion's scale (anime.js's rest threshold for delta). */
+export const REST_DELTA = 5e-4;
+export const REST_SPEED = 5e-3;
+
+/**
+ * Settle time, landing window and the landed evaluation of one spring piece over scalars
+ * (`u0`, `v0` are displacement and velocity at its start; norms for vectors are the caller's).
+ */
+export class Landing {
+  /** Ts. */
+  readonly settleTime: number;
+  /** T = Ts + W. */
+  readonly duration: number;
+  /** W = π/ω0. */
+  readonly window: number;
+  constructor(
+    readonly osc: Oscillator,
+    normU0: number,
+    normW: number,
+    normV0: number,
+    normWv: number,
+    restDelta: number,
+    restSpeed: number,
+    fn: string,
+  ) {
+    const ts = Math.max(osc.settle(normU0, normW, restDelta), osc.settle(normV0, normWv, restSpeed));
+    this.window = Math.PI / Math.sqrt(osc.omega2);
+    this.settleTime = ts;
+    this.duration = ts + this.window;
+    if (!Number.isFinite(this.duration)) {
+      throw new RangeError(`${fn}: the spring never settles (settle time ${show(ts)}); check stiffness, damping and mass`);
+    }
+  }
+
+  /**
+   * The fade factor 1 − h and its time derivative −h′ at local time `t` (in [0, T)), written into
+   * `out[0]`, `out[1]`.
+   */
+  fade(t: number, out: Float64Array): void {
+    if (t <= this.settleTime) {
+      out[0] = 1;
+      out[1] = 0;
+      return;
+    }
+    const s = (t - this.settleTime) / this.window;
+    const q = 1 - s;
+    out[0] = 1 - s * s * s * (10 - 15 * s + 6 * s * s);
+    out[1] = (-30 * s * s * q * q) / this.window;
+  }
+}
+
+/** An easing that follows a spring from 0 to 1; see {@link springEasing}. */
+export interface SpringEasing extends Easing {
+  /** Seconds from start to landing (base 1): `settleTime` plus half an undamped period. */
+  readonly duration: number;
+  /** Seconds after which |x − 1| ≤ `restDelta` and |x′| ≤ `restSpeed` hold forever. */
+  readonly settleTime: number;
+  /** The resolved parameters. */
+  readonly parameters: SpringParameters;
+  /** The initial velocity, in distances (from 0 to 1) per second. */
+  readonly velocity: number;
+  /** The value `seconds` after the start (held at 0 before it, at 1 from `duration` on). */
+  valueAt(seconds: number): number;
+  /** The velocity (per second) `seconds` after the start (0 outside [0, `duration`)). */
+  velocityAt(seconds: number): number;
+}
+
+/**
+ * A spring as an easing from 0 to 1: base value t is time t × `duration` seconds; 0 maps to 0,
+ * 1 and beyond to exactly 1 (the landing of the module comment). `velocity` is in distances per
+ * second (1 = the whole way in one second, as in anime.js), `restDelta` (default 5e-4) and
+ * `restSpeed` (default 5e-3 per second) are fractions of the distance.
+ * @example
+ * const e = springEasing({ stiffness: 100, damping: 20 }); // critically damped
+ * e(0); // 0
+ * e(1); // 1
+ * e.valueAt(0.1); // ≈ 0.2642
+ * e.duration; // ≈ 1.3141
+ * sample(ease(linear(numberInterp, 0, 10), springEasing({ bounce: 0.5 })), baseWith(2)).length; // 3
+ */
+export function springEasing(options: SpringOptions & { readonly velocity?: number } = {}): SpringEasing {
+  const fn = 'springEasing';
+  const { stiffness, damping, mass } = resolveSpring(fn, options);
+  const v0 = options.velocity ?? 0;
+  if (typeof v0 !== 'number' || !Number.isFinite(v0)) throw new RangeError(`${fn}: velocity must be a finite number, got ${show(v0)}`);
+  const restDelta = options.restDelta === undefined ? REST_DELTA : positive(fn, 'restDelta', options.restDelta);
+  const restSpeed = options.restSpeed === undefined ? REST_SPEED : positive(fn, 'restSpeed', options.restSpeed);
+  const osc = new Oscillator(stiffness, damping, mass);
+  const u0 = -1;
+  const { alpha, omega2 } = osc;
+  const land = new Landing(osc, 1, Math.abs(v0 + alpha * u0), Math.abs(v0), Math.abs(omega2 * u0 + alpha * v0), restDelta, restSpeed, fn);
+  const T = land.duration;
+  const fade = new Float64Array(2);
+  const disp = (t: number): number => {
+    osc.basis(t);
+    return u0 * (osc.ec + alpha * osc.es) + v0 * osc.es;
+  };
+  const valueAt = (t: number): number => {
+    if (!(t > 0)) return 0;
+    if (t >= T) return 1;
+    const u = disp(t);
+    land.fade(t, fade);
+    return 1 + u * (fade[0] as number);
+  };
+  const velocityAt = (t: number): number => {
+    if (t < 0 || !(t < T)) return 0;
+    osc.basis(t);
+    const es = osc.es;
+    const u = u0 * (osc.ec + alpha * es) + v0 * es;
+    const du = v0 * (osc.ec - alpha * es) - omega2 * u0 * es;
+    land.fade(t, fade);
+    return du * (fade[0] as number) + u * (fade[1] as number);
+  };
+  const easing = (t: number): number => (t <= 0 ? 0 : t >= 1 ? 1 : valueAt(t * T));
+  return Object.assign(easing, {
+    duration: T,
+    settleTime: land.settleTime,
+    parameters: describe(osc),
+    velocity: v0,
+    valueAt,
+    velocityAt,
+  });
+}
