@@ -125,6 +125,11 @@ export {
   type SpringParameters,
   type SpringRegime,
   type SpringEasing,
+  type SpringStreamOptions,
+  type RetargetOptions,
+  type Spring,
   springEasing,
   springParameters,
+  spring,
+  retarget,
 } from './motion/spring.js';

@@ -46,7 +46,11 @@
  * @module
  */
 import { show } from '../errors.js';
+import { numberInterp, vec2Interp, vec3Interp, vec4Interp, type FlatLayout } from '../interp/interp.js';
+import type { Metric, VectorSpace } from '../interp/structure.js';
 import type { Easing } from '../stream/ease.js';
+import { markKernel } from '../stream/fill.js';
+import { pointwise, type Fill, type Stream } from '../stream/stream.js';
 import { Oscillator, type SpringRegime } from './oscillator.js';
 
 export type { SpringRegime } from './oscillator.js';
@@ -185,9 +189,10 @@ export class Landing {
     restDelta: number,
     restSpeed: number,
     fn: string,
+    atRest = false,
   ) {
-    const ts = Math.max(osc.settle(normU0, normW, restDelta), osc.settle(normV0, normWv, restSpeed));
-    this.window = Math.PI / Math.sqrt(osc.omega2);
+    const ts = atRest ? 0 : Math.max(osc.settle(normU0, normW, restDelta), osc.settle(normV0, normWv, restSpeed));
+    this.window = atRest ? 0 : Math.PI / Math.sqrt(osc.omega2);
     this.settleTime = ts;
     this.duration = ts + this.window;
     if (!Number.isFinite(this.duration)) {
@@ -283,4 +288,314 @@ export function springEasing(options: SpringOptions & { readonly velocity?: numb
     valueAt,
     velocityAt,
   });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Springs over any vector space with a metric, and retargeting.
+
+/** Options of {@link spring}: a shape, an initial velocity and absolute rest thresholds. */
+export interface SpringStreamOptions<A> extends SpringOptions {
+  /**
+   * The initial velocity, a value of the vector space per second (default `zero`). `restDelta`
+   * and `restSpeed` are absolute here, in the metric's units (defaults: 5e-4 and 5e-3 per second
+   * times `distance(a, b)`, or times |velocity| / ω0 when `a` and `b` are equal).
+   */
+  readonly velocity?: A;
+}
+
+/** Options of {@link retarget}: a new shape (default: the interrupted piece's), no velocity. */
+export type RetargetOptions = SpringOptions;
+
+/**
+ * A spring motion: a pointwise stream whose base value t is time t × `duration` seconds, with
+ * its value and velocity at any time. Made by {@link spring} and {@link retarget}.
+ */
+export interface Spring<A> extends Stream<A> {
+  readonly point: (t: number) => A;
+  /** Seconds from the start to the landing on `target` (base value 1). */
+  readonly duration: number;
+  /** Where the motion ends (the last target). */
+  readonly target: A;
+  /** The value `seconds` after the start (the start before 0, `target` from `duration` on). */
+  valueAt(seconds: number): A;
+  /** The velocity per second `seconds` after the start (the initial velocity before 0, `zero` from `duration` on). */
+  velocityAt(seconds: number): A;
+  /** When each piece starts, in seconds (`[0]` for a spring, one more per retarget). */
+  readonly starts: readonly number[];
+}
+
+type Space<A> = VectorSpace<A> & Metric<A>;
+
+/** One spring piece of a motion: from `a` with velocity `v` towards `b`, starting at `t0`. */
+class Piece<A> {
+  readonly delta: A;
+  readonly hasV: boolean;
+  readonly land: Landing;
+  private readonly fade = new Float64Array(2);
+  constructor(
+    readonly S: Space<A>,
+    readonly t0: number,
+    readonly a: A,
+    readonly b: A,
+    readonly v: A,
+    readonly shape: { stiffness: number; damping: number; mass: number },
+    readonly thresholds: { restDelta: number | undefined; restSpeed: number | undefined },
+    fn: string,
+  ) {
+    const osc = new Oscillator(shape.stiffness, shape.damping, shape.mass);
+    const norm = (x: A): number => S.distance(S.zero, x);
+    this.delta = S.sub(a, b);
+    const nu = S.distance(a, b);
+    const nv = norm(v);
+    if (!Number.isFinite(nu)) throw new RangeError(`${fn}: the distance from start to target must be finite, got ${show(nu)}`);
+    if (!Number.isFinite(nv)) throw new RangeError(`${fn}: the velocity must have a finite norm, got ${show(nv)}`);
+    this.hasV = nv > 0;
+    const { alpha, omega2 } = osc;
+    const nw = this.hasV ? norm(S.add(v, S.scale(alpha, this.delta))) : alpha * nu;
+    const nwv = this.hasV ? norm(S.add(S.scale(omega2, this.delta), S.scale(alpha, v))) : omega2 * nu;
+    // Default thresholds are relative to the motion's scale: the norms are divided by it (so a
+    // tiny scale cannot underflow a threshold to 0), given ones are absolute.
+    const ref = nu > 0 ? nu : nv / Math.sqrt(omega2);
+    const sd = thresholds.restDelta === undefined ? 1 / ref : 1;
+    const ss = thresholds.restSpeed === undefined ? 1 / ref : 1;
+    const rd = thresholds.restDelta ?? REST_DELTA;
+    const rs = thresholds.restSpeed ?? REST_SPEED;
+    // At rest on the target (ref = 0): nothing moves, the duration is 0.
+    this.land = new Landing(osc, nu * sd, nw * sd, nv * ss, nwv * ss, rd, rs, fn, ref === 0);
+  }
+
+  /** P, Q and the fade at local time `t` in (0, T): writes [f0·P, f0·Q] or their derivatives. */
+  coefficients(t: number, out: Float64Array, derivative: boolean): void {
+    const osc = this.land.osc;
+    osc.basis(t);
+    const { alpha, omega2 } = osc;
+    const ec = osc.ec, es = osc.es;
+    const P = ec + alpha * es, Q = es;
+    this.land.fade(t, this.fade);
+    const f0 = this.fade[0] as number, f1 = this.fade[1] as number;
+    if (!derivative) {
+      out[0] = P;
+      out[1] = Q;
+      out[2] = f0;
+    } else {
+      out[0] = -omega2 * es * f0 + P * f1;
+      out[1] = (ec - alpha * es) * f0 + Q * f1;
+      out[2] = 1;
+    }
+  }
+
+  value(t: number, c: Float64Array): A {
+    const S = this.S;
+    if (!(t > 0)) return this.a;
+    if (t >= this.land.duration) return this.b;
+    this.coefficients(t, c, false);
+    const P = c[0] as number, Q = c[1] as number, f0 = c[2] as number;
+    let u = S.scale(P, this.delta);
+    if (this.hasV) u = S.add(u, S.scale(Q, this.v));
+    if (f0 !== 1) u = S.scale(f0, u);
+    return S.add(this.b, u);
+  }
+
+  velocity(t: number, c: Float64Array): A {
+    const S = this.S;
+    if (t < 0) return this.v;
+    if (t === 0) return this.hasV ? this.v : S.zero;
+    if (t >= this.land.duration) return S.zero;
+    this.coefficients(t, c, true);
+    const dP = c[0] as number, dQ = c[1] as number;
+    let w = S.scale(dP, this.delta);
+    if (this.hasV) w = S.add(w, S.scale(dQ, this.v));
+    return w;
+  }
+}
+
+/** The internals of every spring motion made here (for `retarget`). */
+const motions = new WeakMap<object, { readonly S: Space<unknown>; readonly pieces: readonly Piece<unknown>[] }>();
+
+/** Dictionaries whose vector-space operations are componentwise on their flat layout. */
+function componentwise(S: object): S is Space<number | readonly number[]> & { readonly flat: FlatLayout<unknown> } {
+  const flat = (S as { flat?: FlatLayout<unknown> }).flat;
+  return flat !== undefined && COMPONENTWISE.has(S);
+}
+const COMPONENTWISE = new Set<object>([numberInterp, vec2Interp, vec3Interp, vec4Interp]);
+
+function motionOf<A>(S: Space<A>, pieces: readonly Piece<A>[]): Spring<A> {
+  const first = pieces[0] as Piece<A>;
+  const last = pieces[pieces.length - 1] as Piece<A>;
+  const D = last.t0 + last.land.duration;
+  const starts = pieces.map((p) => p.t0);
+  const c = new Float64Array(3);
+  const indexAt = (t: number): number => {
+    // The last piece starting at or before t (binary search: O(log n) for n pieces).
+    let lo = 0, hi = pieces.length - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if ((pieces[mid] as Piece<A>).t0 <= t) lo = mid;
+      else hi = mid - 1;
+    }
+    return lo;
+  };
+  const pieceAt = (t: number): Piece<A> => pieces[indexAt(t)] as Piece<A>;
+  const valueAt = (t: number): A => {
+    if (!(t > 0)) return first.a;
+    if (t >= D) return last.b;
+    const p = pieceAt(t);
+    return p.value(t - p.t0, c);
+  };
+  const velocityAt = (t: number): A => {
+    if (t < 0) return first.v;
+    if (!(t < D)) return S.zero;
+    const p = pieceAt(t);
+    return p.velocity(t - p.t0, c);
+  };
+  const point = (u: number): A => (u <= 0 ? first.a : u >= 1 ? last.b : valueAt(u * D));
+  const extras: { fill?: Fill; width?: number } = {};
+  if (componentwise(S)) {
+    const flat = (S as unknown as { flat: FlatLayout<A> }).flat;
+    const w = flat.size;
+    // Per piece: a, b, delta, v as flat component arrays.
+    const F = pieces.map((p) => {
+      const arr = new Float64Array(4 * w);
+      flat.write(p.a, arr, 0);
+      flat.write(p.b, arr, w);
+      flat.write(p.delta, arr, 2 * w);
+      flat.write(p.hasV ? p.v : p.delta, arr, 3 * w);
+      return arr;
+    });
+    const fill = markKernel((base, out, offset, stride) => {
+      const n = base.length;
+      for (let i = 0, o = offset; i < n; i++, o += stride) {
+        const u = base[i] as number;
+        let src: Float64Array, from = 0, P = 0, Q = 0, f0 = 1, moving = false, hasV = false;
+        if (u <= 0) src = F[0] as Float64Array;
+        else if (u >= 1) {
+          src = F[F.length - 1] as Float64Array;
+          from = w;
+        } else {
+          const t = u * D;
+          if (t >= D) {
+            src = F[F.length - 1] as Float64Array;
+            from = w;
+          } else {
+            const j = indexAt(t);
+            const p = pieces[j] as Piece<A>;
+            src = F[j] as Float64Array;
+            const local = t - p.t0;
+            if (!(local > 0)) from = 0;
+            else if (local >= p.land.duration) from = w;
+            else {
+              p.coefficients(local, c, false);
+              P = c[0] as number;
+              Q = c[1] as number;
+              f0 = c[2] as number;
+              moving = true;
+              hasV = p.hasV;
+            }
+          }
+        }
+        if (!moving) {
+          for (let k = 0; k < w; k++) out[o + k] = src[from + k] as number;
+          continue;
+        }
+        for (let k = 0; k < w; k++) {
+          let x = P * (src[2 * w + k] as number);
+          if (hasV) x = x + Q * (src[3 * w + k] as number);
+          if (f0 !== 1) x = f0 * x;
+          out[o + k] = (src[w + k] as number) + x;
+        }
+      }
+    });
+    extras.fill = fill;
+    extras.width = w;
+  }
+  const stream = pointwise(point, extras);
+  const m: Spring<A> = {
+    ...stream,
+    point,
+    duration: D,
+    target: last.b,
+    valueAt,
+    velocityAt,
+    starts,
+  };
+  motions.set(m, { S: S as Space<unknown>, pieces: pieces as readonly Piece<unknown>[] });
+  return m;
+}
+
+function checkSpace(fn: string, S: unknown): void {
+  const o = S as Record<string, unknown> | null;
+  if (
+    typeof S !== 'object' ||
+    o === null ||
+    !('zero' in o) ||
+    typeof o.add !== 'function' ||
+    typeof o.sub !== 'function' ||
+    typeof o.scale !== 'function' ||
+    typeof o.distance !== 'function'
+  ) {
+    throw new TypeError(`${fn}: the first argument must be a vector space with a metric ({ zero, add, sub, scale, distance }), got ${show(S)}`);
+  }
+}
+
+function thresholdsOf(fn: string, o: SpringOptions): { restDelta: number | undefined; restSpeed: number | undefined } {
+  return {
+    restDelta: o.restDelta === undefined ? undefined : positive(fn, 'restDelta', o.restDelta),
+    restSpeed: o.restSpeed === undefined ? undefined : positive(fn, 'restSpeed', o.restSpeed),
+  };
+}
+
+/**
+ * A spring from `a` to `b` over any vector space with a metric (`numberInterp`, vectors,
+ * user dictionaries): x(t) = b + P(t)·(a − b) + Q(t)·velocity, with the scalar solutions P and Q
+ * of the module comment, so every component moves on the same clock and a velocity that is not
+ * along b − a curves the path. Base value t is time t × `duration`; base 0 is `a`, base 1 is `b`
+ * exactly. The settle time uses the metric's norm ‖x‖ = distance(zero, x) and the thresholds of
+ * {@link SpringStreamOptions}. Over `numberInterp` and the `vecN` dictionaries, `sampleInto`
+ * takes an allocation-free kernel that writes exactly what `sample` gives.
+ * @example
+ * const s = spring(numberInterp, 0, 100, { stiffness: 100, damping: 20 });
+ * s.point(0); // 0
+ * s.point(1); // 100
+ * s.valueAt(0.1); // ≈ 26.4241
+ * s.duration; // ≈ 1.3141
+ */
+export function spring<A>(S: VectorSpace<A> & Metric<A>, a: NoInfer<A>, b: NoInfer<A>, options: SpringStreamOptions<NoInfer<A>> = {}): Spring<A> {
+  const fn = 'spring';
+  checkSpace(fn, S);
+  const shape = resolveSpring(fn, options);
+  const v = options.velocity === undefined ? S.zero : options.velocity;
+  return motionOf(S, [new Piece(S, 0, a, b, v, shape, thresholdsOf(fn, options), fn)]);
+}
+
+/**
+ * Interrupts a spring motion at `at` seconds with a new `target`: the result equals `motion`
+ * before `at`, and from `at` on is a new spring that starts from `motion`'s value and velocity
+ * there (a C1 join: value and velocity continuous), towards `target`. The shape defaults to that
+ * of the piece it interrupts (thresholds too); the velocity is always the join's. Pieces of
+ * `motion` starting at or after `at` are dropped. Deterministic and seekable: the result is a
+ * pure function of time, with one binary search over its pieces.
+ * @example
+ * const s = spring(numberInterp, 0, 10, { stiffness: 100, damping: 10 });
+ * const r = retarget(s, 0.2, -5);
+ * r.valueAt(0.1) === s.valueAt(0.1); // true
+ * r.valueAt(0.2) === s.valueAt(0.2); // true
+ * r.velocityAt(0.2) === s.velocityAt(0.2); // true
+ * r.target; // -5
+ */
+export function retarget<A>(motion: Spring<A>, at: number, target: NoInfer<A>, options?: RetargetOptions): Spring<A> {
+  const fn = 'retarget';
+  const m = motions.get(motion as object) as { readonly S: Space<A>; readonly pieces: readonly Piece<A>[] } | undefined;
+  if (!m) throw new TypeError(`retarget: motion must be a spring made by spring() or retarget(), got ${show(motion)}`);
+  if (typeof at !== 'number' || !Number.isFinite(at) || at < 0) throw new RangeError(`retarget: at must be a finite number of seconds >= 0, got ${show(at)}`);
+  if (options !== undefined && (options as { velocity?: unknown }).velocity !== undefined) {
+    throw new RangeError(`retarget: the velocity is the interrupted motion's; options must not set it, got ${show(options)}`);
+  }
+  const { S, pieces } = m;
+  const kept = pieces.filter((p) => p.t0 < at);
+  const last = (kept.length > 0 ? kept[kept.length - 1] : pieces[0]) as Piece<A>;
+  const shape = options === undefined ? last.shape : resolveSpring(fn, options);
+  const thresholds = options === undefined ? last.thresholds : thresholdsOf(fn, options);
+  const a = motion.valueAt(at);
+  const v = motion.velocityAt(at);
+  return motionOf(S, [...kept, new Piece(S, at, a, target, v, shape, thresholds, fn)]);
 }
