@@ -133,3 +133,4 @@ export {
   spring,
   retarget,
 } from './motion/spring.js';
+export { type NoiseOptions, NOISE_SLOPE, noise, noiseVec, noiseLipschitz } from './stream/noise.js';
