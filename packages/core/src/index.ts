@@ -134,3 +134,21 @@ export {
   retarget,
 } from './motion/spring.js';
 export { type NoiseOptions, NOISE_SLOPE, noise, noiseVec, noiseLipschitz } from './stream/noise.js';
+export {
+  type Clip,
+  type Placed,
+  type RepeatOptions,
+  isClip,
+  clip,
+  track,
+  sequence,
+  overlap,
+  offset,
+  label,
+  reverseClip,
+  repeatClip,
+  normalized,
+  clipTimes,
+} from './motion/clips.js';
+export { type Position, type Score, type ScoreBuilder, type ScoreEntry, score } from './motion/score.js';
+export { type StaggerOptions, stagger } from './motion/stagger.js';

@@ -27,12 +27,13 @@ import { checkFinite, checkFunction, show } from '../errors.js';
 import type { Easing } from '../stream/ease.js';
 import { kernelOf, linearCoefficientsOf, type Kernel } from '../stream/fill.js';
 import { checkStream, type Fill, type Stream } from '../stream/stream.js';
+import { isClip, normalized } from '../motion/clips.js';
 
 /** Timing of one binding (see {@link Timeline.add}). */
 export interface BindingOptions {
   /** Time in seconds at which the binding starts (default 0). Stagger with `start: i * each`. */
   readonly start?: number;
-  /** Seconds from base value 0 to base value 1 (default 1, must be > 0). */
+  /** Seconds from base value 0 to base value 1 (default 1, or a clip's duration; must be > 0). */
   readonly duration?: number;
   /** Optional easing of the base value (`easings.cubicOut`, `cubicBezierEasing(…)`, …). */
   readonly ease?: Easing;
@@ -211,7 +212,9 @@ export function createTimeline(): Timeline {
 
   function add(stream: Stream<number> | Stream<ArrayLike<number>>, target: object, keyOrKeys: string | readonly string[], options: BindingOptions = {}): Binding {
     checkStream('Timeline.add', 'stream', stream);
-    const s = stream as Stream<number | ArrayLike<number>>;
+    // A clip (seconds) binds as its normalized stream, lasting its duration unless told otherwise.
+    const asClip = isClip(stream) ? stream : null;
+    const s = (asClip ? normalized(asClip) : stream) as Stream<number | ArrayLike<number>>;
     if (typeof target !== 'object' || target === null) {
       throw new TypeError(`Timeline.add: target must be an object, got ${show(target)}`);
     }
@@ -220,7 +223,7 @@ export function createTimeline(): Timeline {
       throw new TypeError('Timeline.add: the stream must be pointwise (made by linear, bezier, … or map, zip, ease of them); seq, loop and other whole-base combinators have no value per time');
     }
     const start = options.start ?? 0;
-    const duration = options.duration ?? 1;
+    const duration = options.duration ?? (asClip ? asClip.duration : 1);
     checkFinite('Timeline.add', 'options.start', start);
     checkFinite('Timeline.add', 'options.duration', duration);
     if (!(duration > 0)) throw new RangeError(`Timeline.add: options.duration must be > 0, got ${show(duration)}`);
