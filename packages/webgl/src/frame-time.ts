@@ -419,6 +419,13 @@ function createPlayer(actions: Frames<Action>, cfg: Config, reduced: boolean, st
       c.anchorWall = Number.NaN; // if playing, the next display frame re-anchors here
       present(k);
     },
+    seekTime(seconds) {
+      if (disposed) return;
+      checkNumber('Player.seekTime', 'seconds', seconds);
+      if (length === 0) return;
+      const k = Math.max(0, Math.floor(seconds * cfg.fps + EPS));
+      player.seek(finite ? Math.min(length - 1, k) : k);
+    },
     render() {
       if (disposed || length === 0) return;
       present(c.index);

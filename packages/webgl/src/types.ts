@@ -96,6 +96,12 @@ export interface Player extends RunHandle {
   step(n?: number): void;
   /** Jumps to frame `k` in O(1), executes and renders it. Keeps the play state. */
   seek(frame: number): void;
+  /**
+   * Jumps to the frame showing time `seconds` (frame `k` covers `[k / fps, (k + 1) / fps)`, so
+   * `floor(seconds * fps)`, clamped to the frames), executes and renders it, like {@link Player.seek}.
+   * With a clip sampled on `clipTimes(c, fps)`, `seekTime(t)` shows `c` at the frame time at or before `t`.
+   */
+  seekTime(seconds: number): void;
   /** Executes and renders the current frame again. */
   render(): void;
   /** Playback speed (negative plays backwards). */

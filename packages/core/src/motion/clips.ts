@@ -36,7 +36,8 @@
  *   for n clips (per level of nesting); sampling an ascending base walks the table, O(1) per value.
  * @module
  */
-import { checkFinite, checkInteger, show } from '../errors.js';
+import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
+import type { Easing } from '../stream/ease.js';
 import { kernelOf, markKernel, type BaseLike, type Kernel } from '../stream/fill.js';
 import { checkStream, pointwise, type Fill, type NumericArray, type Stream } from '../stream/stream.js';
 
@@ -94,7 +95,7 @@ export function rawClip<A>(point: (t: number) => A, duration: number, labels: Re
 
 type Mapping = 0 | 1 | 2; // 0: clamp(t / d, 0, 1) (leaf); 1: d - t (reverse); 2: u * d (normalized)
 
-function mappedFill(inner: Kernel, width: number, mapping: Mapping, d: number): { fill: Fill; width: number } {
+function mappedFill(inner: Kernel, width: number, mapping: Mapping, d: number, ease: Easing | null = null): { fill: Fill; width: number } {
   let scratch = new Float64Array(1);
   const fill = markKernel((base: BaseLike, out: NumericArray, offset: number, stride: number) => {
     const n = base.length;
@@ -107,6 +108,7 @@ function mappedFill(inner: Kernel, width: number, mapping: Mapping, d: number): 
           s[i] = u <= 0 ? 0 : u >= 1 ? 1 : u;
         }
       } else for (let i = 0; i < n; i++) s[i] = (base[i] as number) >= 0 ? 1 : 0;
+      if (ease !== null) for (let i = 0; i < n; i++) s[i] = ease(s[i] as number);
     } else if (mapping === 1) for (let i = 0; i < n; i++) s[i] = d - (base[i] as number);
     else for (let i = 0; i < n; i++) s[i] = (base[i] as number) * d;
     inner(s, out, offset, stride);
@@ -122,30 +124,39 @@ function kernelFillOf(x: Stream<unknown>): { kernel: Kernel; width: number } | u
 
 /**
  * A clip of `duration` seconds playing the pointwise stream `x` (defined on [0, 1]): its value at
- * time `t` is `x` at `clamp(t / duration, 0, 1)`. A zero duration is an instant (a GSAP `set`):
- * `x(0)` before 0, `x(1)` from 0 on. Keeps `x`'s kernel.
+ * time `t` is `x` at `ease(clamp(t / duration, 0, 1))` (a tween: `ease` defaults to none). A zero
+ * duration is an instant (a GSAP `set`): `x(ease(0))` before 0, `x(ease(1))` from 0 on. Keeps
+ * `x`'s kernel (the easing included).
  * @example
  * const c = clip(linear(numberInterp, 0, 100), 2);
  * c.duration; // 2
  * sample(c, [0, 0.5, 2, 3]); // [0, 25, 100, 100]
+ * sample(clip(linear(numberInterp, 0, 100), 2, easings.quadIn), [1]); // [25]
  */
-export function clip<A>(x: Stream<A>, duration: number): Clip<A> {
+export function clip<A>(x: Stream<A>, duration: number, ease?: Easing): Clip<A> {
   checkStream('clip', 'x', x);
   const px = x.point;
   if (!px) {
     throw new TypeError('clip: x must be pointwise (made by linear, keyframes, bezier, … or map, zip, ease of them); seq, loop and other whole-base combinators have no value per time');
   }
   checkSeconds('clip', 'duration', duration);
+  if (ease !== undefined) checkFunction('clip', 'ease', ease);
   const d = duration;
+  const e = ease ?? null;
   const point =
     d > 0
-      ? (t: number): A => {
-          const u = t / d;
-          return px(u <= 0 ? 0 : u >= 1 ? 1 : u);
-        }
-      : (t: number): A => px(t >= 0 ? 1 : 0);
+      ? e === null
+        ? (t: number): A => {
+            const u = t / d;
+            return px(u <= 0 ? 0 : u >= 1 ? 1 : u);
+          }
+        : (t: number): A => {
+            const u = t / d;
+            return px(e(u <= 0 ? 0 : u >= 1 ? 1 : u));
+          }
+      : (t: number): A => px(e === null ? (t >= 0 ? 1 : 0) : e(t >= 0 ? 1 : 0));
   const k = kernelFillOf(x);
-  return rawClip(point, d, NO_LABELS, k ? mappedFill(k.kernel, k.width, 0, d) : {});
+  return rawClip(point, d, NO_LABELS, k ? mappedFill(k.kernel, k.width, 0, d, e) : {});
 }
 
 /** The index of the entry that wins at `t`: the last start <= t (0 before the first). O(log n). */

@@ -22,10 +22,12 @@
  * | `'label+=0.3'`, `'label-=0.3'` | the label's time + 0.3, - 0.3 |
  *
  * Labels: `label(name, position?)` (default: the end). Labels are times and never change the
- * duration. A label whose name parses as a number is not allowed (GSAP would let it shadow that
+ * duration. A clip's own labels (from `label`, nested compositions) join the score's, shifted by
+ * its start (GSAP keeps a nested timeline's labels to itself). A label whose name parses as a number is not allowed (GSAP would let it shadow that
  * absolute time).
  *
- * Differences from GSAP: a start that resolves below 0 is a `RangeError` (GSAP shifts the
+ * Differences from GSAP: a label position with a percentage of "the clip being added"
+ * (`'+=25%'`, `'<+=25%'`) is a `RangeError` (GSAP reads it as 25 seconds); a start that resolves below 0 is a `RangeError` (GSAP shifts the
  * earlier children instead); GSAP rounds start times to 1e-7 s, Kinema keeps the exact sum.
  * On one track the placement rule of `clips.ts` applies (latest start wins, as GSAP renders).
  *
@@ -93,7 +95,11 @@ function offsetOf(fn: string, position: string, text: string): { value: number; 
 }
 
 /** Resolves a position against the state; returns the start and any label GSAP would create. */
-function resolvePosition(fn: string, s: State, position: Position | undefined, duration: number): { start: number; created?: string } {
+function resolvePosition(fn: string, s: State, position: Position | undefined, duration: number | null): { start: number; created?: string } {
+  const own = (): number => {
+    if (duration === null) throw new RangeError(`${fn}: position ${show(position)} is a percentage of the clip being added, and a label has none`);
+    return duration;
+  };
   if (position === undefined) return { start: s.duration };
   if (typeof position === 'number') {
     if (!Number.isFinite(position)) throw new RangeError(`${fn}: position must be a finite number or a string, got ${show(position)}`);
@@ -111,7 +117,7 @@ function resolvePosition(fn: string, s: State, position: Position | undefined, d
     const hasEq = rest.includes('=');
     const o = offsetOf(fn, position, rest.replace('=', ''));
     // '<25%' is a percentage of the previous clip, '<+=25%' of the clip being added (GSAP).
-    const scale = o.percent ? (hasEq ? duration : s.recentDuration) / 100 : 1;
+    const scale = o.percent ? (hasEq ? own() : s.recentDuration) / 100 : 1;
     return { start: anchor + o.value * scale };
   }
   const i = p.indexOf('=');
@@ -122,7 +128,7 @@ function resolvePosition(fn: string, s: State, position: Position | undefined, d
   const sign = p.charAt(i - 1);
   if (i < 1 || (sign !== '+' && sign !== '-')) throw new RangeError(`${fn}: cannot read position ${show(position)} (expected '+=' or '-=')`);
   const o = offsetOf(fn, position, sign + p.slice(i + 1));
-  const delta = o.percent ? (o.value / 100) * duration : o.value;
+  const delta = o.percent ? (o.value / 100) * own() : o.value;
   if (i === 1) return { start: s.duration + delta };
   const name = p.slice(0, i - 1);
   if (name in s.labels) return { start: (s.labels[name] as number) + delta };
@@ -131,6 +137,15 @@ function resolvePosition(fn: string, s: State, position: Position | undefined, d
 
 function withLabel(labels: Readonly<Record<string, number>>, name: string, time: number): Readonly<Record<string, number>> {
   return Object.freeze({ ...labels, [name]: time });
+}
+
+/** The clip's own labels, shifted by its start, over `labels` (a Kinema extension: GSAP keeps a nested timeline's labels to itself). */
+function nestedLabels(labels: Readonly<Record<string, number>>, inner: Readonly<Record<string, number>>, start: number): Readonly<Record<string, number>> {
+  const keys = Object.keys(inner);
+  if (keys.length === 0) return labels;
+  const out: Record<string, number> = { ...labels };
+  for (const k of keys) out[k] = (inner[k] as number) + start;
+  return Object.freeze(out);
 }
 
 function builder<T extends object>(s: State): ScoreBuilder<T> {
@@ -144,7 +159,7 @@ function builder<T extends object>(s: State): ScoreBuilder<T> {
       const end = start + c.duration;
       return builder({
         entries: [...s.entries, { track: name, clip: c as Clip<unknown>, start }],
-        labels: created !== undefined ? withLabel(s.labels, created, s.duration) : s.labels,
+        labels: nestedLabels(created !== undefined ? withLabel(s.labels, created, s.duration) : s.labels, c.labels, start),
         duration: Math.max(s.duration, end),
         recentStart: start,
         recentEnd: end,
@@ -155,7 +170,7 @@ function builder<T extends object>(s: State): ScoreBuilder<T> {
       const fn = 'score.label';
       if (typeof name !== 'string' || name.trim().length === 0) throw new TypeError(`${fn}: name must be a non-empty string, got ${show(name)}`);
       if (NUMBER.test(name.trim()) || /[<>=]/.test(name)) throw new RangeError(`${fn}: name must not be a number or contain <, > or =, got ${show(name)}`);
-      const { start, created } = resolvePosition(fn, s, position, 0);
+      const { start, created } = resolvePosition(fn, s, position, null);
       const labels = created !== undefined ? withLabel(s.labels, created, s.duration) : s.labels;
       return builder({ ...s, labels: withLabel(labels, name, start) });
     },
