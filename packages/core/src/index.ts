@@ -4,7 +4,7 @@
  * @packageDocumentation
  */
 export type { VectorSpace, Metric, AnyVectorSpace, AnyMetric } from './interp/structure.js';
-export type { Interp, FlatLayout, AnyInterp, InterpValue, Vec2, Vec3, Vec4, Color4 } from './interp/interp.js';
+export type { Interp, FlatLayout, AnyInterp, InterpValue, Vec2, Vec3, Vec4, Color4, VecInterp, ProductInterp } from './interp/interp.js';
 export {
   interpF,
   lerp,

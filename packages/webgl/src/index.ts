@@ -25,6 +25,7 @@ export {
   colorInterp,
   colorOklabInterp,
   eulerInterp,
+  type StructuredInterp,
   srgbToOklabInto,
   oklabToSrgbInto,
 } from './interp.js';

@@ -11,6 +11,11 @@
  * - `interpInto(out, t, a, b)` writes the value of `interp(t, a, b)` into `out`, also when `out`
  *   is `a` or `b`;
  * - quaternion outputs have unit length.
+ *
+ * Every dictionary but `eulerInterp` also carries core's `VectorSpace` and `Metric` (from
+ * `structure.ts`: componentwise for vectors and `colorInterp`, OKLab for `colorOklabInterp`, the
+ * logarithm chart and the rotation angle for quaternions), and a `prepareInto` where the per-pair
+ * work is worth doing once.
  * @module
  */
 import { lerp, oklabToSrgb, oklabToSrgbInto, srgbToOklab, srgbToOklabInto, type FlatLayout, type Interp } from '@kinema/core';
@@ -19,6 +24,11 @@ import { lerp, oklabToSrgb, oklabToSrgbInto, srgbToOklab, srgbToOklabInto, type 
 export { oklabToSrgbInto, srgbToOklabInto };
 import { Color, Euler, Quaternion, SRGBColorSpace, Vector2, Vector3, Vector4 } from 'three';
 import { show } from './errors.js';
+import type { Metric, VectorSpace } from '@kinema/core';
+import { colorOklabStructure, colorStructure, quaternionStructure, vector2Structure, vector3Structure, vector4Structure } from './structure.js';
+
+/** A three.js dictionary with the vector-space and metric structure of `structure.ts`. */
+export type StructuredInterp<A> = Interp<A> & VectorSpace<A> & Metric<A>;
 
 const vector2Flat: FlatLayout<Vector2> = {
   size: 2,
@@ -56,7 +66,8 @@ const vector4Flat: FlatLayout<Vector4> = {
  * @example
  * vector2Interp.interp(0.5, new Vector2(0, 0), new Vector2(2, 4)); // Vector2(1, 2)
  */
-export const vector2Interp: Interp<Vector2> = {
+export const vector2Interp: StructuredInterp<Vector2> = {
+  ...vector2Structure,
   interp: (t, a, b) => new Vector2(lerp(t, a.x, b.x), lerp(t, a.y, b.y)),
   // Arguments are read before `set` writes, so `out` may alias `a` or `b`.
   interpInto: (out, t, a, b) => out.set(lerp(t, a.x, b.x), lerp(t, a.y, b.y)),
@@ -69,7 +80,8 @@ export const vector2Interp: Interp<Vector2> = {
  * @example
  * vector3Interp.interp(0.5, new Vector3(0, 0, 0), new Vector3(2, 4, 6)); // Vector3(1, 2, 3)
  */
-export const vector3Interp: Interp<Vector3> = {
+export const vector3Interp: StructuredInterp<Vector3> = {
+  ...vector3Structure,
   interp: (t, a, b) => new Vector3(lerp(t, a.x, b.x), lerp(t, a.y, b.y), lerp(t, a.z, b.z)),
   interpInto: (out, t, a, b) => out.set(lerp(t, a.x, b.x), lerp(t, a.y, b.y), lerp(t, a.z, b.z)),
   flat: vector3Flat,
@@ -80,7 +92,8 @@ export const vector3Interp: Interp<Vector3> = {
  * @example
  * vector4Interp.interp(0.5, new Vector4(0, 0, 0, 0), new Vector4(2, 2, 2, 2)); // Vector4(1, 1, 1, 1)
  */
-export const vector4Interp: Interp<Vector4> = {
+export const vector4Interp: StructuredInterp<Vector4> = {
+  ...vector4Structure,
   interp: (t, a, b) => new Vector4(lerp(t, a.x, b.x), lerp(t, a.y, b.y), lerp(t, a.z, b.z), lerp(t, a.w, b.w)),
   interpInto: (out, t, a, b) => out.set(lerp(t, a.x, b.x), lerp(t, a.y, b.y), lerp(t, a.z, b.z), lerp(t, a.w, b.w)),
   flat: vector4Flat,
@@ -182,8 +195,13 @@ function evalPair(out: Quaternion, s: SlerpPair, u: number): Quaternion {
 
 const scratchPair = newPair();
 
-function quaternionDict(fn: string, shortest: boolean): Interp<Quaternion> {
+function quaternionDict(fn: string, shortest: boolean): StructuredInterp<Quaternion> {
   return {
+    ...quaternionStructure,
+    prepareInto: (a, b) => {
+      const pair = setupPair(newPair(), fn, a, b, shortest);
+      return (out, t) => evalPair(out, pair, t);
+    },
     interp: (t, a, b) => evalPair(new Quaternion(), setupPair(scratchPair, fn, a, b, shortest), t),
     // setupPair reads every component of a and b before evalPair writes out: aliasing is safe.
     interpInto: (out, t, a, b) => evalPair(out, setupPair(scratchPair, fn, a, b, shortest), t),
@@ -242,7 +260,7 @@ function quaternionDict(fn: string, shortest: boolean): Interp<Quaternion> {
  * @example
  * quaternionInterp.interp(0.5, new Quaternion(0, 0, 0, 1), new Quaternion(1, 0, 0, 0)); // Quaternion(0.7071…, 0, 0, 0.7071…)
  */
-export const quaternionInterp: Interp<Quaternion> = quaternionDict('quaternionInterp', false);
+export const quaternionInterp: StructuredInterp<Quaternion> = quaternionDict('quaternionInterp', false);
 
 /**
  * `THREE.Quaternion` by slerp along the shorter arc (`b` is negated when the dot is negative), like
@@ -250,7 +268,7 @@ export const quaternionInterp: Interp<Quaternion> = quaternionDict('quaternionIn
  * @example
  * quaternionShortestInterp.interp(1, new Quaternion(0, 0, 0, 1), new Quaternion(0, 0, 0, -1)); // Quaternion(-0, -0, -0, 1)
  */
-export const quaternionShortestInterp: Interp<Quaternion> = quaternionDict('quaternionShortestInterp', true);
+export const quaternionShortestInterp: StructuredInterp<Quaternion> = quaternionDict('quaternionShortestInterp', true);
 
 // ---------------------------------------------------------------------------------------------
 // Colours.
@@ -280,7 +298,8 @@ const colorFlat: FlatLayout<Color> = {
  * @example
  * colorInterp.interp(0.5, new Color(1, 0, 0), new Color(0, 0, 1)); // Color(0.5, 0, 0.5) in linear sRGB
  */
-export const colorInterp: Interp<Color> = {
+export const colorInterp: StructuredInterp<Color> = {
+  ...colorStructure,
   interp: (t, a, b) => newColor(lerp(t, a.r, b.r), lerp(t, a.g, b.g), lerp(t, a.b, b.b)),
   interpInto: (out, t, a, b) => {
     const r = lerp(t, a.r, b.r);
@@ -318,7 +337,25 @@ function srgbOf(c: Color): [number, number, number] {
  * @example
  * colorOklabInterp.interp(0.5, new Color(1, 0, 0), new Color(0, 0, 1)); // ≈ sRGB (0.55, 0.27, 0.62)
  */
-export const colorOklabInterp: Interp<Color> = {
+export const colorOklabInterp: StructuredInterp<Color> = {
+  ...colorOklabStructure,
+  prepareInto: (a, b) => {
+    const ca = a.clone();
+    const cb = b.clone();
+    const pa = new Float64Array(3);
+    const pb = new Float64Array(3);
+    const ra = ca.getRGB({ r: 0, g: 0, b: 0 }, SRGBColorSpace);
+    const rb = cb.getRGB({ r: 0, g: 0, b: 0 }, SRGBColorSpace);
+    srgbToOklabInto(pa, ra.r, ra.g, ra.b);
+    srgbToOklabInto(pb, rb.r, rb.g, rb.b);
+    const rgb = new Float64Array(3);
+    return (out, t) => {
+      if (t === 0) return out.copy(ca);
+      if (t === 1) return out.copy(cb);
+      oklabToSrgbInto(rgb, lerp(t, pa[0] as number, pb[0] as number), lerp(t, pa[1] as number, pb[1] as number), lerp(t, pa[2] as number, pb[2] as number));
+      return out.setRGB(rgb[0] as number, rgb[1] as number, rgb[2] as number, SRGBColorSpace);
+    };
+  },
   interp: (t, a, b) => {
     if (t === 0) return a.clone();
     if (t === 1) return b.clone();

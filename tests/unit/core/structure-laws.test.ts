@@ -5,103 +5,21 @@
  */
 import { describe, expect, test } from 'vitest';
 import fc from 'fast-check';
-import { numberInterp, quatSlerp, quatSlerpShortest, type Metric, type VectorSpace } from '@kinema/core';
-import { smallDouble } from '../arbitraries.js';
-
-/** Largest magnitude of the numbers in a value (for the relative tolerance). */
-function magnitude(v: unknown): number {
-  if (typeof v === 'number') return Math.abs(v);
-  if (Array.isArray(v)) return v.reduce((m: number, x: unknown) => Math.max(m, magnitude(x)), 0);
-  if (typeof v === 'object' && v !== null) return Object.values(v).reduce((m: number, x: unknown) => Math.max(m, magnitude(x)), 0);
-  return 0;
-}
-
-/** Componentwise closeness within tol · (1 + scale). */
-export function near(a: unknown, b: unknown, tol: number, scale: number): boolean {
-  if (typeof a === 'number' && typeof b === 'number') return Math.abs(a - b) <= tol * (1 + scale);
-  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, k) => near(x, b[k], tol, scale));
-  if (typeof a === 'object' && a !== null && typeof b === 'object' && b !== null) {
-    const ka = Object.keys(a);
-    return ka.length === Object.keys(b).length && ka.every((k) => near((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k], tol, scale));
-  }
-  return false;
-}
-
-export interface LawCase<A> {
-  readonly name: string;
-  readonly dict: VectorSpace<A> & Metric<A>;
-  readonly value: fc.Arbitrary<A>;
-  readonly scalar: fc.Arbitrary<number>;
-  readonly tol?: number;
-  /** Equality of values (defaults to componentwise `near`). */
-  readonly eq?: (a: A, b: A, tol: number, scale: number) => boolean;
-}
-
-export function vectorSpaceLaws<A>(c: LawCase<A>): void {
-  const V = c.dict;
-  const tol = c.tol ?? 1e-9;
-  const eq = c.eq ?? near;
-  const mag = (...vs: unknown[]) => Math.max(...vs.map(magnitude));
-  describe(`${c.name}: vector space`, () => {
-    test('add is associative and commutative, zero is its identity', () => {
-      fc.assert(
-        fc.property(c.value, c.value, c.value, (a, b, d) => {
-          const m = mag(a, b, d);
-          expect(eq(V.add(V.add(a, b), d), V.add(a, V.add(b, d)), tol, m)).toBe(true);
-          expect(eq(V.add(a, b), V.add(b, a), tol, m)).toBe(true);
-          expect(eq(V.add(a, V.zero), a, tol, m)).toBe(true);
-          expect(eq(V.add(V.zero, a), a, tol, m)).toBe(true);
-        }),
-      );
-    });
-    test('inverses: a + (0 − a) = 0, a − b = a + (−1)·b, (a − b) + b = a', () => {
-      fc.assert(
-        fc.property(c.value, c.value, (a, b) => {
-          const m = mag(a, b);
-          expect(eq(V.add(a, V.sub(V.zero, a)), V.zero, tol, m)).toBe(true);
-          expect(eq(V.sub(a, b), V.add(a, V.scale(-1, b)), tol, m)).toBe(true);
-          expect(eq(V.add(V.sub(a, b), b), a, tol, m)).toBe(true);
-        }),
-      );
-    });
-    test('scale: 1·a = a, s·(r·a) = (s·r)·a, distributive over both sums', () => {
-      fc.assert(
-        fc.property(c.value, c.value, c.scalar, c.scalar, (a, b, s, r) => {
-          const m = mag(a, b) * Math.max(1, Math.abs(s), Math.abs(r)) ** 2;
-          expect(eq(V.scale(1, a), a, tol, m)).toBe(true);
-          expect(eq(V.scale(s, V.scale(r, a)), V.scale(s * r, a), tol, m)).toBe(true);
-          expect(eq(V.scale(s, V.add(a, b)), V.add(V.scale(s, a), V.scale(s, b)), tol, m)).toBe(true);
-          expect(eq(V.scale(s + r, a), V.add(V.scale(s, a), V.scale(r, a)), tol, m)).toBe(true);
-        }),
-      );
-    });
-  });
-}
-
-export function metricLaws<A>(c: LawCase<A>): void {
-  const M = c.dict;
-  const tol = c.tol ?? 1e-9;
-  describe(`${c.name}: metric`, () => {
-    test('non-negative, d(a, a) = 0 exactly, symmetric exactly', () => {
-      fc.assert(
-        fc.property(c.value, c.value, (a, b) => {
-          expect(M.distance(a, b)).toBeGreaterThanOrEqual(0);
-          expect(M.distance(a, a)).toBe(0);
-          expect(M.distance(a, b)).toBe(M.distance(b, a));
-        }),
-      );
-    });
-    test('triangle inequality', () => {
-      fc.assert(
-        fc.property(c.value, c.value, c.value, (a, b, d) => {
-          const ab = M.distance(a, b);
-          const bd = M.distance(b, d);
-          return M.distance(a, d) <= ab + bd + tol * (1 + ab + bd);
-        }),
-      );
-    });
-  });
-}
+import {
+  arrayInterp,
+  color4Interp,
+  numberInterp,
+  oklabInterp,
+  quatSlerp,
+  quatSlerpShortest,
+  structInterp,
+  tupleInterp,
+  vec2Interp,
+  vec3Interp,
+  vec4Interp,
+} from '@kinema/core';
+import { rgba, smallDouble, vec2, vec3, vec4 } from '../arbitraries.js';
+import { metricLaws, near, vectorSpaceLaws, type LawCase } from './structure-helpers.js';
 
 const quatInChart = fc
   .tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -0.5, max: 0.5, noNaN: true }))
@@ -122,3 +40,62 @@ function laws<A>(c: LawCase<A>): void {
 laws({ name: 'numberInterp', dict: numberInterp, value: smallDouble, scalar: smallDouble });
 laws({ name: 'quatSlerp', dict: quatSlerp, value: quatInChart, scalar: unitScalar });
 laws({ name: 'quatSlerpShortest', dict: quatSlerpShortest, value: quatInChart, scalar: unitScalar });
+
+laws({ name: 'vec2Interp', dict: vec2Interp, value: vec2, scalar: smallDouble });
+laws({ name: 'vec3Interp', dict: vec3Interp, value: vec3, scalar: smallDouble });
+laws({ name: 'vec4Interp', dict: vec4Interp, value: vec4, scalar: smallDouble });
+laws({ name: 'color4Interp(numberInterp)', dict: color4Interp(numberInterp), value: rgba, scalar: smallDouble });
+// OKLab: values are sRGB, so compare them in OKLab's coordinates' scale (components of order 1).
+laws({ name: 'oklabInterp', dict: oklabInterp, value: rgba, scalar: unitScalar, tol: 1e-9 });
+laws({ name: 'tupleInterp(number, vec3)', dict: tupleInterp(numberInterp, vec3Interp), value: fc.tuple(smallDouble, vec3), scalar: smallDouble });
+laws({
+  name: 'structInterp({ pos, q, c })',
+  dict: structInterp({ pos: vec3Interp, q: quatSlerp, c: oklabInterp }),
+  value: fc.record({ pos: vec3, q: quatInChart, c: rgba }),
+  scalar: unitScalar,
+});
+// arrayInterp: arrays of one length (4) with the shared zero []; [] and all-zero arrays are equal.
+const arrayEq = (a: readonly number[], b: readonly number[], tol: number, scale: number): boolean => {
+  const pad = (v: readonly number[]) => (v.length === 0 ? [0, 0, 0, 0] : v);
+  return near(pad(a), pad(b), tol, scale);
+};
+laws({ name: 'arrayInterp(numberInterp)', dict: arrayInterp(numberInterp), value: fc.array(smallDouble, { minLength: 4, maxLength: 4 }), scalar: smallDouble, eq: arrayEq });
+
+describe('structure values', () => {
+  test('distances', () => {
+    expect(vec3Interp.distance([1, 2, 3], [1, 2, 3])).toBe(0);
+    expect(vec3Interp.distance([0, 0, 0], [2, 3, 6])).toBe(7);
+    expect(vec2Interp.distance([0, 0], [3e200, 4e200])).toBeCloseTo(5e200, -186);
+    expect(vec2Interp.distance([0, 0], [3e-200, 4e-200]) / 1e-200).toBeCloseTo(5, 12);
+    expect(color4Interp(numberInterp).distance([0, 0, 0, 0], [1, 1, 1, 1])).toBe(2);
+    expect(tupleInterp(numberInterp, vec2Interp).distance([0, [0, 0]], [2, [3, 6]])).toBeCloseTo(7, 14);
+    expect(oklabInterp.distance([1, 1, 1, 1], [0, 0, 0, 1])).toBeCloseTo(1, 7);
+    expect(oklabInterp.distance([1, 0, 0, 1], [1, 0, 0, 0])).toBe(1);
+    expect(arrayInterp(numberInterp).distance([3, 4], [])).toBe(5);
+  });
+  test('vector operations', () => {
+    expect(vec3Interp.add([1, 2, 3], [10, 20, 30])).toEqual([11, 22, 33]);
+    expect(vec3Interp.sub([1, 2, 3], [10, 20, 30])).toEqual([-9, -18, -27]);
+    expect(vec3Interp.scale(2, [1, 2, 3])).toEqual([2, 4, 6]);
+    const out: [number, number, number] = [0, 0, 0];
+    expect(vec3Interp.addInto?.(out, [1, 2, 3], [1, 1, 1])).toBe(out);
+    expect(out).toEqual([2, 3, 4]);
+    expect(structInterp({ a: numberInterp, v: vec2Interp }).add({ a: 1, v: [1, 2] }, { a: 2, v: [3, 4] })).toEqual({ a: 3, v: [4, 6] });
+    expect(structInterp({ a: numberInterp, v: vec2Interp }).zero).toEqual({ a: 0, v: [0, 0] });
+    expect(arrayInterp(vec2Interp).add([[1, 2]], [])).toEqual([[1, 2]]);
+    expect(arrayInterp(numberInterp).sub([], [1, 2])).toEqual([-1, -2]);
+    expect(() => arrayInterp(numberInterp).add([1], [1, 2])).toThrow(/^arrayInterp\.add/);
+    // OKLab: adding OKLab's origin changes nothing; scaling by 1 too.
+    const c = [0.2, 0.5, 0.9, 0.5] as const;
+    const d = oklabInterp.add(c, oklabInterp.zero);
+    c.forEach((v, k) => expect(d[k]).toBeCloseTo(v, 12));
+  });
+  test('a dictionary without structure has none, and products of it neither', () => {
+    const I = tupleInterp(numberInterp, quatSlerp);
+    expect(typeof I.add).toBe('function');
+    const J = structInterp({ a: numberInterp, b: { interp: (t: number, a: string, b: string) => (t < 0.5 ? a : b) } });
+    expect('add' in J).toBe(false);
+    expect('distance' in J).toBe(false);
+    expect(typeof J.interpInto).toBe('function');
+  });
+});

@@ -27,14 +27,20 @@ import {
   type Stream,
   type TimerHandle,
   type Vec3,
+  type VectorSpace,
+  type Metric,
+  integerInterp,
+  arrayInterp,
 } from '@kinema/core';
 
 test('structInterp infers the record type', () => {
-  expectTypeOf(structInterp({ pos: vec3Interp, alpha: numberInterp })).toEqualTypeOf<Interp<{ pos: Vec3; alpha: number }>>();
+  expectTypeOf(structInterp({ pos: vec3Interp, alpha: numberInterp })).toEqualTypeOf<Interp<{ pos: Vec3; alpha: number }> & VectorSpace<{ pos: Vec3; alpha: number }> & Metric<{ pos: Vec3; alpha: number }>>();
+  expectTypeOf(structInterp({ pos: vec3Interp, n: integerInterp })).toEqualTypeOf<Interp<{ pos: Vec3; n: number }>>();
 });
 
 test('tupleInterp infers a readonly tuple', () => {
-  expectTypeOf(tupleInterp(numberInterp, vec3Interp)).toEqualTypeOf<Interp<readonly [number, Vec3]>>();
+  expectTypeOf(tupleInterp(numberInterp, vec3Interp)).toEqualTypeOf<Interp<readonly [number, Vec3]> & VectorSpace<readonly [number, Vec3]> & Metric<readonly [number, Vec3]>>();
+  expectTypeOf(arrayInterp(vec3Interp).distance).toEqualTypeOf<(a: readonly Vec3[], b: readonly Vec3[]) => number>();
 });
 
 test('linear takes its type from the dictionary', () => {

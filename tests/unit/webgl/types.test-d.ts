@@ -49,6 +49,7 @@ import {
   type Player,
   type Stage,
 } from '@kinema/webgl';
+import type { StructuredInterp } from '@kinema/webgl';
 
 declare const loop: FrameLoop;
 declare const canvas: HTMLCanvasElement;
@@ -57,14 +58,14 @@ declare const win: Window;
 declare const renderer: WebGLRenderer;
 
 describe('dictionaries', () => {
-  test('each is an Interp of its three.js type', () => {
-    expectTypeOf(vector2Interp).toEqualTypeOf<Interp<Vector2>>();
-    expectTypeOf(vector3Interp).toEqualTypeOf<Interp<Vector3>>();
-    expectTypeOf(vector4Interp).toEqualTypeOf<Interp<Vector4>>();
-    expectTypeOf(quaternionInterp).toEqualTypeOf<Interp<Quaternion>>();
-    expectTypeOf(quaternionShortestInterp).toEqualTypeOf<Interp<Quaternion>>();
-    expectTypeOf(colorInterp).toEqualTypeOf<Interp<Color>>();
-    expectTypeOf(colorOklabInterp).toEqualTypeOf<Interp<Color>>();
+  test('each is an Interp of its three.js type (all but Euler with a vector space and a metric)', () => {
+    expectTypeOf(vector2Interp).toEqualTypeOf<StructuredInterp<Vector2>>();
+    expectTypeOf(vector3Interp).toEqualTypeOf<StructuredInterp<Vector3>>();
+    expectTypeOf(vector4Interp).toEqualTypeOf<StructuredInterp<Vector4>>();
+    expectTypeOf(quaternionInterp).toEqualTypeOf<StructuredInterp<Quaternion>>();
+    expectTypeOf(quaternionShortestInterp).toEqualTypeOf<StructuredInterp<Quaternion>>();
+    expectTypeOf(colorInterp).toEqualTypeOf<StructuredInterp<Color>>();
+    expectTypeOf(colorOklabInterp).toEqualTypeOf<StructuredInterp<Color>>();
     expectTypeOf(eulerInterp).toEqualTypeOf<Interp<Euler>>();
   });
   test('generators infer the three.js type from the dictionary', () => {

@@ -13,7 +13,8 @@
 import { show } from '../errors.js';
 import type { Fill } from '../stream/stream.js';
 import { byteColorFill } from '../fast/bytes.js';
-import type { Metric, VectorSpace } from './structure.js';
+import type { AnyMetric, AnyVectorSpace, Metric, VectorSpace } from './structure.js';
+import { arrayParts, productParts, type ProductParts } from './product.js';
 
 /**
  * A dictionary that says how to interpolate values of type `A` (Haskell: `class Interp a`).
@@ -34,6 +35,12 @@ export interface Interp<A> {
    * that depends only on `a` and `b` (a slerp angle, a colour conversion) done once.
    */
   readonly prepare?: (a: A, b: A) => (t: number) => A;
+  /**
+   * Optional prepared, allocation-free variant: `prepareInto(a, b)(out, t)` writes
+   * `interp(t, a, b)` into `out` and returns it, with the per-pair work done once (what a
+   * per-frame binding of a struct of vectors, quaternions and colours runs).
+   */
+  readonly prepareInto?: (a: A, b: A) => (out: A, t: number) => A;
   /**
    * Optional flat numeric layout: values are `size` numbers, interpolated independently and
    * linearly (`out[k] = a[k] + (b[k] - a[k]) * t`). Generators use it for typed-array fast paths.
@@ -159,7 +166,7 @@ export type Vec3 = readonly [number, number, number];
 /** A 4-D vector `[x, y, z, w]`. */
 export type Vec4 = readonly [number, number, number, number];
 
-function vecInterp<V extends readonly number[]>(size: number): Interp<V> {
+function vecInterp<V extends readonly number[]>(size: number): VecInterp<V> {
   // Array literals for the common sizes: packed double arrays, allocated in one step.
   const interp =
     size === 2
@@ -192,51 +199,149 @@ function vecInterp<V extends readonly number[]>(size: number): Interp<V> {
     },
     read: (src, off) => Array.from({ length: size }, (_, k) => src[off + k] as number) as unknown as V,
   };
-  return { interp, interpInto, flat };
+  const zero = new Array<number>(size).fill(0) as unknown as V;
+  const n = (v: V, k: number) => v[k] as number;
+  const map2 = (f: (x: number, y: number) => number) => (a: V, b: V): V => {
+    const o = new Array<number>(size);
+    for (let k = 0; k < size; k++) o[k] = f(n(a, k), n(b, k));
+    return o as unknown as V;
+  };
+  const add = map2((x, y) => x + y);
+  const sub = map2((x, y) => x - y);
+  const scale = (s: number, a: V): V => {
+    const o = new Array<number>(size);
+    for (let k = 0; k < size; k++) o[k] = s * n(a, k);
+    return o as unknown as V;
+  };
+  const addInto = (out: V, a: V, b: V): V => {
+    const o = out as unknown as number[];
+    for (let k = 0; k < size; k++) o[k] = n(a, k) + n(b, k);
+    return out;
+  };
+  const subInto = (out: V, a: V, b: V): V => {
+    const o = out as unknown as number[];
+    for (let k = 0; k < size; k++) o[k] = n(a, k) - n(b, k);
+    return out;
+  };
+  const scaleInto = (out: V, s: number, a: V): V => {
+    const o = out as unknown as number[];
+    for (let k = 0; k < size; k++) o[k] = s * n(a, k);
+    return out;
+  };
+  const distance = (a: V, b: V): number => euclidean(a, b, size);
+  const prepareInto = (a: V, b: V) => (out: V, t: number): V => interpInto(out, t, a, b);
+  return { interp, interpInto, prepareInto, flat, zero, add, sub, scale, addInto, subInto, scaleInto, distance };
 }
 
-/** Componentwise linear interpolation of `[x, y]`. */
-export const vec2Interp: Interp<Vec2> = vecInterp<Vec2>(2);
 /**
- * Componentwise linear interpolation of `[x, y, z]` (the paper's `Vertex3` instance).
+ * The Euclidean distance of the first `size` components, without overflow or underflow for
+ * any finite components (scaled by the largest difference, as `Math.hypot` is, but without its
+ * arguments array).
+ */
+export function euclidean(a: ArrayLike<number>, b: ArrayLike<number>, size: number): number {
+  let m = 0;
+  for (let k = 0; k < size; k++) {
+    const d = Math.abs((a[k] as number) - (b[k] as number));
+    if (d > m) m = d;
+  }
+  if (m === 0 || m === Infinity || m !== m) return m;
+  if (m > 1e-150 && m < 1e150) {
+    let s = 0;
+    for (let k = 0; k < size; k++) {
+      const d = (a[k] as number) - (b[k] as number);
+      s += d * d;
+    }
+    return Math.sqrt(s);
+  }
+  let s = 0;
+  for (let k = 0; k < size; k++) {
+    const d = ((a[k] as number) - (b[k] as number)) / m;
+    s += d * d;
+  }
+  return m * Math.sqrt(s);
+}
+
+/** A vector dictionary: interpolation, the vector space ℝⁿ and the Euclidean metric. */
+export type VecInterp<V> = Interp<V> & VectorSpace<V> & Metric<V>;
+
+/**
+ * Componentwise linear interpolation of `[x, y]`; also the vector space ℝ² (componentwise
+ * `add`, `sub`, `scale`, with allocation-free `*Into` forms) and the Euclidean metric.
+ * @example
+ * vec2Interp.distance([0, 0], [3, 4]); // 5
+ */
+export const vec2Interp: VecInterp<Vec2> = vecInterp<Vec2>(2);
+/**
+ * Componentwise linear interpolation of `[x, y, z]` (the paper's `Vertex3` instance); also the
+ * vector space ℝ³ and the Euclidean metric.
  * @example
  * vec3Interp.interp(0.5, [0, 0, 0], [2, 4, 6]); // [1, 2, 3]
+ * vec3Interp.add([1, 2, 3], vec3Interp.scale(2, [1, 1, 1])); // [3, 4, 5]
  */
-export const vec3Interp: Interp<Vec3> = vecInterp<Vec3>(3);
-/** Componentwise linear interpolation of `[x, y, z, w]`. */
-export const vec4Interp: Interp<Vec4> = vecInterp<Vec4>(4);
+export const vec3Interp: VecInterp<Vec3> = vecInterp<Vec3>(3);
+/**
+ * Componentwise linear interpolation of `[x, y, z, w]`; also the vector space ℝ⁴ and the
+ * Euclidean metric.
+ * @example
+ * vec4Interp.sub([1, 1, 1, 1], [0, 1, 2, 3]); // [1, 0, -1, -2]
+ */
+export const vec4Interp: VecInterp<Vec4> = vecInterp<Vec4>(4);
 
 /** An RGBA colour of components `C` (the paper's `Color4 a`). */
 export type Color4<C> = readonly [C, C, C, C];
 
 /**
- * The paper's `instance Interp a => Interp (Color4 a)`: each of r, g, b, a with `inner`.
+ * The paper's `instance Interp a => Interp (Color4 a)`: each of r, g, b, a with `inner`. Also
+ * `interpInto`, `prepare` and `prepareInto`, and, when `inner` has them (`numberInterp`), the
+ * componentwise vector space of the colour's own space (sRGB components for `Rgba`, not linear
+ * light) and the Euclidean metric over all four components, alpha included.
  * @example
  * color4Interp(byteInterp).interp(0.5, [255, 0, 0, 255], [0, 0, 255, 255]); // [128, 0, 128, 255]
  */
+export function color4Interp<C>(inner: Interp<C> & VectorSpace<C> & Metric<C>): Interp<Color4<C>> & VectorSpace<Color4<C>> & Metric<Color4<C>>;
+export function color4Interp<C>(inner: Interp<C>): Interp<Color4<C>>;
 export function color4Interp<C>(inner: Interp<C>): Interp<Color4<C>> {
   const f = inner.interp;
-  const dict: { interp: Interp<Color4<C>>['interp']; flat?: FlatLayout<Color4<C>>; prepareFill?: NonNullable<Interp<Color4<C>>['prepareFill']> } = {
+  const dict: Record<string, unknown> & { interp: Interp<Color4<C>>['interp']; flat?: FlatLayout<Color4<C>>; prepareFill?: NonNullable<Interp<Color4<C>>['prepareFill']> } = {
     interp: (t, a, b) => [f(t, a[0], b[0]), f(t, a[1], b[1]), f(t, a[2], b[2]), f(t, a[3], b[3])],
   };
+  // Componentwise structure, as a tuple of four `inner`s (the colour's own space).
+  Object.assign(dict, productMembers(productParts<Color4<C>>([0, 1, 2, 3], [inner, inner, inner, inner], () => [] as unknown as Record<number, unknown>)));
   if ((inner as Interp<unknown>) === numberInterp) dict.flat = vec4Interp.flat as unknown as FlatLayout<Color4<C>>;
   // Byte colours (textures, ImageData) get a bulk kernel with byteInterp's exact rounding.
   if ((inner as Interp<unknown>) === byteInterp) dict.prepareFill = byteColorFill as unknown as NonNullable<Interp<Color4<C>>['prepareFill']>;
-  return dict;
+  return dict as unknown as Interp<Color4<C>>;
+}
+
+/** The members of {@link ProductParts} spread into a dictionary (vector space and metric flattened). */
+function productMembers<T>(p: ProductParts<T>): Record<string, unknown> {
+  return { interpInto: p.interpInto, prepare: p.prepare, prepareInto: p.prepareInto, ...p.vectorSpace, ...p.metric };
 }
 
 /**
+ * What a product dictionary carries: `Interp<T>`, plus `VectorSpace<T>` when every field
+ * dictionary in `F` (a union) is one, plus `Metric<T>` when every one is.
+ */
+export type ProductInterp<T, F> = Interp<T> &
+  ([F] extends [AnyVectorSpace] ? VectorSpace<T> : unknown) &
+  ([F] extends [AnyMetric] ? Metric<T> : unknown);
+
+/**
  * Tuples componentwise, one dictionary per position; the type is inferred from the dictionaries.
+ * Derives `interpInto`, `prepare` and `prepareInto` (in place, field by field), and the vector
+ * space and Euclidean product metric when every field has them (see {@link ProductInterp}).
  * @example
  * tupleInterp(numberInterp, vec2Interp).interp(0.5, [0, [0, 0]], [2, [2, 4]]); // [1, [1, 2]]
  */
 export function tupleInterp<const D extends readonly AnyInterp[]>(
   ...dicts: D
-): Interp<{ readonly [K in keyof D]: InterpValue<D[K]> }> {
+): ProductInterp<{ readonly [K in keyof D]: InterpValue<D[K]> }, D[number]> {
   type T = { readonly [K in keyof D]: InterpValue<D[K]> };
   const fs = dicts.map((d) => d.interp as unknown as (t: number, a: unknown, b: unknown) => unknown);
   const n = fs.length;
+  const parts = productParts<T>(fs.map((_, k) => k), dicts, () => new Array<unknown>(n) as unknown as Record<number, unknown>);
   return {
+    ...productMembers(parts),
     interp: (t: number, a: T, b: T): T => {
       const aa = a as unknown as readonly unknown[];
       const bb = b as unknown as readonly unknown[];
@@ -244,22 +349,28 @@ export function tupleInterp<const D extends readonly AnyInterp[]>(
       for (let k = 0; k < n; k++) out[k] = (fs[k] as (t: number, a: unknown, b: unknown) => unknown)(t, aa[k], bb[k]);
       return out as unknown as T;
     },
-  };
+  } as unknown as ProductInterp<T, D[number]>;
 }
 
 /**
  * Records field by field, one dictionary per key; the type is inferred from the dictionaries.
+ * Derives `interpInto`, `prepare` and `prepareInto` (in place, field by field: a
+ * `{ pos: Vec3, q: Quat, c: Rgba }` over `vec3Interp`, `quatSlerp`, `oklabInterp` allocates
+ * nothing per `prepareInto` call, its slerp angle and OKLab endpoints computed once), and the
+ * vector space and Euclidean product metric when every field has them (see {@link ProductInterp}).
  * @example
  * const I = structInterp({ pos: vec3Interp, alpha: numberInterp }); // Interp<{ pos: Vec3; alpha: number }>
  * I.interp(0.5, { pos: [0, 0, 0], alpha: 0 }, { pos: [2, 2, 2], alpha: 1 }); // { pos: [1, 1, 1], alpha: 0.5 }
  */
 export function structInterp<const D extends { readonly [key: string]: AnyInterp }>(
   dicts: D,
-): Interp<{ -readonly [K in keyof D]: InterpValue<D[K]> }> {
+): ProductInterp<{ -readonly [K in keyof D]: InterpValue<D[K]> }, D[keyof D]> {
   type T = { -readonly [K in keyof D]: InterpValue<D[K]> };
   const keys = Object.keys(dicts);
   const fs = keys.map((k) => (dicts[k] as AnyInterp).interp as unknown as (t: number, a: unknown, b: unknown) => unknown);
+  const parts = productParts<T>(keys, keys.map((k) => dicts[k]), () => ({}));
   return {
+    ...productMembers(parts),
     interp: (t: number, a: T, b: T): T => {
       const out: Record<string, unknown> = {};
       const ar = a as Record<string, unknown>;
@@ -270,17 +381,21 @@ export function structInterp<const D extends { readonly [key: string]: AnyInterp
       }
       return out as T;
     },
-  };
+  } as unknown as ProductInterp<T, D[keyof D]>;
 }
 
 /**
- * Arrays elementwise with one dictionary; both arrays must have the same length.
+ * Arrays elementwise with one dictionary; both arrays must have the same length. Derives
+ * `interpInto`, `prepare`, `prepareInto`, and the vector space (zero: the empty array, the zero
+ * of every length) and ℓ² metric when `dict` has them.
  * @example
  * arrayInterp(numberInterp).interp(0.5, [0, 10, 20], [2, 12, 22]); // [1, 11, 21]
  */
+export function arrayInterp<D extends AnyInterp>(dict: D): ProductInterp<readonly InterpValue<D>[], D>;
 export function arrayInterp<A>(dict: Interp<A>): Interp<readonly A[]> {
   const f = dict.interp;
   return {
+    ...productMembers(arrayParts(dict)),
     interp: (t, a, b) => {
       if (a.length !== b.length) {
         throw new RangeError(`arrayInterp: arrays must have the same length, got ${a.length} and ${b.length}`);

@@ -6,6 +6,7 @@
  * @module
  */
 import { lerp, type Interp } from './interp.js';
+import type { Metric, VectorSpace } from './structure.js';
 
 /** An sRGB colour with alpha, each component in 0..1: `[r, g, b, a]`. */
 export type Rgba = readonly [number, number, number, number];
@@ -90,15 +91,96 @@ function oklabAt(t: number, a: Rgba, b: Rgba, la: readonly number[], lb: readonl
 
 /**
  * Interpolates sRGB colours `[r, g, b, a]` (0..1) through OKLab, which keeps perceived
- * lightness even (no muddy midpoints); returns sRGB. `prepare` converts the endpoints once.
+ * lightness even (no muddy midpoints); returns sRGB. `prepare` and `prepareInto` convert the
+ * endpoints once; `interpInto`/`prepareInto` allocate nothing.
+ *
+ * Also a vector space in OKLab (values stay sRGB `Rgba`: `add(a, b)` is the sRGB colour of
+ * `OKLab(a) + OKLab(b)`, alpha added; `zero` is `[0, 0, 0, 0]`, OKLab's origin; sRGB ↔ OKLab is
+ * a bijection of ℝ³, so the axioms hold to the conversions' rounding, 1e-9) and a metric: the
+ * Euclidean distance of `[L, a, b, alpha]` (ΔE_OK with alpha as a fourth coordinate, so colours
+ * differing only in alpha are apart).
  * @example
+ * oklabInterp.distance([1, 1, 1, 1], [0, 0, 0, 1]); // ≈ 1
  * oklabInterp.interp(0.5, [1, 0, 0, 1], [0, 0, 1, 1]); // ≈ [0.550, 0.326, 0.637, 1] (not the sRGB [0.5, 0, 0.5, 1])
  */
-export const oklabInterp: Interp<Rgba> = {
+export const oklabInterp: Interp<Rgba> & VectorSpace<Rgba> & Metric<Rgba> = {
   interp: (t, a, b) => oklabAt(t, a, b, srgbToOklab(a), srgbToOklab(b)),
   prepare: (a, b) => {
     const la = srgbToOklab(a);
     const lb = srgbToOklab(b);
     return (t) => oklabAt(t, a, b, la, lb);
   },
+  interpInto: (out, t, a, b) => {
+    srgbToOklabInto(labA, a[0], a[1], a[2]);
+    srgbToOklabInto(labB, b[0], b[1], b[2]);
+    return oklabInto(out, t, a, b, labA, labB);
+  },
+  prepareInto: (a, b) => {
+    const la = new Float64Array(3);
+    const lb = new Float64Array(3);
+    srgbToOklabInto(la, a[0], a[1], a[2]);
+    srgbToOklabInto(lb, b[0], b[1], b[2]);
+    const a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+    return (out, t) => {
+      const o = out as unknown as number[];
+      if (t === 0) {
+        o[0] = a0; o[1] = a1; o[2] = a2; o[3] = a3;
+        return out;
+      }
+      if (t === 1) {
+        o[0] = b0; o[1] = b1; o[2] = b2; o[3] = b3;
+        return out;
+      }
+      oklabToSrgbInto(o, lerp(t, la[0] as number, lb[0] as number), lerp(t, la[1] as number, lb[1] as number), lerp(t, la[2] as number, lb[2] as number));
+      o[3] = lerp(t, a3, b3);
+      return out;
+    };
+  },
+  zero: [0, 0, 0, 0],
+  add: (a, b) => labCombine([0, 0, 0, 0], a, b, 1, 1),
+  sub: (a, b) => labCombine([0, 0, 0, 0], a, b, 1, -1),
+  scale: (s, a) => labCombine([0, 0, 0, 0], a, a, s, 0),
+  addInto: (out, a, b) => labCombine(out, a, b, 1, 1),
+  subInto: (out, a, b) => labCombine(out, a, b, 1, -1),
+  scaleInto: (out, s, a) => labCombine(out, a, a, s, 0),
+  distance: (a, b) => {
+    srgbToOklabInto(labA, a[0], a[1], a[2]);
+    srgbToOklabInto(labB, b[0], b[1], b[2]);
+    const dL = (labA[0] as number) - (labB[0] as number);
+    const dA = (labA[1] as number) - (labB[1] as number);
+    const dB = (labA[2] as number) - (labB[2] as number);
+    const dAlpha = a[3] - b[3];
+    return Math.sqrt(dL * dL + dA * dA + dB * dB + dAlpha * dAlpha);
+  },
 };
+
+// Module scratch for the allocation-free paths (JavaScript is single-threaded, no re-entrancy).
+const labA = new Float64Array(3);
+const labB = new Float64Array(3);
+
+function oklabInto(out: Rgba, t: number, a: Rgba, b: Rgba, la: Float64Array, lb: Float64Array): Rgba {
+  const o = out as unknown as number[];
+  if (t === 0) {
+    o[0] = a[0]; o[1] = a[1]; o[2] = a[2]; o[3] = a[3];
+    return out;
+  }
+  if (t === 1) {
+    o[0] = b[0]; o[1] = b[1]; o[2] = b[2]; o[3] = b[3];
+    return out;
+  }
+  const a3 = a[3], b3 = b[3];
+  oklabToSrgbInto(o, lerp(t, la[0] as number, lb[0] as number), lerp(t, la[1] as number, lb[1] as number), lerp(t, la[2] as number, lb[2] as number));
+  o[3] = lerp(t, a3, b3);
+  return out;
+}
+
+/** `out = sRGB(s·OKLab(a) + r·OKLab(b))`, alpha `s·a + r·b`; `out` may be `a` or `b`. */
+function labCombine(out: Rgba | [number, number, number, number], a: Rgba, b: Rgba, s: number, r: number): Rgba {
+  srgbToOklabInto(labA, a[0], a[1], a[2]);
+  srgbToOklabInto(labB, b[0], b[1], b[2]);
+  const alpha = s * a[3] + r * b[3];
+  const o = out as unknown as number[];
+  oklabToSrgbInto(o, s * (labA[0] as number) + r * (labB[0] as number), s * (labA[1] as number) + r * (labB[1] as number), s * (labA[2] as number) + r * (labB[2] as number));
+  o[3] = alpha;
+  return out;
+}

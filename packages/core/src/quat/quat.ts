@@ -209,6 +209,85 @@ function slerpPair(a: Quat, b: Quat, shortest: boolean): (u: number) => Quat {
 }
 
 /**
+ * Slerp state for the allocation-free paths: `[p0..p3, q0..q3, θ, sin θ, mode]` with mode 0 for
+ * the weighted form (1 when it renormalises), 2 for the normalised lerp, 3 for antipodal inputs.
+ * Exactly the arithmetic of `slerpPair`, so `interpInto` and `prepareInto` write what `interp` gives.
+ */
+function slerpSetup(S: Float64Array, a: Quat, b: Quat, shortest: boolean, fn: string): void {
+  const na = Math.sqrt(qdot(a, a));
+  const nb = Math.sqrt(qdot(b, b));
+  if (!(na > 0) || !Number.isFinite(na)) throw new RangeError(`${fn}: cannot normalise ${show(a)} (length ${na})`);
+  if (!(nb > 0) || !Number.isFinite(nb)) throw new RangeError(`${fn}: cannot normalise ${show(b)} (length ${nb})`);
+  const p0 = a[0] / na, p1 = a[1] / na, p2 = a[2] / na, p3 = a[3] / na;
+  let q0 = b[0] / nb, q1 = b[1] / nb, q2 = b[2] / nb, q3 = b[3] / nb;
+  let d = p0 * q0 + p1 * q1 + p2 * q2 + p3 * q3;
+  if (shortest && d < 0) {
+    q0 = -q0; q1 = -q1; q2 = -q2; q3 = -q3;
+    d = -d;
+  }
+  d = Math.min(1, Math.max(-1, d));
+  const theta = Math.acos(d);
+  const st = Math.sin(theta);
+  S[0] = p0; S[1] = p1; S[2] = p2; S[3] = p3;
+  S[4] = q0; S[5] = q1; S[6] = q2; S[7] = q3;
+  S[8] = theta;
+  S[9] = st;
+  S[10] = st < 1e-9 ? (d > 0 ? 2 : 3) : d < 0 ? 1 : 0;
+}
+
+function slerpEval(S: Float64Array, out: Quat, u: number): Quat {
+  const o = out as unknown as number[];
+  const p0 = S[0] as number, p1 = S[1] as number, p2 = S[2] as number, p3 = S[3] as number;
+  const q0 = S[4] as number, q1 = S[5] as number, q2 = S[6] as number, q3 = S[7] as number;
+  const mode = S[10] as number;
+  let r0: number, r1: number, r2: number, r3: number;
+  let normalise: boolean;
+  if (mode === 3) {
+    const c = Math.cos(Math.PI * u);
+    const s = Math.sin(Math.PI * u);
+    o[0] = c * p0 - s * p1; o[1] = c * p1 + s * p0; o[2] = c * p2 - s * p3; o[3] = c * p3 + s * p2;
+    return out;
+  }
+  if (mode === 2) {
+    r0 = p0 + (q0 - p0) * u; r1 = p1 + (q1 - p1) * u; r2 = p2 + (q2 - p2) * u; r3 = p3 + (q3 - p3) * u;
+    normalise = u !== 0;
+    if (!normalise) {
+      r0 = p0; r1 = p1; r2 = p2; r3 = p3;
+    }
+  } else {
+    const theta = S[8] as number, st = S[9] as number;
+    const wa = Math.sin((1 - u) * theta) / st;
+    const wb = Math.sin(u * theta) / st;
+    r0 = wa * p0 + wb * q0; r1 = wa * p1 + wb * q1; r2 = wa * p2 + wb * q2; r3 = wa * p3 + wb * q3;
+    normalise = mode === 1 && u !== 0 && u !== 1;
+  }
+  if (normalise) {
+    const n = Math.sqrt(r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3);
+    o[0] = r0 / n; o[1] = r1 / n; o[2] = r2 / n; o[3] = r3 / n;
+  } else {
+    o[0] = r0; o[1] = r1; o[2] = r2; o[3] = r3;
+  }
+  return out;
+}
+
+const slerpScratch = new Float64Array(11);
+
+function slerpInto(shortest: boolean, fn: string): (out: Quat, t: number, a: Quat, b: Quat) => Quat {
+  return (out, t, a, b) => {
+    slerpSetup(slerpScratch, a, b, shortest, fn);
+    return slerpEval(slerpScratch, out, t);
+  };
+}
+
+function slerpPrepareInto(shortest: boolean, fn: string): (a: Quat, b: Quat) => (out: Quat, t: number) => Quat {
+  return (a, b) => {
+    const S = new Float64Array(11);
+    slerpSetup(S, a, b, shortest, fn);
+    return (out, t) => slerpEval(S, out, t);
+  };
+}
+
+/**
  * The rotation angle between the rotations of `p` and `q` (either need not be unit), in
  * radians in `[0, π]`: `2·acos(|p̂·q̂|)`, computed stably as `4·atan2(|q̂ − p̂|, |q̂ + p̂|)` after
  * turning `q̂` into `p̂`'s hemisphere (acos loses half the digits near 1). `q` and `−q` are the
@@ -273,6 +352,8 @@ export const quatSlerp: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
   ...quatStructure,
   interp: (t, a, b) => slerpPair(a, b, false)(t),
   prepare: (a, b) => slerpPair(a, b, false),
+  interpInto: slerpInto(false, 'quatSlerp'),
+  prepareInto: slerpPrepareInto(false, 'quatSlerp'),
   prepareFill: (a, b) => slerpFill(a, b, false),
 };
 
@@ -286,5 +367,7 @@ export const quatSlerpShortest: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> 
   ...quatStructure,
   interp: (t, a, b) => slerpPair(a, b, true)(t),
   prepare: (a, b) => slerpPair(a, b, true),
+  interpInto: slerpInto(true, 'quatSlerpShortest'),
+  prepareInto: slerpPrepareInto(true, 'quatSlerpShortest'),
   prepareFill: (a, b) => slerpFill(a, b, true),
 };
