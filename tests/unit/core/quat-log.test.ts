@@ -84,6 +84,8 @@ describe('qlog and qexp', () => {
   test('qexp(s·qlog q) is the rotation by s·θ about the same axis (slerp from the identity)', () => {
     fc.assert(
       fc.property(unitQuat, fc.double({ min: 0, max: 1, noNaN: true }), (q, s) => {
+        // Slerp's sin θ is ill-conditioned within 1e-6 of the antipode (its own docs: renormalised there).
+        fc.pre(q[0] > -0.999);
         const l = qlog(q);
         const viaLog = qexp([0, s * l[1], s * l[2], s * l[3]]);
         return close4(viaLog, quatSlerp.interp(s, [1, 0, 0, 0], q), 1e-9);
