@@ -30,7 +30,7 @@
  * @module
  */
 import { show } from '../errors.js';
-import { cubicBezierEasing, easingInputError, steps, type Easing, type StepPosition } from './ease.js';
+import { cubicBezierEasing, easingInputError, easings, steps, type Easing, type StepPosition } from './ease.js';
 
 // ---------------------------------------------------------------------------------------------
 // Tokens (css-syntax-3, the subset an <easing-function> can contain).
@@ -291,7 +291,7 @@ export function linearEasing(stops: readonly LinearStop[]): Easing {
 // The parser.
 
 const KEYWORDS: Record<string, () => Easing> = {
-  linear: () => linearEasing([0, 1]),
+  linear: () => easings.linear,
   ease: () => cubicBezierEasing(0.25, 0.1, 0.25, 1),
   'ease-in': () => cubicBezierEasing(0.42, 0, 1, 1),
   'ease-out': () => cubicBezierEasing(0, 0, 0.58, 1),
