@@ -61,6 +61,38 @@ describe('easings', () => {
       const h = 1e-7;
       return [(e(h) - e(0)) / h, (e(1) - e(1 - h)) / h];
     };
+    test('inside [0, 1] every easing is bit for bit what it was before the extension', () => {
+      // The formulas as they were: exact ends, else the in-form, its mirror, its two halves.
+      const C1 = 1.70158, C3 = C1 + 1;
+      const bounceOut = (t: number): number => {
+        const n1 = 7.5625, d1 = 2.75;
+        if (t < 1 / d1) return n1 * t * t;
+        if (t < 2 / d1) return n1 * (t -= 1.5 / d1) * t + 0.75;
+        if (t < 2.5 / d1) return n1 * (t -= 2.25 / d1) * t + 0.9375;
+        return n1 * (t -= 2.625 / d1) * t + 0.984375;
+      };
+      const forms: Record<string, (t: number) => number> = {
+        quad: (t) => t * t,
+        cubic: (t) => t * t * t,
+        quart: (t) => t * t * t * t,
+        quint: (t) => t * t * t * t * t,
+        sine: (t) => 1 - Math.cos((t * Math.PI) / 2),
+        expo: (t) => (t === 0 ? 0 : 2 ** (10 * t - 10)),
+        circ: (t) => 1 - Math.sqrt(1 - t * t),
+        back: (t) => C3 * t * t * t - C1 * t * t,
+        elastic: (t) => (t === 0 ? 0 : t === 1 ? 1 : -(2 ** (10 * t - 10)) * Math.sin((t * 10 - 10.75) * ((2 * Math.PI) / 3))),
+        bounce: (t) => 1 - bounceOut(1 - t),
+      };
+      const pin = (f: (t: number) => number) => (t: number) => (t === 0 ? 0 : t === 1 ? 1 : f(t));
+      const old: Record<string, (t: number) => number> = { linear: (t) => t };
+      for (const [fam, f] of Object.entries(forms)) {
+        old[`${fam}In`] = pin(f);
+        old[`${fam}Out`] = pin((t) => 1 - f(1 - t));
+        old[`${fam}InOut`] = pin((t) => (t < 0.5 ? f(2 * t) / 2 : 1 - f(2 - 2 * t) / 2));
+      }
+      expect(Object.keys(old).sort()).toEqual([...names].sort());
+      fc.assert(fc.property(fc.constantFrom(...names), unit, (name, t) => Object.is(easings[name](t), old[name]!(t))), { numRuns: 5000 });
+    });
     test.each(names)('%s is finite for every finite input', (name) => {
       const e = easings[name];
       fc.assert(fc.property(finite, (t) => Number.isFinite(e(t))), { numRuns: 300 });

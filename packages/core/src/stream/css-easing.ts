@@ -259,7 +259,8 @@ function linearFromPoints(name: string, { inputs, outputs }: LinearPoints): Easi
  * Needs at least two stops, finite values and inputs; throws a `RangeError` naming the stop
  * otherwise. NaN input to the easing throws a `RangeError`.
  * @example
- * const e = linearEasing([0, { value: 0.25, at: 0.75 }, 1]); // CSS linear(0, 0.25 75%, 1)
+ * // CSS linear(0, 0.25 75%, 1)
+ * const e = linearEasing([0, { value: 0.25, at: 0.75 }, 1]);
  * e(0.375); // 0.125
  * e(0.875); // 0.625
  * e(2); // 4
