@@ -24,9 +24,11 @@
  * Invalid text throws a `RangeError` (the project's error for a value outside what a function
  * accepts) that names the text, the character position and the token.
  *
- * Differences from browsers: `calc()`, `var()` and other functions inside the arguments are
- * refused (a browser computes them); numbers beyond ±`Number.MAX_VALUE` (`1e400`) are refused
- * where Chromium saturates them at the float limit.
+ * Differences from browsers: math functions (`calc()`, `min()`, `clamp()`, `abs()`, …) and `var()`
+ * inside the arguments are refused (a browser computes them); numbers beyond ±`Number.MAX_VALUE`
+ * (`1e400`) are refused where Chromium saturates them at the float limit. As plain functions of
+ * the input, `steps()` results are those with the before flag unset (Web Animations sets it in
+ * an effect's before phase, where `step-start` at progress 0 gives 0, not 1).
  * @module
  */
 import { show } from '../errors.js';
