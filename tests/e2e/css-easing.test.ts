@@ -173,6 +173,19 @@ describe('cssEasing outside [0, 1] equals Chromium (an overshooting effect easin
   });
 });
 
+describe('the before flag: the one place a plain function of the input cannot follow', () => {
+  it("in the before phase Chromium sets it (step-start at progress 0 gives 0); Kinema's steps are those of the active phase", async () => {
+    const [start, both] = await animatedValuesBatch(oracle.page, [
+      { keyframes: [{ '--v': 0 }, { '--v': 1 }], options: { easing: 'step-start' }, times: [-500, 0, 1] },
+      { keyframes: [{ '--v': 0 }, { '--v': 1 }], options: { easing: 'steps(4, jump-both)' }, times: [-500, 0, 1] },
+    ]);
+    expect(start).toEqual([0, 1, 1]);
+    expect(both).toEqual([0, 0.2, 0.2]);
+    expect([0, 0.001].map(cssEasing('step-start'))).toEqual([1, 1]);
+    expect([0, 0.001].map(cssEasing('steps(4, jump-both)'))).toEqual([0.2, 0.2]);
+  });
+});
+
 describe('random curves and stop lists equal Chromium', () => {
   const dec = (k: number) => fc.integer({ min: -k, max: k });
   const bezier = fc
@@ -192,9 +205,20 @@ describe('random curves and stop lists equal Chromium', () => {
   it('200 random cubic-bezier() and linear(), directly and after an overshoot; 60 random steps() after linear(-1, 2)', async () => {
     const forms = [...fc.sample(bezier, { numRuns: 100, seed: 11 }), ...fc.sample(linear, { numRuns: 100, seed: 12 })];
     const stepForms = fc.sample(stepsArb, { numRuns: 60, seed: 13 });
+    // Chained, Chromium's own solver tolerance (1e-7 in x, kBezierEpsilon) is multiplied by the
+    // keyframe curve's slope where the overshoot lands, beyond its ends: curves with an end
+    // gradient steeper than 10 would test Chromium's rounding, not Kinema, so they are held directly only.
+    const gentle = (f: string): boolean => {
+      const m = /^cubic-bezier\((.*)\)$/.exec(f);
+      if (m === null) return true;
+      const [x1, y1, x2, y2] = (m[1] ?? '').split(',').map(Number) as [number, number, number, number];
+      const g0 = x1 > 0 ? y1 / x1 : y1 === 0 && x2 > 0 ? y2 / x2 : 0;
+      const g1 = x2 < 1 ? (y2 - 1) / (x2 - 1) : y2 === 1 && x1 < 1 ? (y1 - 1) / (x1 - 1) : 0;
+      return Math.abs(g0) <= 10 && Math.abs(g1) <= 10;
+    };
     await hold('random', [
       ...forms.map((f) => direct(f, times)),
-      ...forms.map((f) => chained(f, 'cubic-bezier(0.3, -1.5, 0.7, 2.5)', times)),
+      ...forms.filter(gentle).map((f) => chained(f, 'cubic-bezier(0.3, -1.5, 0.7, 2.5)', times)),
       ...stepForms.map((f) => chained(f, 'linear(-1, 2)', times)),
     ]);
   });
