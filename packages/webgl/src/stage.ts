@@ -21,6 +21,11 @@ function positive(fn: string, name: string, v: number | undefined, fallback: num
  * (default `renderer.setAnimationLoop`) and its own frame-loop time whose frames render the shown
  * scene. A new run on `stage.time` disposes the previous player. Pass `options.renderer` to draw
  * with an existing renderer (the stage then owns it and disposes it).
+ *
+ * Reduced motion: the stage's time honours `prefers-reduced-motion` as `frameTime` does (each run
+ * under `reduce` plays its reduced form, by default its end state: `{ kind: 'jump' }`). A stage
+ * overrides it with `options.time.reducedMotion` (`false` opts out, or a query) and
+ * `options.time.reducedMotionPolicy`; a single stream with core's `onReducedMotion`.
  * @example
  * const stage = createStage(canvas);
  * stage.show(scene, camera);

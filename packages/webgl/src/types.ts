@@ -148,7 +148,10 @@ export interface StageOptions {
    * it). Lets hosts share a renderer and lets Node tests inject a renderer-like object.
    */
   readonly renderer?: WebGLRenderer;
-  /** Options passed to the stage's frame-loop time (loop and onRender are the stage's). */
+  /**
+   * Options passed to the stage's frame-loop time (loop and onRender are the stage's), including
+   * its reduced-motion behaviour (`reducedMotion`, `reducedMotionPolicy`, `reducedMotionFrame`).
+   */
   readonly time?: Omit<FrameTimeOptions, 'loop' | 'onRender'>;
   /** Where `stage.print` writes. Default: `console.log`. */
   readonly print?: (line: string) => void;
