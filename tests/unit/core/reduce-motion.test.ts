@@ -39,6 +39,16 @@ const framePolicy: fc.Arbitrary<FramePolicy> = fc.oneof(
 
 const all = <A>(x: Stream<A>, b: Base): A[] => sample(x, b);
 
+/** Equal as numbers (`===`, so +0 and -0 agree; NaN equals NaN), elementwise through arrays. */
+function same(a: unknown, b: unknown): boolean {
+  if (typeof a === 'number' && typeof b === 'number') return a === b || (Number.isNaN(a) && Number.isNaN(b));
+  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((v, i) => same(v, b[i]));
+  return Object.is(a, b);
+}
+const expectSame = (a: unknown, b: unknown): void => {
+  if (!same(a, b)) expect(a).toEqual(b); // fails with a readable diff
+};
+
 describe('laws', () => {
   test('jump: every frame is the end value, same length; jump = hold at 1', () => {
     fc.assert(
@@ -46,8 +56,8 @@ describe('laws', () => {
         const src = all(stream, b);
         const out = all(reduceMotion(stream, { kind: 'jump' }), b);
         expect(out.length).toBe(src.length);
-        for (const v of out) expect(v).toBe(src.at(-1));
-        expect(all(reduceMotion(stream, { kind: 'hold', at: 1 }), b)).toEqual(out);
+        for (const v of out) expectSame(v, src.at(-1));
+        expectSame(all(reduceMotion(stream, { kind: 'hold', at: 1 }), b), out);
       }),
       runs,
     );
@@ -59,9 +69,9 @@ describe('laws', () => {
         const out = all(reduceMotion(stream, { kind: 'hold', at: p }), b);
         expect(out.length).toBe(src.length);
         const k = Math.round(p * (src.length - 1));
-        for (const v of out) expect(v).toBe(src[k]);
+        for (const v of out) expectSame(v, src[k]);
         const first = all(reduceMotion(stream, { kind: 'hold', at: 0 }), b);
-        for (const v of first) expect(v).toBe(src[0]);
+        for (const v of first) expectSame(v, src[0]);
       }),
       runs,
     );
@@ -75,8 +85,8 @@ describe('laws', () => {
         expect(out.length).toBe(L < 2 ? L : Math.max(2, Math.round((L - 1) / by) + 1));
         expect(out.length).toBeLessThanOrEqual(L);
         if (L > 0) {
-          expect(out[0]).toBe(src[0]);
-          expect(out.at(-1)).toBe(src.at(-1));
+          expectSame(out[0], src[0]);
+          expectSame(out.at(-1), src.at(-1));
         }
         // Every frame is a frame of x, at non-decreasing indices.
         let last = -1;
@@ -85,11 +95,11 @@ describe('laws', () => {
         for (let j = 0; j < g.length; j++) {
           const v = g.at(j);
           let i = last < 0 ? 0 : last;
-          while (i < L && !Object.is(f.at(i), v)) i++;
+          while (i < L && !same(f.at(i), v)) i++;
           expect(i).toBeLessThan(L);
           last = i;
         }
-        expect(all(reduceMotion(stream, { kind: 'shorten', by: 1 }), b)).toEqual(src);
+        expectSame(all(reduceMotion(stream, { kind: 'shorten', by: 1 }), b), src);
       }),
       runs,
     );
@@ -102,13 +112,13 @@ describe('laws', () => {
         expect(out.length).toBe(src.length);
         if (src.length === 0) return;
         const end = src.at(-1) as number;
-        expect(out.at(-1)).toBe(end);
+        expectSame(out.at(-1), end);
         out.forEach((v, i) => {
           const want = limit * Math.abs((src[i] as number) - end);
           expect(Math.abs(Math.abs(v - end) - want)).toBeLessThanOrEqual(1e-9 * (1 + Math.abs(end) + Math.abs(src[i] as number)));
         });
-        expect(all(reduceMotion(stream, { kind: 'amplitude', limit: 0, interp: numberInterp }), b)).toEqual(all(reduceMotion(stream, { kind: 'jump' }), b));
-        expect(all(reduceMotion(stream, { kind: 'amplitude', limit: 1, interp: numberInterp }), b)).toEqual(src);
+        expectSame(all(reduceMotion(stream, { kind: 'amplitude', limit: 0, interp: numberInterp }), b), all(reduceMotion(stream, { kind: 'jump' }), b));
+        expectSame(all(reduceMotion(stream, { kind: 'amplitude', limit: 1, interp: numberInterp }), b), src);
       }),
       runs,
     );
@@ -130,7 +140,7 @@ describe('laws', () => {
         const out = sample(reduceMotion(x, policy), b);
         expect(out.length).toBe(src.length);
         out.forEach((v, i) => v.forEach((vk, k) => expect(Math.abs(vk - (centre[k]! + limit * (src[i]![k]! - centre[k]!)))).toBeLessThanOrEqual(1e-9 * (1 + Math.abs(vk)))));
-        if (c === undefined) expect(out.at(-1)).toEqual(src.at(-1));
+        if (c === undefined) expectSame(out.at(-1), src.at(-1));
         const id = sample(reduceMotion(x, { kind: 'amplitude', limit: 1, space: v3 }), b);
         id.forEach((v, i) => v.forEach((vk, k) => expect(Math.abs(vk - src[i]![k]!)).toBeLessThanOrEqual(1e-9 * (1 + Math.abs(vk)))));
         expect(sample(reduceMotion(x, { kind: 'amplitude', limit: 0, space: v3 }), b).every((v) => v.every((vk, k) => vk === src.at(-1)![k]))).toBe(true);
@@ -162,7 +172,7 @@ describe('laws', () => {
         const f = reduceFrames(stream.frames(b), p);
         const g = reduceMotion(stream, p).frames(b);
         expect(f.length).toBe(g.length);
-        for (let i = 0; i < f.length; i++) expect(f.at(i)).toBe(g.at(i));
+        for (let i = 0; i < f.length; i++) expectSame(f.at(i), g.at(i));
         if (p.kind === 'none') expect(reduceMotion(stream, p)).toBe(stream);
       }),
       runs,
@@ -172,12 +182,12 @@ describe('laws', () => {
     fc.assert(
       fc.property(composedStream, composedStream, anyBase, framePolicy, ({ stream: x }, { stream: y }, b, p) => {
         const withPolicy = onReducedMotion(x, p);
-        expect(all(withPolicy, b)).toEqual(all(x, b));
+        expectSame(all(withPolicy, b), all(x, b));
         const r = reducedMotionFrames(withPolicy.frames(b))!;
-        expect(sampleFrames(r)).toEqual(all(reduceMotion(x, p), b));
+        expectSame(sampleFrames(r), all(reduceMotion(x, p), b));
         const withStream = onReducedMotion(x, y);
-        expect(all(withStream, b)).toEqual(all(x, b));
-        expect(sampleFrames(reducedMotionFrames(withStream.frames(b))!)).toEqual(all(y, b));
+        expectSame(all(withStream, b), all(x, b));
+        expectSame(sampleFrames(reducedMotionFrames(withStream.frames(b))!), all(y, b));
         expect(reducedMotionFrames(x.frames(b))).toBeUndefined();
       }),
       runs,
