@@ -56,6 +56,7 @@ export {
   quatSlerp,
   quatSlerpShortest,
 } from './quat/quat.js';
+export { type QuatSplineOptions, quatAlign, squad, squadControlPoint, quatSpline } from './quat/spline.js';
 export { baseWith, baseBy, baseTranslate, baseScale, baseRotate, baseDownSample } from './base/base.js';
 export type { Base, Frames, Stream, StreamValue, StreamExtras, Fill, NumericArray } from './stream/stream.js';
 export { makeStream, pointwise, frames, sample, take } from './stream/stream.js';
