@@ -116,11 +116,11 @@ describe('quatAlign', () => {
 describe('squad', () => {
   it('passes through its ends, has unit length, and is slerp when the controls are the ends', () => {
     fc.assert(
-      fc.property(unitQuat, unitQuat, unitQuat, unitQuat, fc.double({ min: 0, max: 1, noNaN: true }), (q0, a, b, q1) => {
+      fc.property(unitQuat, unitQuat, unitQuat, unitQuat, fc.double({ min: 0, max: 1, noNaN: true }), (q0, a, b, q1, u) => {
         fc.pre(qdot(q0, q1) > -0.9 && qdot(a, b) > -0.9);
         expect(maxDiff(squad(0, q0, a, b, q1), q0)).toBe(0);
         expect(maxDiff(squad(1, q0, a, b, q1), q1)).toBe(0);
-        for (const t of [0.1, 0.37, 0.5, 0.9]) {
+        for (const t of [0.1, 0.37, 0.5, 0.9, u]) {
           expect(Math.abs(len(squad(t, q0, a, b, q1)) - 1)).toBeLessThan(1e-12);
           expect(maxDiff(squad(t, q0, q0, q1, q1), quatSlerp.interp(t, q0, q1))).toBeLessThan(1e-12);
         }
