@@ -225,7 +225,11 @@ describe('linear() per css-easing-2', () => {
       if (ia === pts.length - 1) ia--;
       const A = pts[ia]!, B = pts[ia + 1]!;
       if (A.x === B.x) return B.y;
-      return A.y + ((t - A.x!) / (B.x! - A.x!)) * (B.y - A.y);
+      // In exact arithmetic a flat segment is flat however short (no Infinity * 0), and the
+      // value saturates at ±MAX_VALUE as the easing's contract says.
+      if (A.y === B.y) return A.y;
+      const v = A.y + ((t - A.x!) / (B.x! - A.x!)) * (B.y - A.y);
+      return Math.min(Number.MAX_VALUE, Math.max(-Number.MAX_VALUE, v));
     };
   }
   const value = fc.double({ min: -2, max: 3, noNaN: true });
