@@ -39,6 +39,7 @@ export const CHOSEN_FRAMES: Readonly<Record<string, readonly number[]>> = {
   pendulum: [0, 15, 45], // one swing is 60 frames
   'procedural-texture': [0, 20, 50], // a 64-frame cycle
   stagger: [0, 60, 150], // rise then fall, 181 frames
+  'spring-retarget': [0, 25, 50], // heading out, swung round by a retarget, the third leg
 };
 
 /** Frames to screenshot for an example whose player has `length` frames (`null`: no player, a static demo). */

@@ -18,6 +18,7 @@ import * as sceneInteraction from '../../../playground/examples/scene-interactio
 import * as sceneQ from '../../../playground/examples/scene-q.ts';
 import * as scene from '../../../playground/examples/scene.ts';
 import * as simple from '../../../playground/examples/simple.ts';
+import * as springRetarget from '../../../playground/examples/spring-retarget.ts';
 import * as stagger from '../../../playground/examples/stagger.ts';
 import * as texture from '../../../playground/examples/texture.ts';
 import { fakeStage, type FakeStage } from './fake-stage.ts';
@@ -43,6 +44,7 @@ const examples: Record<string, ExampleModule> = {
   stagger,
   pendulum,
   'procedural-texture': proceduralTexture,
+  'spring-retarget': springRetarget,
 };
 
 const paperDemos: Record<string, string> = {
