@@ -9,9 +9,9 @@
  * `retarget` starts the new spring from the old one's value *and velocity*, so the ball swings
  * round smoothly instead of stopping, and the result is still a pure function of time: seeking to
  * any frame shows exactly that frame, clicks included. The script repeats every `period`
- * seconds; it ends on `home`, at rest, so the cycles join seamlessly. A cycle that starts while
- * the ball is still moving (after a late click) starts from that motion, through the same
- * retarget, and the next quiet cycle is the script again.
+ * seconds; it ends on `home`, at rest, so the cycles join seamlessly. A click takes over for the
+ * rest of its cycle; the next cycle starts from wherever the ball is (value and velocity, through
+ * the same retarget) and runs the script again, and the quiet cycles after it are the script.
  */
 import { makeStream, retarget, run, spring, withTime, type Metric, type Spring, type SpringOptions, type Vec2, type VectorSpace } from '@kinema/core';
 import type { Player, Stage } from '@kinema/webgl';
@@ -21,7 +21,7 @@ import * as THREE from 'three';
 export const meta = {
   title: 'Spring retarget',
   description:
-    'A ball on a spring, retargeted mid-flight by a script and by every click on the canvas: `retarget` keeps the value and the velocity, so the ball swings round smoothly, and the motion stays a pure function of time (seek anywhere).',
+    'A ball on a spring, retargeted mid-flight by a script and by every click on the canvas (a click takes over until the script’s next cycle): `retarget` keeps the value and the velocity, so the ball swings round smoothly, and the motion stays a pure function of time (seek anywhere).',
 };
 
 /** Frames per second this example is meant to play at. */
@@ -70,11 +70,17 @@ export interface State {
 }
 
 /**
- * One cycle's motion (local time in [0, period]): from `start`, the script's retargets merged
- * with `clicks` (local times, sorted), in time order.
+ * The retargets of one cycle with `clicks` (local times): the script until the first click, then
+ * the clicks (a click takes over for the rest of its cycle; the script resumes with the next).
  */
+export function cycleEvents(clicks: readonly Retarget[] = []): Retarget[] {
+  const first = clicks.reduce((m, c) => Math.min(m, c.at), Infinity);
+  return [...script.filter((e) => e.at < first), ...[...clicks].sort((a, b) => a.at - b.at)];
+}
+
+/** One cycle's motion (local time in [0, period]): from `start` (default: at rest at home), through {@link cycleEvents}. */
 export function cycleMotion(start: State | null, clicks: readonly Retarget[] = []): Spring<Vec2> {
-  const events = [...script, ...clicks].sort((a, b) => a.at - b.at);
+  const events = cycleEvents(clicks);
   const first = events[0] as Retarget;
   let m = spring(plane, start?.value ?? home, first.target, { ...shape, velocity: start?.velocity ?? plane.zero });
   for (const e of events.slice(1)) m = retarget(m, e.at, e.target);
@@ -87,13 +93,7 @@ export const scripted = cycleMotion(null);
 /** The target a cycle heads for at local time `t`. */
 function targetIn(clicks: readonly Retarget[], t: number): Vec2 {
   let target = home;
-  let at = -Infinity;
-  for (const e of [...script, ...clicks]) {
-    if (e.at <= t && e.at >= at) {
-      target = e.target;
-      at = e.at;
-    }
-  }
+  for (const e of cycleEvents(clicks)) if (e.at <= t) target = e.target;
   return target;
 }
 
@@ -199,11 +199,19 @@ export default function springRetarget(stage: Stage): Player {
   const ring = new THREE.Mesh(new THREE.RingGeometry(0.26, 0.34, 40), new THREE.MeshBasicMaterial({ color: 0xd1495b }));
   ring.name = 'target';
   scene.add(ring);
-  const trailGeometry = new THREE.BufferGeometry();
-  const trailPositions = new Float32Array(3 * trailLength);
-  const trailSteps = Array.from({ length: trailLength }, (_, j) => j);
-  trailGeometry.setAttribute('position', new THREE.BufferAttribute(trailPositions, 3));
-  scene.add(new THREE.Line(trailGeometry, new THREE.LineBasicMaterial({ color: 0x8d99ae })));
+  // The trail: the ball's last positions as shrinking, fading dots (spacing shows the speed).
+  const trail = new THREE.Group();
+  trail.name = 'trail';
+  const trailDot = new THREE.CircleGeometry(1, 24);
+  const trailDots = Array.from({ length: trailLength }, (_, j) => {
+    const u = j / trailLength;
+    const m = new THREE.Mesh(trailDot, new THREE.MeshBasicMaterial({ color: new THREE.Color(0x2b2d42).lerp(new THREE.Color(0xf3efe6), 0.35 + 0.6 * u) }));
+    m.scale.setScalar(0.16 * (1 - 0.7 * u));
+    m.position.z = 0.15 - 0.001 * j;
+    trail.add(m);
+    return m;
+  });
+  scene.add(trail);
   const ball = new THREE.Mesh(new THREE.CircleGeometry(0.22, 40), new THREE.MeshBasicMaterial({ color: 0x2b2d42 }));
   ball.name = 'ball';
   ball.position.z = 0.2;
@@ -223,11 +231,11 @@ export default function springRetarget(stage: Stage): Player {
     ring.position.set(tx, ty, 0.1);
     // (Array methods rather than a counted loop: the playground guards those against endless
     // loops per task, and a first frame can share its task with a slow shader compile.)
-    trailSteps.forEach((j) => {
-      const [px, py] = motion.valueAt(Math.max(0, k - j));
-      trailPositions.set([px, py, 0.05], 3 * j);
+    trailDots.forEach((m, j) => {
+      const [px, py] = motion.valueAt(Math.max(0, k - 1 - j));
+      m.position.x = px;
+      m.position.y = py;
     });
-    trailGeometry.attributes.position!.needsUpdate = true;
   };
   const actions = makeStream(() => ({ length: Infinity, at: (k: number) => () => show(k) }), { infinite: true });
 

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
-import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
 import springRetarget, {
+  cycleEvents,
   cycleFrames,
   cycleMotion,
   fps,
@@ -87,6 +87,17 @@ describe('Spring retarget', () => {
     expect(d(b, 20)).toBeLessThan(d(a, 20) - 1);
   });
 
+  it('a click takes over for the rest of its cycle; the next cycle starts from there with the script', () => {
+    const target = [3, 2] as const;
+    const b = timeline([{ frame: 30, target }]); // 1 s: the script would retarget at 1.4, 2.2, 3.2 s
+    for (const k of [45, 70, 100, 179]) expect(b.targetAt(k)).toEqual(target);
+    expectClose(b.valueAt(179), target, 1e-3);
+    expect(b.targetAt(180)).toEqual(script[0]!.target);
+    expect(norm(b.valueAt(180))).toBeGreaterThan(3); // not home: the next cycle starts at the click
+    expect(cycleEvents([{ at: 1, target }]).map((e) => e.at)).toEqual([0, 0.7, 1]);
+    expect(cycleEvents([{ at: 0, target }]).map((e) => e.target)).toEqual([target]);
+  });
+
   it('canvas pixels map onto the visible plane', () => {
     expectClose(planePoint(0, 0, 640, 400), [-halfHeight * 1.6, halfHeight], 1e-12);
     expectClose(planePoint(640, 400, 640, 400), [halfHeight * 1.6, -halfHeight], 1e-12);
@@ -106,8 +117,10 @@ describe('Spring retarget', () => {
       expect([ring.position.x, ring.position.y]).toEqual([...tl.targetAt(k)]);
     }
     expect(player.length).toBe(Infinity);
-    const trail = (scene.children.find((o) => o instanceof THREE.Line) as THREE.Line).geometry.getAttribute('position');
-    expect(trail.count).toBe(trailLength);
+    const trail = scene.getObjectByName('trail')!.children;
+    expect(trail.length).toBe(trailLength);
+    player.seek(40);
+    trail.forEach((d, j) => expect([d.position.x, d.position.y]).toEqual([...tl.valueAt(Math.max(0, 39 - j))]));
 
     player.seek(20);
     const before = [ball.position.x, ball.position.y];
