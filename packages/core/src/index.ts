@@ -74,6 +74,7 @@ export {
   catmullRomAt,
   bSplineAt,
 } from './stream/generators.js';
+export { type CatmullRomOptions, type SlidingWindowOptions, catmullRomKnotsAt } from './stream/splines.js';
 export {
   zip,
   map,

@@ -351,3 +351,53 @@ function winN(base: BaseLike, out: NumericArray, offset: number, stride: number,
     }
   }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Tables of arbitrary cubic segments (non-uniform Catmull-Rom, closed windows).
+
+/**
+ * A window kernel over `segments` cubic segments of `w` components, from their power-basis
+ * coefficients: `coefficientsOf(j, k, p, C, at)` writes the four coefficients of component `k` of
+ * segment `j` into `C` at `at`, given that component of the segment's four points in `p`.
+ * `quads[j]` are the four points of segment `j`. With `periodic`, base value `t` is taken modulo
+ * 1 (a closed curve); otherwise the first and last segments extrapolate, as the other windows do.
+ * For dictionaries without a flat layout, no kernel (`{}`).
+ */
+export function segmentTableFill<A>(
+  I: Interp<A>,
+  quads: readonly (readonly A[])[],
+  coefficientsOf: (j: number, k: number, p: Float64Array, C: Float64Array, at: number) => void,
+  periodic: boolean,
+): FillExtras {
+  if (!I.flat) return {};
+  const segments = quads.length;
+  const w = I.flat.size;
+  const T = new Float64Array(segments * w * 4);
+  const p = new Float64Array(4);
+  for (let j = 0; j < segments; j++) {
+    const { V } = flatten(I, quads[j] as readonly A[]);
+    for (let k = 0; k < w; k++) {
+      for (let m = 0; m < 4; m++) p[m] = V[k * 4 + m] as number;
+      coefficientsOf(j, k, p, T, (j * w + k) * 4);
+    }
+  }
+  const fill = periodic
+    ? markKernel((base, out, offset, stride) => winPeriodic(base, out, offset, stride, T, segments, w))
+    : markKernel((base, out, offset, stride) => (w === 1 ? win1 : w === 3 ? win3 : winN)(base, out, offset, stride, T, segments, w));
+  return { fill, width: w };
+}
+
+function winPeriodic(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Float64Array, segments: number, w: number): void {
+  const n = base.length;
+  for (let i = 0, o = offset; i < n; i++, o += stride) {
+    const t = base[i] as number;
+    const s = t * segments;
+    const f = Math.floor(s);
+    const u = s - f;
+    let j = f % segments;
+    if (j < 0) j += segments;
+    for (let k = 0, c = 4 * w * j; k < w; k++, c += 4) {
+      out[o + k] = (T[c] as number) + u * ((T[c + 1] as number) + u * ((T[c + 2] as number) + u * (T[c + 3] as number)));
+    }
+  }
+}

@@ -16,6 +16,9 @@ import { show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
 import { makeStream, pointwise, type Stream } from './stream.js';
 import { curveFill, linearFill } from './fill.js';
+import { bSplineAt, catmullRomAt, checkAlpha, windowSpline, type CatmullRomOptions, type SlidingWindowOptions } from './splines.js';
+
+export { bSplineAt, catmullRomAt };
 
 const constants = new WeakMap<object, { readonly value: unknown }>();
 
@@ -57,28 +60,6 @@ export function bezierAt<A>(I: Interp<A>, t: number, c1: A, c2: A, c3: A, c4: A)
   return f(t, f(t, p12, p23), f(t, p23, p34));
 }
 
-/** The Barry–Goldman pyramid of a uniform Catmull-Rom segment (p1 at t = 0, p2 at t = 1). */
-export function catmullRomAt<A>(I: Interp<A>, t: number, p0: A, p1: A, p2: A, p3: A): A {
-  const f = I.interp;
-  const a1 = f(t + 1, p0, p1);
-  const a2 = f(t, p1, p2);
-  const a3 = f(t - 1, p2, p3);
-  const b1 = f((t + 1) / 2, a1, a2);
-  const b2 = f(t / 2, a2, a3);
-  return f(t, b1, b2);
-}
-
-/** De Boor's evaluation of a uniform cubic B-spline segment (knots 0..7 at u = 3 + t). */
-export function bSplineAt<A>(I: Interp<A>, t: number, p0: A, p1: A, p2: A, p3: A): A {
-  const f = I.interp;
-  const d1 = f((t + 2) / 3, p0, p1);
-  const d2 = f((t + 1) / 3, p1, p2);
-  const d3 = f(t / 3, p2, p3);
-  const e2 = f((t + 1) / 2, d1, d2);
-  const e3 = f(t / 2, d2, d3);
-  return f(t, e2, e3);
-}
-
 /**
  * Cubic Bézier through `c1` (t = 0) and `c4` (t = 1), by de Casteljau with `interp` at every level
  * (the paper's `bézier`).
@@ -87,18 +68,36 @@ export function bSplineAt<A>(I: Interp<A>, t: number, p0: A, p1: A, p2: A, p3: A
  */
 export function bezier<A>(I: Interp<A>, c1: NoInfer<A>, c2: NoInfer<A>, c3: NoInfer<A>, c4: NoInfer<A>): Stream<A> {
   checkDict('bezier', I);
-  return pointwise((t) => bezierAt(I, t, c1, c2, c3, c4), curveFill('bezier', I, [c1, c2, c3, c4]));
+  return registerSpline(pointwise((t) => bezierAt(I, t, c1, c2, c3, c4), curveFill('bezier', I, [c1, c2, c3, c4])), I, {
+    quads: [[c1, c2, c3, c4]],
+    knots: new Float64Array([1, 1, 1]),
+    kind: 'bezier',
+    periodic: false,
+  });
 }
 
 /**
  * Uniform Catmull-Rom segment from `p1` (t = 0) to `p2` (t = 1), tangents `(p2 - p0) / 2` and
- * `(p3 - p1) / 2` for numbers (the paper's `catmullRom`).
+ * `(p3 - p1) / 2` for numbers (the paper's `catmullRom`). `options.alpha` picks the knot
+ * parameterisation: 0 uniform (default), 0.5 centripetal, 1 chordal (knot intervals
+ * `distance(p_i, p_{i+1})^alpha`; above 0 the dictionary needs a metric), equal to three.js's
+ * `CatmullRomCurve3` segment between `p1` and `p2` (see `splines.ts`).
  * @example
+ * sample(catmullRom(numberInterp, 0, 1, 2, 3, { alpha: 0.5 }), baseWith(2)); // [1, 1.5, 2]
  * sample(catmullRom(numberInterp, 0, 6, 0, 6), baseWith(4)); // [6, 5.0625, 3, 0.9375, 0]
  */
-export function catmullRom<A>(I: Interp<A>, p0: NoInfer<A>, p1: NoInfer<A>, p2: NoInfer<A>, p3: NoInfer<A>): Stream<A> {
+export function catmullRom<A>(I: Interp<A>, p0: NoInfer<A>, p1: NoInfer<A>, p2: NoInfer<A>, p3: NoInfer<A>, options: CatmullRomOptions = {}): Stream<A> {
   checkDict('catmullRom', I);
-  return pointwise((t) => catmullRomAt(I, t, p0, p1, p2, p3), curveFill('catmullRom', I, [p0, p1, p2, p3]));
+  const alpha = checkAlpha('catmullRom', I, (options as CatmullRomOptions | undefined)?.alpha);
+  if (alpha === 0) {
+    const s = pointwise((t) => catmullRomAt(I, t, p0, p1, p2, p3), curveFill('catmullRom', I, [p0, p1, p2, p3]));
+    registerSpline(s, I, { quads: [[p0, p1, p2, p3]], knots: new Float64Array([1, 1, 1]), kind: 'catmullRom', periodic: false });
+    return s;
+  }
+  const w = windowSpline(I, [p0, p1, p2, p3], 'catmullRom', alpha, false, false);
+  const s = pointwise(w.at, w.fill);
+  registerSpline(s, I, w);
+  return s;
 }
 
 /**
@@ -109,7 +108,12 @@ export function catmullRom<A>(I: Interp<A>, p0: NoInfer<A>, p1: NoInfer<A>, p2: 
  */
 export function bSpline<A>(I: Interp<A>, p0: NoInfer<A>, p1: NoInfer<A>, p2: NoInfer<A>, p3: NoInfer<A>): Stream<A> {
   checkDict('bSpline', I);
-  return pointwise((t) => bSplineAt(I, t, p0, p1, p2, p3), curveFill('bSpline', I, [p0, p1, p2, p3]));
+  return registerSpline(pointwise((t) => bSplineAt(I, t, p0, p1, p2, p3), curveFill('bSpline', I, [p0, p1, p2, p3])), I, {
+    quads: [[p0, p1, p2, p3]],
+    knots: new Float64Array([1, 1, 1]),
+    kind: 'bSpline',
+    periodic: false,
+  });
 }
 
 /** Which spline a sliding window uses for each window of four points. */
@@ -119,28 +123,76 @@ export type WindowSegment = 'bSpline' | 'catmullRom';
  * The paper's `buildSlidingWindow` (without the action: `map` it): a spline over every four
  * consecutive points, `k = n - 3` segments, with one global parameter (decision 3): base value
  * `t` falls in segment `i = clamp(floor(t * k), 0, k - 1)` at `u = t * k - i`.
+ *
+ * `options` (Catmull-Rom windows; see `splines.ts`): `alpha` 0 uniform (default), 0.5
+ * centripetal, 1 chordal; `throughEnds: true` runs from the first point to the last (`n − 1`
+ * segments, phantom end points as three.js makes them); `closed: true` (also for B-splines) joins
+ * the last point to the first, `n` segments, periodic in `t` with period 1. With these, the
+ * values equal three.js's `CatmullRomCurve3(points, closed, 'centripetal' | 'chordal')`.
+ * Without options, today's curve.
  * @example
  * sample(slidingWindow(numberInterp, [0, 1, 2, 3, 4, 5, 6]), baseWith(8)); // [1, 1.5, 2, …, 5]
+ * sample(slidingWindow(numberInterp, [0, 2, 4], 'catmullRom', { throughEnds: true, alpha: 0.5 }), baseWith(2)); // [0, 2, 4]
  */
-export function slidingWindow<A>(I: Interp<A>, points: readonly NoInfer<A>[], segment: WindowSegment = 'bSpline'): Stream<A> {
+export function slidingWindow<A>(I: Interp<A>, points: readonly NoInfer<A>[], segment: WindowSegment = 'bSpline', options: SlidingWindowOptions = {}): Stream<A> {
   checkDict('slidingWindow', I);
-  if (!Array.isArray(points) || points.length < 4) {
-    throw new RangeError(`slidingWindow: needs at least 4 points, got ${Array.isArray(points) ? points.length : show(points)}`);
-  }
   if (segment !== 'bSpline' && segment !== 'catmullRom') {
     throw new RangeError(`slidingWindow: segment must be 'bSpline' or 'catmullRom', got ${show(segment)}`);
+  }
+  if (typeof options !== 'object' || options === null) throw new TypeError(`slidingWindow: options must be an object, got ${show(options)}`);
+  const alpha = checkAlpha('slidingWindow', I, options.alpha);
+  const closed = options.closed ?? false;
+  const throughEnds = options.throughEnds ?? false;
+  if (typeof closed !== 'boolean') throw new TypeError(`slidingWindow: closed must be a boolean, got ${show(closed)}`);
+  if (typeof throughEnds !== 'boolean') throw new TypeError(`slidingWindow: throughEnds must be a boolean, got ${show(throughEnds)}`);
+  if (segment === 'bSpline' && (alpha !== 0 || throughEnds)) {
+    throw new RangeError(`slidingWindow: alpha and throughEnds are options of 'catmullRom' windows, got segment 'bSpline' with ${show(options)}`);
+  }
+  if (closed && throughEnds) throw new RangeError('slidingWindow: throughEnds is for open windows (a closed one passes through every point)');
+  const min = closed || throughEnds ? 2 : 4;
+  if (!Array.isArray(points) || points.length < min) {
+    throw new RangeError(`slidingWindow: needs at least ${min} points, got ${Array.isArray(points) ? points.length : show(points)}`);
+  }
+  if (alpha !== 0 || closed || throughEnds) {
+    const w = windowSpline(I, points.slice() as A[], segment, alpha, closed, throughEnds);
+    const s = pointwise(w.at, w.fill);
+    registerSpline(s, I, w);
+    return s;
   }
   const P = points.slice() as A[];
   const k = P.length - 3;
   const at = segment === 'bSpline' ? bSplineAt : catmullRomAt;
-  return pointwise(
+  const quads: [A, A, A, A][] = [];
+  for (let i = 0; i < k; i++) quads.push([P[i] as A, P[i + 1] as A, P[i + 2] as A, P[i + 3] as A]);
+  return registerSpline(pointwise(
     (t) => {
       const s = t * k;
       const i = Math.min(k - 1, Math.max(0, Math.floor(s)));
       return at(I, s - i, P[i] as A, P[i + 1] as A, P[i + 2] as A, P[i + 3] as A);
     },
     curveFill(segment === 'bSpline' ? 'windowBSpline' : 'windowCatmullRom', I, P),
-  );
+  ), I, { quads, knots: new Float64Array(3 * k).fill(1), kind: segment, periodic: false });
+}
+
+/** What `derivative` and `arcLength` know of a spline stream: its windows and knot intervals. */
+export interface SplineInfo<A> {
+  readonly dict: Interp<A>;
+  readonly quads: readonly (readonly A[])[];
+  readonly knots: Float64Array;
+  readonly kind: 'bSpline' | 'catmullRom' | 'bezier';
+  readonly periodic: boolean;
+}
+
+const splines = new WeakMap<object, SplineInfo<unknown>>();
+
+function registerSpline<A>(s: Stream<A>, dict: Interp<A>, w: Omit<SplineInfo<A>, 'dict'>): Stream<A> {
+  splines.set(s, { dict, quads: w.quads, knots: w.knots, kind: w.kind, periodic: w.periodic } as SplineInfo<unknown>);
+  return s;
+}
+
+/** The windows of a stream made by `bezier`, `catmullRom`, `bSpline` or `slidingWindow`, else `undefined`. */
+export function splineInfo<A>(x: Stream<A>): SplineInfo<A> | undefined {
+  return splines.get(x) as SplineInfo<A> | undefined;
 }
 
 function checkDict(fn: string, I: unknown): void {
