@@ -122,7 +122,7 @@ describe('properties', () => {
     ] as const;
     const x = slidingWindow(quatSlerp, qs, 'catmullRom', { alpha: 0.5, throughEnds: true });
     const v = sample(x, [0, 1 / 3, 2 / 3, 1]);
-    v.forEach((q, i) => (q as number[]).forEach((c, k) => expect(c).toBeCloseTo((qs[i] as readonly number[])[k] as number, 12)));
+    v.forEach((q, i) => (q as readonly number[]).forEach((c, k) => expect(c).toBeCloseTo((qs[i] as readonly number[])[k] as number, 12)));
   });
   test('bad options are errors at construction', () => {
     expectRangeError(() => catmullRom(vec3Interp, [0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0], { alpha: 2 }), 'catmullRom', '2');
