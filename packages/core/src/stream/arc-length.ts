@@ -10,8 +10,9 @@
  * `L2`. For a curve with continuous curvature the chord sum's error falls by 4 per halving, so
  * `(L2 − L1) / 3` estimates the error of `L2` and `L2 + (L2 − L1) / 3` is the extrapolated
  * length. An interval is accepted when that estimate is within its share of the budget
- * (`tolerance / 4` spread over `[0, 1]` by parameter width) and its two halves differ from an even
- * split by at most `tolerance / 4` (so linear interpolation inside a half inverts the length to
+ * (`tolerance / 4` spread over `[0, 1]` by parameter width) and, for the tables that
+ * `constantSpeed` and `arcLengthTable` invert, its two halves differ from an even split by at
+ * most `tolerance / 4` (so linear interpolation inside a half inverts the length to
  * about `tolerance / 16`); intervals narrower than 2⁻³⁰ are accepted as they are (a kink or a
  * discontinuity: the stream's own, not resolvable by refinement). The even-split test makes the
  * table grow as `1/√tolerance` (about 26 000 nodes for the uneven helix of the tests at the
@@ -83,10 +84,10 @@ function check<A>(fn: string, x: Stream<A>, D: Metric<A>, options: ArcLengthOpti
  */
 export function arcLengthTable<A>(x: Stream<A>, D: Metric<A>, options?: ArcLengthOptions): ArcLengthTable {
   const { point, tolerance } = check('arcLengthTable', x, D, options);
-  return buildTable('arcLengthTable', point, D, tolerance);
+  return buildTable('arcLengthTable', point, D, tolerance, true);
 }
 
-function buildTable<A>(fn: string, point: (t: number) => A, D: Metric<A>, tolerance: number | undefined): ArcLengthTable {
+function buildTable<A>(fn: string, point: (t: number) => A, D: Metric<A>, tolerance: number | undefined, invert: boolean): ArcLengthTable {
   const d = D.distance;
   const ts: number[] = [];
   const ps: A[] = [];
@@ -115,7 +116,7 @@ function buildTable<A>(fn: string, point: (t: number) => A, D: Metric<A>, tolera
     const l2 = c1 + c2;
     const err = (l2 - chord) / 3;
     const budget = (tol / 4) * (b - a);
-    if ((Math.abs(err) <= budget && Math.abs(c1 - c2) <= tol / 2) || b - a <= MIN_WIDTH || tol === 0) {
+    if ((Math.abs(err) <= budget && (!invert || Math.abs(c1 - c2) <= tol / 2)) || b - a <= MIN_WIDTH || tol === 0) {
       // Accept: the halves with the extrapolated correction spread over them by length.
       const k = l2 > 0 ? 1 + err / l2 : 1;
       total += c1 * k;
@@ -141,7 +142,7 @@ function buildTable<A>(fn: string, point: (t: number) => A, D: Metric<A>, tolera
  */
 export function arcLength<A>(x: Stream<A>, D: Metric<A>, options?: ArcLengthOptions): number {
   const { point, tolerance } = check('arcLength', x, D, options);
-  return buildTable('arcLength', point, D, tolerance).length;
+  return buildTable('arcLength', point, D, tolerance, false).length;
 }
 
 /** The parameter at which the arc length is `u · L`, by binary search and linear interpolation. */
@@ -190,7 +191,7 @@ function inverter(table: ArcLengthTable, periodic: boolean): (u: number) => numb
  */
 export function constantSpeed<A>(x: Stream<A>, D: Metric<A>, options?: ArcLengthOptions): Stream<A> {
   const { point, tolerance } = check('constantSpeed', x, D, options);
-  const table = buildTable('constantSpeed', point, D, tolerance);
+  const table = buildTable('constantSpeed', point, D, tolerance, true);
   const periodic = splineInfo(x)?.periodic ?? false;
   const tOf = inverter(table, periodic);
   const kernel = x.fill ? kernelOf(x.fill) : undefined;
