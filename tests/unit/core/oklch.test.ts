@@ -37,7 +37,16 @@ import {
   type Rgba,
 } from '@kinema/core';
 import { describe, expect, it } from 'vitest';
-import { rgba, unitParam } from '../arbitraries.ts';
+import { rgba, smallDouble, unitParam } from '../arbitraries.ts';
+import { metricLaws, vectorSpaceLaws } from './structure-helpers.js';
+
+// The vector-space and metric laws of structure.ts for the option-taking dictionaries.
+vectorSpaceLaws({ name: 'srgbInterp()', dict: srgbInterp(), value: rgba, scalar: smallDouble });
+metricLaws({ name: 'srgbInterp()', dict: srgbInterp(), value: rgba, scalar: smallDouble });
+vectorSpaceLaws({ name: 'oklabInterpWith({ premultiplied })', dict: oklabInterpWith({ premultiplied: true }), value: rgba, scalar: fc.double({ min: -1, max: 1, noNaN: true }) });
+metricLaws({ name: 'oklabInterpWith({ premultiplied })', dict: oklabInterpWith({ premultiplied: true }), value: rgba, scalar: smallDouble });
+// OKLCH has a metric only (hue is an angle); the law helpers take the OKLab structure's shape.
+metricLaws({ name: 'oklchInterp()', dict: { ...oklabInterp, distance: oklchInterp().distance }, value: rgba, scalar: smallDouble });
 
 const HUES: readonly HueInterpolation[] = ['shorter', 'longer', 'increasing', 'decreasing'];
 const FIXUP = { shorter: fixupHueShorter, longer: fixupHueLonger, increasing: fixupHueIncreasing, decreasing: fixupHueDecreasing };
@@ -382,6 +391,9 @@ describe('the dictionaries', () => {
           const b2: [number, number, number, number] = [...b];
           I.interpInto!(b2, t, a, b2);
           expect(b2).toEqual(want);
+          const pi: [number, number, number, number] = [7, 7, 7, 7];
+          expect(I.prepareInto!(a, b)(pi, t)).toBe(pi);
+          expect(pi).toEqual(want);
           const { width, fill } = I.prepareFill!(a, b);
           expect(width).toBe(4);
           const buf = new Float64Array(12);
@@ -457,6 +469,25 @@ describe('the dictionaries', () => {
     const out = new Float64Array(44);
     sampleInto(x, b, out);
     expect(Array.from(out)).toEqual(sample(x, b).flat());
+  });
+
+  it('carry the structure of their space: sRGB componentwise, OKLab in OKLab, OKLCH a metric only', () => {
+    const s = srgbInterp({ premultiplied: true });
+    const l = oklabInterpWith();
+    const c = oklchInterp({ hue: 'longer' });
+    fc.assert(
+      fc.property(rgba, rgba, (a, b) => {
+        expect(s.add(a, b)).toEqual([a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]]);
+        expect(s.distance(a, b)).toBeCloseTo(Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]), 12);
+        expect(l.scale(0.5, a)).toEqual(oklabInterp.scale(0.5, a));
+        expect(l.distance(a, b)).toBe(oklabInterp.distance(a, b));
+        expect(c.distance(a, b)).toBe(oklabInterp.distance(a, b));
+        // The vector space is exact: no gamut mapping of its results.
+        expect(l.add(a, b)).toEqual(oklabInterp.add(a, b));
+      }),
+      { numRuns: 50 },
+    );
+    expect('add' in c).toBe(false);
   });
 
   it('rejects bad options at construction', () => {

@@ -33,8 +33,9 @@
 import { show } from '../errors.js';
 import { markKernel, type BaseLike } from '../stream/fill.js';
 import type { Fill, NumericArray } from '../stream/stream.js';
-import type { Interp } from './interp.js';
-import { oklabToSrgbInto, srgbToOklabInto, type Rgba } from './oklab.js';
+import { color4Interp, numberInterp, type Interp } from './interp.js';
+import { oklabInterp, oklabToSrgbInto, srgbToOklabInto, type Rgba } from './oklab.js';
+import type { Metric, VectorSpace } from './structure.js';
 
 /** CSS Color 4 hue interpolation methods (§12.4). */
 export type HueInterpolation = 'shorter' | 'longer' | 'increasing' | 'decreasing';
@@ -430,7 +431,19 @@ function copyInto(out: NumericArray | number[], offset: number, c: Rgba): void {
   out[offset + 3] = c[3];
 }
 
-function makeDict(fn: string, space: Space, options: unknown): Interp<Rgba> {
+/** sRGB componentwise (as `color4Interp(numberInterp)`): vector space and Euclidean metric. */
+const srgbStructure = color4Interp(numberInterp) as unknown as VectorSpace<Rgba> & Metric<Rgba>;
+
+function structureOf(space: Space): Partial<VectorSpace<Rgba>> & Metric<Rgba> {
+  const src: VectorSpace<Rgba> & Metric<Rgba> = space === SRGB ? srgbStructure : oklabInterp;
+  const { distance } = src;
+  if (space === OKLCH) return { distance };
+  const { zero, add, sub, scale, addInto, subInto, scaleInto } = src;
+  const out: Partial<VectorSpace<Rgba>> & Metric<Rgba> = { zero, add, sub, scale, distance };
+  return { ...out, ...(addInto ? { addInto } : {}), ...(subInto ? { subInto } : {}), ...(scaleInto ? { scaleInto } : {}) };
+}
+
+function makeDict(fn: string, space: Space, options: unknown): Interp<Rgba> & Partial<VectorSpace<Rgba>> & Metric<Rgba> {
   if (options !== undefined && (typeof options !== 'object' || options === null)) {
     throw new TypeError(`${fn}: options must be an object, got ${show(options)}`);
   }
@@ -458,8 +471,22 @@ function makeDict(fn: string, space: Space, options: unknown): Interp<Rgba> {
     return out;
   };
   return {
+    ...structureOf(space),
     interp: (t, a, b) => interpInto([0, 0, 0, 0], t, a, b),
     interpInto,
+    prepareInto: (a, b) => {
+      const E = new Float64Array(8);
+      endpointsInto(E, m, a, b);
+      const A: Rgba = [a[0], a[1], a[2], a[3]];
+      const B: Rgba = [b[0], b[1], b[2], b[3]];
+      return (out, t) => {
+        const o4 = out as unknown as number[];
+        if (t === 0) copyInto(o4, 0, A);
+        else if (t === 1) copyInto(o4, 0, B);
+        else mixAt(o4, 0, t, E, m);
+        return out;
+      };
+    },
     prepare: (a, b) => {
       const E = new Float64Array(8);
       endpointsInto(E, m, a, b);
@@ -494,25 +521,27 @@ function makeDict(fn: string, space: Space, options: unknown): Interp<Rgba> {
  * Interpolates sRGB colours `[r, g, b, a]` in the sRGB numbers themselves (CSS `in srgb`), with
  * CSS Color 4's premultiplied alpha and gamut mapping as options. Without options it is
  * `color4Interp(numberInterp)` plus gamut mapping of overshooting results (splines, `t` outside
- * [0, 1]).
+ * [0, 1]). Also its vector space and metric (sRGB components, alpha included), which are the
+ * space's exact linear structure: neither premultiplied nor gamut-mapped.
  * @example
  * srgbInterp().interp(0.5, [1, 0, 0, 1], [0, 0, 1, 1]); // [0.5, 0, 0.5, 1]
  * srgbInterp({ premultiplied: true }).interp(0.5, [1, 0, 0, 1], [0, 0, 1, 0]); // [1, 0, 0, 0.5]
  */
-export function srgbInterp(options?: ColorInterpOptions): Interp<Rgba> {
-  return makeDict('srgbInterp', SRGB, options);
+export function srgbInterp(options?: ColorInterpOptions): Interp<Rgba> & VectorSpace<Rgba> & Metric<Rgba> {
+  return makeDict('srgbInterp', SRGB, options) as Interp<Rgba> & VectorSpace<Rgba> & Metric<Rgba>;
 }
 
 /**
  * {@link oklabInterp} with CSS Color 4's options (CSS `in oklab`): premultiplied alpha, and gamut
  * mapping of results outside sRGB (default `'css'`; `oklabInterpWith({ gamut: 'none' })` gives
- * the values of `oklabInterp`).
+ * the values of `oklabInterp`). Also `oklabInterp`'s vector space (in OKLab) and metric (deltaEOK
+ * with alpha), exact: neither premultiplied nor gamut-mapped.
  * @example
  * oklabInterpWith().interp(0.5, [1, 0, 0, 1], [0, 0, 1, 1]); // ≈ [0.5504, 0.3256, 0.6365, 1]
  * inSrgbGamut(oklabInterpWith().interp(1.5, [1, 0, 0, 1], [0, 0, 1, 1])); // true
  */
-export function oklabInterpWith(options?: ColorInterpOptions): Interp<Rgba> {
-  return makeDict('oklabInterpWith', OKLAB, options);
+export function oklabInterpWith(options?: ColorInterpOptions): Interp<Rgba> & VectorSpace<Rgba> & Metric<Rgba> {
+  return makeDict('oklabInterpWith', OKLAB, options) as Interp<Rgba> & VectorSpace<Rgba> & Metric<Rgba>;
 }
 
 /**
@@ -520,13 +549,14 @@ export function oklabInterpWith(options?: ColorInterpOptions): Interp<Rgba> {
  * Color 4 defines it: a powerless hue for achromatic colours takes the other colour's hue, then
  * the `hue` fix-up (`'shorter'` default, `'longer'`, `'increasing'`, `'decreasing'`), optional
  * premultiplied alpha, and gamut mapping back into sRGB (default `'css'`, CSS Color 4 §13.2).
- * Returns sRGB. See the module notes for where it differs from CSS (exact endpoints, Chromium's
+ * Returns sRGB. A metric (deltaEOK with alpha, as `oklabInterp.distance`) but no vector space:
+ * hue is an angle. See the module notes for where it differs from CSS (exact endpoints, Chromium's
  * larger achromatic threshold).
  * @example
  * const I = oklchInterp();
  * I.interp(0.5, [1, 1, 1, 1], [1, 0, 0, 1]); // ≈ [1, 0.6314, 0.5695, 1] (white's hue is red's)
  * oklchInterp({ hue: 'longer', gamut: 'none' }).interp(0.5, [1, 0, 0, 1], [0, 0, 1, 1])[1] > 0.3; // true (through green)
  */
-export function oklchInterp(options?: OklchInterpOptions): Interp<Rgba> {
+export function oklchInterp(options?: OklchInterpOptions): Interp<Rgba> & Metric<Rgba> {
   return makeDict('oklchInterp', OKLCH, options);
 }
