@@ -2,12 +2,15 @@ import fc from 'fast-check';
 import {
   baseWith,
   numberInterp,
+  qlog,
+  quatSlerp,
   retarget,
   sample,
   sampleInto,
   spring,
   springEasing,
   type Metric,
+  type Quat,
   type Spring,
   type VectorSpace,
 } from '@kinema/core';
@@ -109,6 +112,35 @@ describe('spring over a vector space', () => {
           sampleInto(x, base, out);
           expect(Array.from(out)).toEqual(sample(x, base));
         }
+      }),
+      { numRuns: 100 },
+    );
+  });
+});
+
+describe('spring over rotations (quatSlerp: the logarithm chart at the identity)', () => {
+  const unitQuat = fc
+    .tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: 0.2, max: 3, noNaN: true }))
+    .filter(([x, y, z]) => Math.hypot(x, y, z) > 0.1)
+    .map(([x, y, z, angle]): Quat => {
+      const n = Math.hypot(x, y, z), s = Math.sin(angle / 2) / n;
+      return [Math.cos(angle / 2), x * s, y * s, z * s];
+    });
+
+  it('stays on unit quaternions, lands on the target, and is the scalar spring in log coordinates (same duration)', () => {
+    fc.assert(
+      fc.property(shape, unitQuat, unitQuat, fc.double({ min: 0, max: 1, noNaN: true }), (p, a, b, u) => {
+        const s = spring(quatSlerp, a, b, p);
+        expect(s.point(1)).toBe(b);
+        const t = u * s.duration;
+        const q = s.valueAt(t);
+        expect(Math.hypot(...q)).toBeCloseTo(1, 12);
+        // In the chart, every log component follows a + (b - a) * easing (same thresholds scale).
+        const la = qlog(a), lb = qlog(b), lq = qlog(q);
+        const e = springEasing(p);
+        expect(s.duration).toBeCloseTo(e.duration, 9);
+        const f = e.valueAt(t);
+        for (let k = 1; k < 4; k++) expect(lq[k]).toBeCloseTo((la[k] as number) + ((lb[k] as number) - (la[k] as number)) * f, 9);
       }),
       { numRuns: 100 },
     );

@@ -343,16 +343,23 @@ class Piece<A> {
     fn: string,
   ) {
     const osc = new Oscillator(shape.stiffness, shape.damping, shape.mass);
-    const norm = (x: A): number => S.distance(S.zero, x);
+    // Norms ‖x‖ = distance(zero, x), evaluated on scaled-down values so that a metric that wraps
+    // (the rotation angle of a quaternion chart) stays in its homogeneous range; exact (to
+    // rounding) for linear spaces.
+    const norm = (x: A): number => 4 * S.distance(S.zero, S.scale(0.25, x));
+    const combo = (s1: number, x: A, n1: number, s2: number, y: A, n2: number): number => {
+      const m = Math.abs(s1) * n1 + Math.abs(s2) * n2;
+      return m > 0 ? m * S.distance(S.zero, S.add(S.scale(s1 / m, x), S.scale(s2 / m, y))) : 0;
+    };
     this.delta = S.sub(a, b);
-    const nu = S.distance(a, b);
+    const nu = norm(this.delta);
     const nv = norm(v);
     if (!Number.isFinite(nu)) throw new RangeError(`${fn}: the distance from start to target must be finite, got ${show(nu)}`);
     if (!Number.isFinite(nv)) throw new RangeError(`${fn}: the velocity must have a finite norm, got ${show(nv)}`);
     this.hasV = nv > 0;
     const { alpha, omega2 } = osc;
-    const nw = this.hasV ? norm(S.add(v, S.scale(alpha, this.delta))) : alpha * nu;
-    const nwv = this.hasV ? norm(S.add(S.scale(omega2, this.delta), S.scale(alpha, v))) : omega2 * nu;
+    const nw = this.hasV ? combo(1, v, nv, alpha, this.delta, nu) : alpha * nu;
+    const nwv = this.hasV ? combo(omega2, this.delta, nu, alpha, v, nv) : omega2 * nu;
     // Default thresholds are relative to the motion's scale: the norms are divided by it (so a
     // tiny scale cannot underflow a threshold to 0), given ones are absolute.
     const ref = nu > 0 ? nu : nv / Math.sqrt(omega2);
@@ -550,8 +557,12 @@ function thresholdsOf(fn: string, o: SpringOptions): { restDelta: number | undef
  * of the module comment, so every component moves on the same clock and a velocity that is not
  * along b − a curves the path. Base value t is time t × `duration`; base 0 is `a`, base 1 is `b`
  * exactly. The settle time uses the metric's norm ‖x‖ = distance(zero, x) and the thresholds of
- * {@link SpringStreamOptions}. Over `numberInterp` and the `vecN` dictionaries, `sampleInto`
- * takes an allocation-free kernel that writes exactly what `sample` gives.
+ * {@link SpringStreamOptions}; the bound behind it is rigorous where the vector space is linear
+ * and distance(a, b) = ‖a − b‖ (numbers, vectors, colours in their own space). Over
+ * `quatSlerp`, whose vector space is the logarithm chart at the identity, the spring runs in
+ * that chart (unit quaternions throughout, landing exactly on `b`) and the bound holds in the
+ * chart's coordinates. Over `numberInterp` and the `vecN` dictionaries, `sampleInto` takes an
+ * allocation-free kernel that writes exactly what `sample` gives.
  * @example
  * const s = spring(numberInterp, 0, 100, { stiffness: 100, damping: 20 });
  * s.point(0); // 0
