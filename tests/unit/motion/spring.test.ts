@@ -9,6 +9,9 @@ import {
   sampleInto,
   spring,
   springEasing,
+  vec2Interp,
+  vec3Interp,
+  vec4Interp,
   type Metric,
   type Quat,
   type Spring,
@@ -115,6 +118,33 @@ describe('spring over a vector space', () => {
       }),
       { numRuns: 100 },
     );
+  });
+});
+
+describe('spring over the vecN dictionaries', () => {
+  it('sampleInto takes the kernel and writes exactly what sample gives (with a retarget, strided)', () => {
+    fc.assert(
+      fc.property(shape, v3, v3, v3, fc.double({ min: 0, max: 1.5, noNaN: true }), v3, (p, a, b, v, u, c) => {
+        const s = spring(vec3Interp, a, b, { ...p, velocity: v });
+        const r = retarget(s, u * s.duration, c);
+        const base = [...baseWith(29), -1, 2, 0.5];
+        for (const x of [s, r]) {
+          expect(x.fill).toBeTypeOf('function');
+          expect(x.width).toBe(3);
+          const out = new Float64Array(4 * base.length);
+          sampleInto(x, base, out, 4);
+          const want = sample(x, base);
+          base.forEach((_, i) => expect(Array.from(out.subarray(4 * i, 4 * i + 3))).toEqual([...(want[i] as readonly number[])]));
+        }
+        // The same motion as the user dictionary R3, to rounding.
+        const t = u * s.duration;
+        const mine = spring(R3, a, b, { ...p, velocity: v });
+        for (let k = 0; k < 3; k++) expect(Math.abs((s.valueAt(t)[k] as number) - (mine.valueAt(t)[k] as number))).toBeLessThan(1e-9 * (1 + R3.distance(a, b) + Math.hypot(...v)));
+      }),
+      { numRuns: 100 },
+    );
+    expect(spring(vec2Interp, [0, 0], [1, 1]).width).toBe(2);
+    expect(spring(vec4Interp, [0, 0, 0, 0], [1, 1, 1, 1]).width).toBe(4);
   });
 });
 

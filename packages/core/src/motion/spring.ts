@@ -318,7 +318,7 @@ export interface Spring<A> extends Stream<A> {
   readonly target: A;
   /** The value `seconds` after the start (the start before 0, `target` from `duration` on). */
   valueAt(seconds: number): A;
-  /** The velocity per second `seconds` after the start (the initial velocity before 0, `zero` from `duration` on). */
+  /** The velocity per second `seconds` after the start (the initial velocity at 0, `zero` before 0 and from `duration` on). */
   velocityAt(seconds: number): A;
   /** When each piece starts, in seconds (`[0]` for a spring, one more per retarget). */
   readonly starts: readonly number[];
@@ -450,7 +450,7 @@ function motionOf<A>(S: Space<A>, pieces: readonly Piece<A>[]): Spring<A> {
     return p.value(t - p.t0, c);
   };
   const velocityAt = (t: number): A => {
-    if (t < 0) return first.v;
+    if (t < 0) return S.zero;
     if (!(t < D)) return S.zero;
     const p = pieceAt(t);
     return p.velocity(t - p.t0, c);
