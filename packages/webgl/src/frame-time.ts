@@ -164,8 +164,8 @@ function reducedRun(actions: Frames<Action>, cfg: Config): { frames: Frames<Acti
     return { frames: own, still: false };
   }
   const policy = cfg.reducedMotionPolicy;
-  if (policy.kind === 'none') return { frames: actions, still: false };
   const L = actions.length;
+  if (cfg.reducedMotionFrame === undefined && policy.kind === 'none') return { frames: actions, still: false };
   if (cfg.reducedMotionFrame !== undefined || L === Infinity) {
     const k = cfg.reducedMotionFrame ?? 0;
     return { frames: L === 0 ? actions : stillFrames(actions, L === Infinity ? k : Math.min(k, L - 1)), still: true };

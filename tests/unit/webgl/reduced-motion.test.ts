@@ -72,6 +72,18 @@ describe('policies', () => {
     const none = runValues(3, { reducedMotion: true, reducedMotionPolicy: { kind: 'none' } });
     none.play(300);
     expect(none.values).toEqual([0, 1, 2, 3]);
+    // Precedence: a given reducedMotionFrame over the policy (even 'none').
+    const framed = runValues(3, { reducedMotion: true, reducedMotionPolicy: { kind: 'none' }, reducedMotionFrame: 2 });
+    framed.play(300);
+    expect(new Set(framed.values)).toEqual(new Set([2]));
+  });
+  test("precedence: the stream's own reduced form over reducedMotionFrame", () => {
+    const loop = new FakeLoop();
+    const log: string[] = [];
+    const x = map(linear(numberInterp, 0, 4), (v) => () => void log.push(`x${v}`));
+    const own = map(linear(numberInterp, 0, 4), (v) => () => void log.push(`own${v}`));
+    run(withTime(onReducedMotion(x, own), frameTime({ loop, reducedMotion: true, reducedMotionFrame: 3 })), baseWith(4));
+    expect(log).toEqual(['own0']);
   });
   test('property: a reduced run plays reduceMotion(x, policy) on the same base, frame for frame', () => {
     const policy: fc.Arbitrary<FramePolicy> = fc.oneof(
