@@ -148,6 +148,21 @@ describe('overrides', () => {
     }),
   });
 
+  test("a stage with no reduced-motion options follows the page's query", () => {
+    const win = new FakeWindow();
+    Object.defineProperty(globalThis, 'matchMedia', { configurable: true, value: (q: string) => win.matchMedia(q) });
+    const stage = createStage({ clientWidth: 10, clientHeight: 10 } as unknown as HTMLCanvasElement, {
+      renderer: new FakeRenderer() as unknown as WebGLRenderer,
+      loop: new FakeLoop(),
+    });
+    const log: number[] = [];
+    const actions = map(linear(numberInterp, 0, 8), (v) => () => void log.push(v));
+    win.reduce = true;
+    expect(run(withTime(actions, stage.time), baseWith(8)).reducedMotion).toBe(true);
+    win.reduce = false;
+    expect(run(withTime(actions, stage.time), baseWith(8)).reducedMotion).toBe(false);
+    expect(log).toEqual([8, 0]);
+  });
   test('a stage follows the query with the default policy, or its own policy, or opts out', () => {
     const win = new FakeWindow();
     win.reduce = true;
