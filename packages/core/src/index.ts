@@ -102,9 +102,9 @@ export {
   onReducedMotion,
   reducedMotionFrames,
 } from './stream/reduce-motion.js';
-export { type Timeline, type Binding, type BindingOptions, createTimeline } from './fast/timeline.js';
-export { slerpFill } from './fast/slerp.js';
-export { byteColorFill } from './fast/bytes.js';
+export { type Timeline, type Binding, type BindingOptions, createTimeline } from './timeline/timeline.js';
+export { slerpFill } from './quat/slerp.js';
+export { byteColorFill } from './interp/bytes.js';
 export { type TypedBase, typedBase } from './fast/typed-base.js';
 export type { Action, ActionStream, RunHandle, Time, Sequence } from './time/types.js';
 export {

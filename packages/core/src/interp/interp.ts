@@ -12,7 +12,7 @@
  */
 import { show } from '../errors.js';
 import type { Fill } from '../stream/stream.js';
-import { byteColorFill } from '../fast/bytes.js';
+import { byteColorFill } from './bytes.js';
 import type { AnyMetric, AnyVectorSpace, Metric, VectorSpace } from './structure.js';
 import { arrayParts, productParts, type ProductParts } from './product.js';
 

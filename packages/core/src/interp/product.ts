@@ -14,10 +14,21 @@
  *   call; `out` may be `a` or `b`.
  * @module
  */
-import type { Interp } from './interp.js';
 import type { Metric, VectorSpace } from './structure.js';
 
-type Loose = Interp<unknown> & Partial<VectorSpace<unknown>> & Partial<Metric<unknown>>;
+/**
+ * The members of a field's dictionary that a product derives from: those of `Interp<A>`
+ * (`interp.ts`, which imports this module; so this one names them here, and imports no
+ * dictionary: the imports point one way). Every `Interp<A>` is a `Field<A>`.
+ */
+interface Field<A> {
+  readonly interp: (t: number, a: A, b: A) => A;
+  readonly interpInto?: (out: A, t: number, a: A, b: A) => A;
+  readonly prepare?: (a: A, b: A) => (t: number) => A;
+  readonly prepareInto?: (a: A, b: A) => (out: A, t: number) => A;
+}
+
+type Loose = Field<unknown> & Partial<VectorSpace<unknown>> & Partial<Metric<unknown>>;
 type Rec = Record<string | number, unknown>;
 type Into = (out: unknown, t: number) => unknown;
 
@@ -169,7 +180,7 @@ function sameLength(fn: string, a: readonly unknown[], b: readonly unknown[]): v
  * one length together with it (an all-zero array of that length equals `[]` for them). Arrays
  * of different non-zero lengths are a `RangeError` naming the operation.
  */
-export function arrayParts<A>(dict: Interp<A>): ProductParts<readonly A[]> {
+export function arrayParts<A>(dict: Field<A>): ProductParts<readonly A[]> {
   const d = dict as unknown as Loose;
   const f = d.interp;
   type T = readonly A[];

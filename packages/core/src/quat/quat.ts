@@ -10,7 +10,7 @@
 import { show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
 import type { Metric, VectorSpace } from '../interp/structure.js';
-import { slerpFill } from '../fast/slerp.js';
+import { slerpFill } from './slerp.js';
 
 /** A quaternion `[w, x, y, z]` (the paper's `Quat (w, x, y, z)`). */
 export type Quat = readonly [number, number, number, number];

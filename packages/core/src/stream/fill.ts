@@ -18,29 +18,14 @@
  */
 import { splitAtHalf } from '../fast/typed-base.js';
 import type { Interp } from '../interp/interp.js';
+import { markKernel, type BaseLike } from './kernel.js';
 import type { Base, Fill, NumericArray } from './stream.js';
+
+// The shared kernel helpers live in `kernel.ts` (a module that imports no dictionary); re-exported here.
+export { markKernel, kernelOf, type BaseLike, type Kernel } from './kernel.js';
 
 /** Fill extras for a stream (spread into `pointwise`). */
 export type FillExtras = { fill?: Fill; width?: number };
-
-/** What a kernel reads its parameter values from: a base, or a `Float64Array` of them. */
-export type BaseLike = Base | Float64Array;
-
-/** A kernel of this library: it also reads `Float64Array` bases, and trusts them to be finite. */
-export type Kernel = (base: BaseLike, out: NumericArray, offset: number, stride: number) => void;
-
-const kernels = new WeakSet<object>();
-
-/** Marks `fill` as one of this library's kernels (see {@link Kernel}); returns it. */
-export function markKernel(fill: Kernel): Fill {
-  kernels.add(fill);
-  return fill as Fill;
-}
-
-/** The fill as a {@link Kernel} when it is one of this library's, else `undefined` (a user's). */
-export function kernelOf(fill: Fill): Kernel | undefined {
-  return kernels.has(fill) ? (fill as Kernel) : undefined;
-}
 
 const linears = new WeakMap<object, Float64Array>();
 

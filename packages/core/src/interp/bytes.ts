@@ -7,11 +7,16 @@
  * `round(x * (1 - t) + y * t)` half to even, modulo 256. Into a `Uint8ClampedArray`, an in-range
  * value is stored unrounded because the clamped store itself rounds half to even
  * (ECMAScript `ToUint8Clamp`), which is the same rounding; others take the explicit path.
+ *
+ * `interp.ts` (the byte dictionary) imports this kernel; the kernel imports no dictionary, so it
+ * names the colour type structurally (`Color4<number>` is `readonly [number, number, number, number]`).
  * @module
  */
-import type { Color4 } from '../interp/interp.js';
-import { markKernel, type BaseLike } from '../stream/fill.js';
+import { markKernel, type BaseLike } from '../stream/kernel.js';
 import type { Fill, NumericArray } from '../stream/stream.js';
+
+/** An RGBA byte colour, `Color4<number>` of `interp.ts`. */
+type RgbaBytes = readonly [number, number, number, number];
 
 /** `byteInterp`'s arithmetic: round half to even, then wrap modulo 256. */
 function byteOf(v: number): number {
@@ -27,7 +32,7 @@ function byteOf(v: number): number {
  * const k = byteColorFill([255, 0, 0, 255], [0, 0, 255, 255]);
  * k.fill([0, 0.5, 1], new Uint8ClampedArray(12), 0, 4); // [255,0,0,255, 128,0,128,255, 0,0,255,255]
  */
-export function byteColorFill(a: Color4<number>, b: Color4<number>): { readonly width: 4; readonly fill: Fill } {
+export function byteColorFill(a: RgbaBytes, b: RgbaBytes): { readonly width: 4; readonly fill: Fill } {
   const C = Float64Array.of(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
   return {
     width: 4,

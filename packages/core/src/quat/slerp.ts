@@ -6,12 +6,17 @@
  * Law: the kernel writes exactly (bit for bit) what `quatSlerp.interp(t, a, b)` returns, in every
  * regime of the generic path: the sine formula, the normalised lerp for (near-)identical inputs
  * and the perpendicular great circle for antipodal ones.
+ *
+ * `quat.ts` (the dictionaries) imports this kernel; the kernel imports no dictionary, so it
+ * names the quaternion type structurally (`Quat` is `readonly [number, number, number, number]`).
  * @module
  */
 import { show } from '../errors.js';
-import type { Quat } from '../quat/quat.js';
-import { markKernel, type BaseLike } from '../stream/fill.js';
+import { markKernel, type BaseLike } from '../stream/kernel.js';
 import type { Fill, NumericArray } from '../stream/stream.js';
+
+/** A quaternion `[w, x, y, z]`, `Quat` of `quat.ts`. */
+type Quat = readonly [number, number, number, number];
 
 /** `qnormalize` with the same arithmetic and error, written into `P` at `at`. */
 function normalizeInto(q: Quat, P: Float64Array, at: number): void {
