@@ -35,7 +35,7 @@
  * acceleration are continuous at Ts and at T (where all three are those of the resting target).
  * Before Ts the values are the exact solution.
  *
- * Laws (property-tested in `tests/unit/motion/spring.test.ts`):
+ * Laws (property-tested in `tests/unit/motion/spring-easing.test.ts` and `spring.test.ts`):
  * - values and velocities on [0, Ts] match a fine RK4 integration of the ODE within 1e-6 of the
  *   motion's scale; within `restDelta` on [Ts, T];
  * - base 0 gives the start exactly, base ≥ 1 the target exactly; time T is base 1;
