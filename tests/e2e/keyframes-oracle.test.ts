@@ -3,32 +3,26 @@
  * numeric custom property (`@property --v { syntax: '<number>' }`) with `element.animate`,
  * offsets and per-keyframe easings, with and without an overshooting effect easing, seeks it
  * (`currentTime`) and reads the value back with `getComputedStyle`. Kinema's value is
- * `ease(keyframes(numberInterp, frames), effectEasing)` at the same progress. Values agree to 1e-5
- * (the values stay within a few units, so Chromium's six significant digits are enough).
+ * `ease(keyframes(numberInterp, frames), effectEasing)` at the same progress, every easing parsed by
+ * `cssEasing` from the same text. Values agree to 1e-5 (`agrees` of `oracle.ts`: the values stay
+ * within a few units, so Chromium's six significant digits are enough).
  *
  * Runs on a blank page: `E2E_PLAYGROUND=0 npx vitest run --project e2e tests/e2e/keyframes-oracle.test.ts`.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Browser, Page } from 'puppeteer';
-import { cubicBezierEasing, ease, frames, keyframes, numberInterp, steps, type Easing, type Keyframe } from '@kinema/core';
-import { launchBrowser } from './helpers.js';
+import { cssEasing, cubicBezierEasing, ease, frames, keyframes, numberInterp, steps, type Easing, type Keyframe } from '@kinema/core';
+import { agrees, animatedValuesBatch, launchOracle, type AnimationCase, type Oracle } from './oracle.js';
 
-/** CSS easing text and the Kinema easing it denotes (the forms these cases use). */
-const EASINGS: Record<string, Easing> = {
-  linear: (t) => t,
-  ease: cubicBezierEasing(0.25, 0.1, 0.25, 1),
+/**
+ * Easings by CSS text: `cssEasing` parses each one; the typed constructors must give the same
+ * function (checked below), so the keyframes hold with either.
+ */
+const TYPED: Record<string, Easing> = {
   'ease-in': cubicBezierEasing(0.42, 0, 1, 1),
-  'ease-out': cubicBezierEasing(0, 0, 0.58, 1),
-  'ease-in-out': cubicBezierEasing(0.42, 0, 0.58, 1),
-  'cubic-bezier(0.2, 0.8, 0.4, 1)': cubicBezierEasing(0.2, 0.8, 0.4, 1),
   'cubic-bezier(0.3, -0.8, 0.7, 1.8)': cubicBezierEasing(0.3, -0.8, 0.7, 1.8),
-  'cubic-bezier(0.68, -0.6, 0.32, 1.6)': cubicBezierEasing(0.68, -0.6, 0.32, 1.6),
-  'cubic-bezier(0.1, -0.4, 0.9, 1.4)': cubicBezierEasing(0.1, -0.4, 0.9, 1.4),
   'steps(3, jump-both)': steps(3, 'jump-both'),
-  'steps(4, jump-end)': steps(4, 'jump-end'),
-  'steps(2, jump-start)': steps(2, 'jump-start'),
-  'steps(3, jump-none)': steps(3, 'jump-none'),
 };
+const easingOf = (text: string): Easing => cssEasing(text);
 
 /** A keyframe as both sides see it: offset, value, CSS easing text. */
 interface Frame {
@@ -79,6 +73,11 @@ const CASES: readonly Case[] = [
     frames: [{ v: 0, easing: 'steps(2, jump-start)' }, { offset: 0.6, v: 1, easing: 'steps(3, jump-none)' }, { v: 2 }],
     effectEasing: 'cubic-bezier(0.3, -0.8, 0.7, 1.8)',
   },
+  {
+    name: 'linear() keyframe easings under an overshooting effect easing',
+    frames: [{ v: 0, easing: 'linear(0, 0.6 20%, 0.3 50%, 1)' }, { offset: 0.4, v: 1, easing: 'ease-in-out' }, { offset: 0.7, v: -0.5, easing: 'linear(0, 1.2 40% 60%, 1)' }, { v: 0.5 }],
+    effectEasing: 'cubic-bezier(0.68, -0.6, 0.32, 1.6)',
+  },
 ];
 
 /** Progress values: a fine grid plus the offsets themselves and their neighbours. */
@@ -89,29 +88,13 @@ function progressesFor(c: Case): number[] {
   return [...ps].sort((a, b) => a - b);
 }
 
-const DURATION = 1000;
-
-/** Chromium's values of `--v` at each progress of the case. */
-async function browserValues(page: Page, c: Case, ps: readonly number[]): Promise<number[]> {
-  const frames = c.frames.map((f) => ({ '--v': String(f.v), ...(f.offset !== undefined ? { offset: f.offset } : {}), ...(f.easing !== undefined ? { easing: f.easing } : {}) }));
-  return page.evaluate(
-    (keyframes, easing, ps, duration) => {
-      const el = document.getElementById('target') as HTMLElement;
-      const anim = el.animate(keyframes as globalThis.Keyframe[], { duration, easing, fill: 'both' });
-      anim.pause();
-      const out: number[] = [];
-      for (const p of ps) {
-        anim.currentTime = p * duration;
-        out.push(Number.parseFloat(getComputedStyle(el).getPropertyValue('--v')));
-      }
-      anim.cancel();
-      return out;
-    },
-    frames,
-    c.effectEasing,
-    ps,
-    DURATION,
-  );
+/** The Web Animations case of a keyframes case, read at each progress (ms of a 1000 ms effect). */
+function animationCase(c: Case, ps: readonly number[]): AnimationCase {
+  return {
+    keyframes: c.frames.map((f) => ({ '--v': String(f.v), ...(f.offset !== undefined ? { offset: f.offset } : {}), ...(f.easing !== undefined ? { easing: f.easing } : {}) })),
+    options: { easing: c.effectEasing },
+    times: ps.map((p) => p * 1000),
+  };
 }
 
 /** Kinema's values: `ease(keyframes(numberInterp, …), effectEasing)` at each progress. */
@@ -119,38 +102,40 @@ function kinemaValues(c: Case, ps: readonly number[]): number[] {
   const kf: Keyframe<number>[] = c.frames.map((f) => ({
     value: f.v,
     ...(f.offset !== undefined ? { at: f.offset } : {}),
-    ...(f.easing !== undefined ? { ease: EASINGS[f.easing] as Easing } : {}),
+    ...(f.easing !== undefined ? { ease: easingOf(f.easing) } : {}),
   }));
-  const x = ease(keyframes(numberInterp, kf), EASINGS[c.effectEasing] as Easing);
+  const x = ease(keyframes(numberInterp, kf), easingOf(c.effectEasing));
   return ps.map((p) => frames(x, [p]).at(0));
 }
 
-let browser: Browser;
-let page: Page;
+let oracle: Oracle;
 
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-  await page.setContent(`<!doctype html><style>@property --v { syntax: '<number>'; inherits: false; initial-value: 0; }</style><div id="target"></div>`);
+  oracle = await launchOracle();
 });
 
 afterAll(async () => {
-  await browser?.close();
+  await oracle?.close();
 });
 
 describe('keyframes agree with element.animate in Chromium (1e-5)', () => {
-  for (const c of CASES) {
-    it(c.name, async () => {
-      const ps = progressesFor(c);
-      const want = await browserValues(page, c, ps);
+  it('the typed easings are the CSS texts they stand for', () => {
+    for (const [text, e] of Object.entries(TYPED)) for (let i = -20; i <= 40; i++) expect(e(i / 20)).toBe(easingOf(text)(i / 20));
+  });
+
+  it('every case, in one page evaluation', async () => {
+    const grids = CASES.map(progressesFor);
+    const want = await animatedValuesBatch(oracle.page, CASES.map((c, i) => animationCase(c, grids[i] as number[])));
+    CASES.forEach((c, k) => {
+      const ps = grids[k] as number[];
       const got = kinemaValues(c, ps);
       // The overshooting cases really leave [0, 1] (else they would test nothing new).
       if (c.effectEasing !== 'linear') {
-        const e = EASINGS[c.effectEasing] as Easing;
-        expect(ps.some((p) => e(p) < 0) || ps.some((p) => e(p) > 1)).toBe(true);
+        const e = easingOf(c.effectEasing);
+        expect(ps.some((p) => e(p) < 0) && ps.some((p) => e(p) > 1), c.name).toBe(true);
       }
-      const bad = ps.map((p, i) => ({ p, want: want[i] as number, got: got[i] as number })).filter((r) => !(Math.abs(r.got - r.want) <= 1e-5));
-      expect(bad.slice(0, 5)).toEqual([]);
+      const bad = ps.map((p, i) => ({ p, want: (want[k] as number[])[i] as number, got: got[i] as number })).filter((r) => !agrees(r.got, r.want));
+      expect(bad.slice(0, 5), c.name).toEqual([]);
     });
-  }
+  });
 });
