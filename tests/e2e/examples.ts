@@ -40,6 +40,7 @@ export const CHOSEN_FRAMES: Readonly<Record<string, readonly number[]>> = {
   'procedural-texture': [0, 20, 50], // a 64-frame cycle
   stagger: [0, 60, 150], // rise then fall, 181 frames
   'spring-retarget': [0, 25, 50], // heading out, swung round by a retarget, the third leg
+  choreography: [0, 60, 110], // a 186-frame cycle: hovering, landed (2 s), turning orange (3.7 s)
 };
 
 /** Frames to screenshot for an example whose player has `length` frames (`null`: no player, a static demo). */

@@ -9,6 +9,7 @@ import { describe, expect, it } from 'vitest';
 import * as bezCurveTime from '../../../playground/examples/bez-curve-time.ts';
 import * as bezCurve from '../../../playground/examples/bez-curve.ts';
 import * as cameraFlight from '../../../playground/examples/camera-flight.ts';
+import * as choreography from '../../../playground/examples/choreography.ts';
 import * as easingsEx from '../../../playground/examples/easings.ts';
 import * as oklabRamp from '../../../playground/examples/oklab-ramp.ts';
 import * as oklchRamp from '../../../playground/examples/oklch-ramp.ts';
@@ -45,6 +46,7 @@ const examples: Record<string, ExampleModule> = {
   pendulum,
   'procedural-texture': proceduralTexture,
   'spring-retarget': springRetarget,
+  choreography,
 };
 
 const paperDemos: Record<string, string> = {
