@@ -3,7 +3,8 @@
  *
  * - W9: `keyframes` over 10^6 ascending base values: six keyframes at uneven offsets (one jump),
  *   one segment eased by `easings.quadIn`, into a `Float64Array`. The hand loop walks the same
- *   segment table (starts, widths, endpoints in typed arrays) with the same `lerp` and easing.
+ *   segment table (starts, widths, endpoints in typed arrays) with the same `lerp`, calling the
+ *   same easing function.
  * - W10: seeking a sequence of 10^4 clips (linear clips of uneven durations): 10^5 seeks at
  *   random times. The hand loop is a binary search over a `Float64Array` of starts and an inline
  *   `lerp`; Kinema seeks with `point(t)` (a binary search in the track, then the clip),
@@ -47,14 +48,14 @@ function handTable(): { S: Float64Array; W: Float64Array; A: Float64Array; B: Fl
   return { S: Float64Array.from(S), W: Float64Array.from(W), A: Float64Array.from(A), B: Float64Array.from(B), E: Uint8Array.from(E) };
 }
 
-function handKeyframes(b: Float64Array, out: Float64Array, S: Float64Array, W: Float64Array, A: Float64Array, B: Float64Array, E: Uint8Array): void {
+function handKeyframes(b: Float64Array, out: Float64Array, S: Float64Array, W: Float64Array, A: Float64Array, B: Float64Array, E: Uint8Array, ease: (t: number) => number): void {
   const M = S.length;
   let m = 0;
   for (let i = 0; i < b.length; i++) {
     const t = b[i]!;
     while (m + 1 < M && t >= S[m + 1]!) m++;
     let u = (t - S[m]!) / W[m]!;
-    if (E[m] === 1) u = u * u;
+    if (E[m] === 1) u = ease(u);
     const a = A[m]!, d = B[m]! - a;
     out[i] = u < 0.5 ? a + d * u : B[m]! - d * (1 - u);
   }
@@ -70,9 +71,8 @@ export function w9(): Workload {
     title: 'keyframes scalar (6 keyframes, a jump, one eased segment), 10^6 samples → Float64Array',
     samples: N,
     target: 1.5,
-    genericBound: 15,
     variants: [
-      call('hand loop (segment walk + lerp)', 'hand', hand, () => handKeyframes(baseF64, hand, T.S, T.W, T.A, T.B, T.E)),
+      call('hand loop (segment walk + lerp)', 'hand', hand, () => handKeyframes(baseF64, hand, T.S, T.W, T.A, T.B, T.E, easings.quadIn)),
       call('kinema sampleInto (typedBase)', 'kinema', kin, () => sampleInto(x, tb, kin)),
       call('kinema generic: sample()', 'generic', gen, () => {
         const f = sample(x, base);

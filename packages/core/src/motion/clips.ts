@@ -38,7 +38,7 @@
  */
 import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
 import type { Easing } from '../stream/ease.js';
-import { kernelOf, markKernel, type BaseLike, type Kernel } from '../stream/fill.js';
+import { kernelOf, linearCoefficientsOf, markKernel, type BaseLike, type Kernel } from '../stream/fill.js';
 import { checkStream, pointwise, type Fill, type NumericArray, type Stream } from '../stream/stream.js';
 
 /**
@@ -156,7 +156,30 @@ export function clip<A>(x: Stream<A>, duration: number, ease?: Easing): Clip<A> 
           }
       : (t: number): A => px(e === null ? (t >= 0 ? 1 : 0) : e(t >= 0 ? 1 : 0));
   const k = kernelFillOf(x);
-  return rawClip(point, d, NO_LABELS, k ? mappedFill(k.kernel, k.width, 0, d, e) : {});
+  const c = rawClip(point, d, NO_LABELS, k ? mappedFill(k.kernel, k.width, 0, d, e) : {});
+  const C = k && x.fill ? linearCoefficientsOf(x.fill) : undefined;
+  if (k && C && C.length === 3 * k.width) linearLeaves.set(c, { d, ease: e, C, w: k.width });
+  return c;
+}
+
+/** A leaf `clip(linear(I, a, b), d, ease?)` over a flat dictionary: what a track inlines. */
+interface LinearLeaf {
+  readonly d: number;
+  readonly ease: Easing | null;
+  /** `[a0, b0, b0 - a0, a1, …]` (see `linearCoefficientsOf`). */
+  readonly C: Float64Array;
+  readonly w: number;
+}
+const linearLeaves = new WeakMap<object, LinearLeaf>();
+
+/** The leaf's base value at local time `lt`, exactly as its `point` computes it. */
+function leafU(d: number, e: Easing | null, lt: number): number {
+  let u: number;
+  if (d > 0) {
+    u = lt / d;
+    u = u <= 0 ? 0 : u >= 1 ? 1 : u;
+  } else u = lt >= 0 ? 1 : 0;
+  return e !== null ? e(u) : u;
 }
 
 /** The index of the entry that wins at `t`: the last start <= t (0 before the first). O(log n). */
@@ -225,13 +248,55 @@ export function track<A>(entries: readonly Placed<A>[]): Clip<A> {
     if (end > duration) duration = end;
   }
   const labels = mergeLabels(entries.map((e) => ({ labels: e.clip.labels, shift: e.start })));
+  // Every entry a linear leaf of one width (the tween case): durations, easings and coefficients
+  // in flat tables, evaluated inline (no call per level), exactly as the leaves compute.
+  const leaves = C.map((c) => linearLeaves.get(c));
+  const lw = leaves[0]?.w;
+  const flat = lw !== undefined && leaves.every((l) => l !== undefined && l.w === lw);
+  const D = new Float64Array(flat ? n : 0);
+  const LE: (Easing | null)[] = [];
+  const LC = new Float64Array(flat ? 3 * (lw as number) * n : 0);
+  if (flat) {
+    leaves.forEach((l, k) => {
+      const leaf = l as LinearLeaf;
+      D[k] = leaf.d;
+      LE.push(leaf.ease);
+      LC.set(leaf.C, 3 * (lw as number) * k);
+    });
+  }
   const point =
-    n === 1
-      ? (t: number): A => (P[0] as (t: number) => A)(t - (S[0] as number))
-      : (t: number): A => {
-          const k = entryAt(S, t);
-          return (P[k] as (t: number) => A)(t - (S[k] as number));
-        };
+    flat && lw === 1
+      ? ((t: number): number => {
+          const k = n === 1 ? 0 : entryAt(S, t);
+          const u = leafU(D[k] as number, LE[k] as Easing | null, t - (S[k] as number));
+          const c = 3 * k;
+          return u < 0.5 ? (LC[c] as number) + (LC[c + 2] as number) * u : (LC[c + 1] as number) - (LC[c + 2] as number) * (1 - u);
+        }) as unknown as (t: number) => A
+      : n === 1
+        ? (t: number): A => (P[0] as (t: number) => A)(t - (S[0] as number))
+        : (t: number): A => {
+            const k = entryAt(S, t);
+            return (P[k] as (t: number) => A)(t - (S[k] as number));
+          };
+  if (flat) {
+    const w = lw as number;
+    const fillFlat = markKernel((base, out, offset, stride) => {
+      const m = base.length;
+      let k = 0;
+      for (let i = 0, o = offset; i < m; i++, o += stride) {
+        const t = base[i] as number;
+        const inK = (k === 0 || t >= (S[k] as number)) && (k + 1 >= n || t < (S[k + 1] as number));
+        if (!inK) {
+          if (k + 1 < n && t >= (S[k + 1] as number) && (k + 2 >= n || t < (S[k + 2] as number))) k += 1;
+          else k = entryAt(S, t);
+        }
+        const u = leafU(D[k] as number, LE[k] as Easing | null, t - (S[k] as number));
+        if (u < 0.5) for (let j = 0, c = 3 * w * k; j < w; j++, c += 3) out[o + j] = (LC[c] as number) + (LC[c + 2] as number) * u;
+        else for (let j = 0, c = 3 * w * k; j < w; j++, c += 3) out[o + j] = (LC[c + 1] as number) - (LC[c + 2] as number) * (1 - u);
+      }
+    });
+    return rawClip(point, duration, labels, { fill: fillFlat, width: w });
+  }
   // A kernel when every entry has one of the same width.
   const ks = C.map((c) => kernelFillOf(c));
   const w = ks[0]?.width;
