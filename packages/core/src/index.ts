@@ -58,7 +58,7 @@ export {
 } from './quat/quat.js';
 export { type QuatSplineOptions, quatAlign, squad, squadControlPoint, quatSpline } from './quat/spline.js';
 export { baseWith, baseBy, baseTranslate, baseScale, baseRotate, baseDownSample } from './base/base.js';
-export type { Base, Frames, Stream, StreamValue, StreamExtras, Fill, NumericArray } from './stream/stream.js';
+export type { Base, Frames, Stream, InfiniteStream, FiniteStream, StreamValue, StreamExtras, Fill, NumericArray } from './stream/stream.js';
 export { makeStream, pointwise, frames, sample, take } from './stream/stream.js';
 export {
   type WindowSegment,

@@ -102,11 +102,17 @@ describe('repeat and repeatDropped (sections 6.4, 6.5; decision 2)', () => {
     expect(sample(repeatDropped(x, 2), [0.5])).toEqual([]);
   });
   test('repeat of an infinite stream stays infinite; repeatDropped of one throws (decision 4)', () => {
+    // @ts-expect-error repeat needs a finite stream (checked at run time too)
     expect(take(repeat(constant(5), 2), bw4, 3)).toEqual([5, 5, 5]);
+    // @ts-expect-error a finite stream is needed; the run-time check is what this test holds
     expect(repeat(constant(5), 2).infinite).toBe(true);
+    // @ts-expect-error a finite stream is needed; the run-time check is what this test holds
     expect(repeat(constant(5), 0).infinite).toBe(false);
+    // @ts-expect-error a finite stream is needed; the run-time check is what this test holds
     expect(sample(repeat(constant(5), 0), bw4)).toEqual([]);
+    // @ts-expect-error repeatDropped needs a finite stream
     expectRangeError(() => repeatDropped(constant(5), 2), 'repeatDropped');
+    // @ts-expect-error a finite stream is needed; the run-time check is what this test holds
     expectRangeError(() => repeatDropped(loop(x), 2), 'repeatDropped');
   });
   test.each([-1, 2.5])('repeatDropped(x, %d) throws a RangeError showing the value', (n) => {
@@ -120,6 +126,7 @@ describe('loop and loopDropped (section 6.6; decision 4)', () => {
     expect(take(loop(x), bw4, 12)).toEqual([0, 90, 180, 270, 360, 0, 90, 180, 270, 360, 0, 90]);
     expect(take(loopDropped(x), bw4, 12)).toEqual([0, 90, 180, 270, 0, 90, 180, 270, 0, 90, 180, 270]);
     expect(frames(loop(x), bw4).length).toBe(Infinity);
+    // @ts-expect-error sample needs a finite stream
     expect(() => sample(loop(x), bw4)).toThrow(RangeError);
   });
   test('an empty pass throws a RangeError on first access and never spins', () => {
@@ -135,6 +142,7 @@ describe('loop and loopDropped (section 6.6; decision 4)', () => {
   });
   test('loop of an infinite stream is that stream; loopDropped of one throws', () => {
     expect(take(loop(constant(3)), bw4, 2)).toEqual([3, 3]);
+    // @ts-expect-error loopDropped needs a finite stream
     expectRangeError(() => loopDropped(constant(3)), 'loopDropped');
   });
   test('inf (rock x) is seamless, infD (rock x) drops the 1 (section 6.9)', () => {
@@ -166,8 +174,10 @@ describe('seq: the riffle split (section 6.7)', () => {
     expect(sample(seq(x, seq(y, z)), b8)).toEqual([0, 2, 4, 6, 8, 101, 105, 203, 207]);
     expect(sample(seq(seq(x, y), z), b8)).toEqual([0, 4, 8, 102, 106, 201, 203, 205, 207]);
   });
-  test('constant >>>> y never reaches y; x >>>> constant is infinite', () => {
-    expect(take(seq(constant(1), lin(5, 6)), bw4, 4)).toEqual([1, 1, 1, 1]);
+  test('constant >>>> y is refused when built (it would never reach y); x >>>> constant is infinite', () => {
+    // @ts-expect-error seq's first argument must be finite; untyped callers get a TypeError when it is built
+    expect(() => seq(constant(1), lin(5, 6))).toThrow(TypeError);
+    expect(() => seq(loop(lin(0, 1)) as Stream<number>, lin(5, 6))).toThrow(/^seq: the first argument is infinite/);
     const s = seq(lin(0, 4), constant(9));
     expect(frames(s, bw4).length).toBe(Infinity);
     expect(take(s, bw4, 5)).toEqual([0, 2, 4, 9, 9]);
@@ -181,8 +191,11 @@ describe('reverse and rock (sections 6.8, 6.9)', () => {
     expect(sample(reverse(lin(0, 1)), [])).toEqual([]);
   });
   test('reverse of a known infinite stream throws a RangeError naming reverse', () => {
+    // @ts-expect-error reverse needs a finite stream
     expectRangeError(() => reverse(constant(1)), 'reverse');
+    // @ts-expect-error a finite stream is needed; the run-time check is what this test holds
     expectRangeError(() => reverse(loop(lin(0, 1))), 'reverse');
+    // @ts-expect-error rock needs a finite stream
     expectRangeError(() => rock(constant(1)), 'rock');
     // Infinite only on a base: refused when the frames are built, not by hanging.
     expectRangeError(() => frames(reverse(seq(lin(0, 1), constant(2))), bw4), 'reverse');

@@ -59,6 +59,7 @@ describe('constant (section 5.1)', () => {
     expect(frames(constant('c'), []).length).toBe(Infinity);
     expect(frames(constant(1), bw4).at(1e15)).toBe(1);
     expect(constant(0).infinite).toBe(true);
+    // @ts-expect-error sample needs a finite stream; the run-time check is what this test holds
     expect(() => sample(constant(1), bw4)).toThrow(RangeError);
   });
 });

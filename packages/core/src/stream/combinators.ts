@@ -20,31 +20,23 @@
  * `length(repeatDropped(x, n)) = n * (length(x) - 1)`; `loop(x).at(i) = x.at(i mod length)`.
  * @module
  */
-import { checkFunction, checkInteger, show } from '../errors.js';
+import { checkFunction, checkInteger } from '../errors.js';
 import type { Action } from '../time/types.js';
-import { checkBase, checkStream, makeStream, type Base, type Frames, type Stream } from './stream.js';
+import { Kind, Node } from './node.js';
+import { asInfinite, checkStream, type Base, type FiniteStream, type InfiniteStream, type Stream } from './stream.js';
 
 /**
  * Pairs the frames of two streams, truncating to the shorter (the paper's pairing combinator).
  * @example
  * sample(zip(linear(numberInterp, 0, 4), linear(numberInterp, 10, 20)), baseWith(4)); // [[0, 10], [1, 12.5], …]
  */
+export function zip<A, B>(x: InfiniteStream<A>, y: InfiniteStream<B>): InfiniteStream<readonly [A, B]>;
+/** Pairs the frames of two streams, truncating to the shorter; infinite when both are. */
+export function zip<A, B>(x: Stream<A>, y: Stream<B>): Stream<readonly [A, B]>;
 export function zip<A, B>(x: Stream<A>, y: Stream<B>): Stream<readonly [A, B]> {
   checkStream('zip', 'x', x);
   checkStream('zip', 'y', y);
-  const px = x.point;
-  const py = y.point;
-  return makeStream(
-    (base) => {
-      const fx = x.frames(base);
-      const fy = y.frames(base);
-      return { length: Math.min(fx.length, fy.length), at: (i) => [fx.at(i), fy.at(i)] as const };
-    },
-    {
-      infinite: x.infinite && y.infinite,
-      ...(px && py ? { point: (t: number) => [px(t), py(t)] as const } : {}),
-    },
-  );
+  return new Node<readonly [A, B]>(Kind.Zip, x.infinite && y.infinite, x, y, undefined, 0, !!x.point && !!y.point);
 }
 
 /**
@@ -52,17 +44,13 @@ export function zip<A, B>(x: Stream<A>, y: Stream<B>): Stream<readonly [A, B]> {
  * @example
  * sample(map(linear(numberInterp, 0, 4), (v) => 2 * v), baseWith(4)); // [0, 2, 4, 6, 8]
  */
+export function map<A, B>(x: InfiniteStream<A>, f: (a: A) => B): InfiniteStream<B>;
+/** Applies `f` to every frame; keeps the length, so an infinite stream stays infinite. */
+export function map<A, B>(x: Stream<A>, f: (a: A) => B): Stream<B>;
 export function map<A, B>(x: Stream<A>, f: (a: A) => B): Stream<B> {
   checkStream('map', 'x', x);
   checkFunction('map', 'f', f);
-  const px = x.point;
-  return makeStream(
-    (base) => {
-      const fx = x.frames(base);
-      return { length: fx.length, at: (i) => f(fx.at(i)) };
-    },
-    { infinite: x.infinite, ...(px ? { point: (t: number) => f(px(t)) } : {}) },
-  );
+  return new Node<B>(Kind.Map, x.infinite, x, undefined, f, 0, !!x.point);
 }
 
 /**
@@ -70,17 +58,13 @@ export function map<A, B>(x: Stream<A>, f: (a: A) => B): Stream<B> {
  * @example
  * sample(withBase(linear(numberInterp, 0, 4), (b) => baseDownSample(b, 2)), baseWith(4)); // [0, 2, 4]
  */
+export function withBase<A>(x: InfiniteStream<A>, f: (base: Base) => Base): InfiniteStream<A>;
+/** Feeds `x` the transformed base `f(base)`. */
+export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A>;
 export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A> {
   checkStream('withBase', 'x', x);
   checkFunction('withBase', 'f', f);
-  return makeStream(
-    (base) => {
-      const b = f(base);
-      checkBase('withBase', b);
-      return x.frames(b);
-    },
-    { infinite: x.infinite },
-  );
+  return new Node<A>(Kind.WithBase, x.infinite, x, undefined, f, 0, false);
 }
 
 /**
@@ -88,19 +72,10 @@ export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A> {
  * @example
  * sample(repeat(linear(numberInterp, 0, 4), 2), baseWith(4)); // [0, 1, 2, 3, 4, 0, 1, 2, 3, 4]
  */
-export function repeat<A>(x: Stream<A>, n: number): Stream<A> {
+export function repeat<A>(x: FiniteStream<A>, n: number): Stream<A> {
   checkStream('repeat', 'x', x);
   checkInteger('repeat', 'n', n, 0);
-  return makeStream(
-    (base) => {
-      if (n === 0) return { length: 0, at: emptyAt('repeat') };
-      const fx = x.frames(base);
-      const L = fx.length;
-      if (L === Infinity) return fx;
-      return { length: n * L, at: (i) => fx.at(i % L) };
-    },
-    { infinite: x.infinite && n > 0 },
-  );
+  return new Node<A>(Kind.Repeat, x.infinite && n > 0, x, undefined, undefined, n, false);
 }
 
 /**
@@ -109,15 +84,11 @@ export function repeat<A>(x: Stream<A>, n: number): Stream<A> {
  * @example
  * sample(repeatDropped(linear(numberInterp, 0, 4), 2), baseWith(4)); // [0, 1, 2, 3, 0, 1, 2, 3]
  */
-export function repeatDropped<A>(x: Stream<A>, n: number): Stream<A> {
+export function repeatDropped<A>(x: FiniteStream<A>, n: number): Stream<A> {
   checkStream('repeatDropped', 'x', x);
   checkInteger('repeatDropped', 'n', n, 0);
   refuseInfinite('repeatDropped', x);
-  return makeStream((base) => {
-    const fx = finiteFrames('repeatDropped', x, base);
-    const m = Math.max(0, fx.length - 1);
-    return { length: n * m, at: (i) => fx.at(i % m) };
-  });
+  return new Node<A>(Kind.RepeatDropped, false, x, undefined, undefined, n, false);
 }
 
 /**
@@ -125,18 +96,9 @@ export function repeatDropped<A>(x: Stream<A>, n: number): Stream<A> {
  * @example
  * take(loop(linear(numberInterp, 0, 4)), baseWith(4), 7); // [0, 1, 2, 3, 4, 0, 1]
  */
-export function loop<A>(x: Stream<A>): Stream<A> {
+export function loop<A>(x: Stream<A>): InfiniteStream<A> {
   checkStream('loop', 'x', x);
-  return makeStream(
-    (base) => {
-      const fx = x.frames(base);
-      const L = fx.length;
-      if (L === Infinity) return fx;
-      if (L === 0) return { length: Infinity, at: emptyPass('loop', 0) };
-      return { length: Infinity, at: (i) => fx.at(i % L) };
-    },
-    { infinite: true },
-  );
+  return asInfinite(new Node<A>(Kind.Loop, true, x, undefined, undefined, 0, false));
 }
 
 /**
@@ -146,18 +108,10 @@ export function loop<A>(x: Stream<A>): Stream<A> {
  * @example
  * take(loopDropped(linear(numberInterp, 0, 4)), baseWith(4), 6); // [0, 1, 2, 3, 0, 1]
  */
-export function loopDropped<A>(x: Stream<A>): Stream<A> {
+export function loopDropped<A>(x: FiniteStream<A>): InfiniteStream<A> {
   checkStream('loopDropped', 'x', x);
   refuseInfinite('loopDropped', x);
-  return makeStream(
-    (base) => {
-      const fx = finiteFrames('loopDropped', x, base);
-      const m = fx.length - 1;
-      if (m <= 0) return { length: Infinity, at: emptyPass('loopDropped', fx.length) };
-      return { length: Infinity, at: (i) => fx.at(i % m) };
-    },
-    { infinite: true },
-  );
+  return asInfinite(new Node<A>(Kind.LoopDropped, true, x, undefined, undefined, 0, false));
 }
 
 /** Splits a base riffle-wise: even positions, then odd positions (`unriffle`). */
@@ -179,20 +133,13 @@ export function unriffle(base: Base): [Base, Base] {
  * @example
  * sample(seq(linear(numberInterp, 0, 10), linear(numberInterp, 100, 200)), baseWith(4)); // [0, 5, 10, 125, 175]
  */
-export function seq<A>(x: Stream<A>, y: Stream<A>): Stream<A> {
+export function seq<A>(x: FiniteStream<A>, y: Stream<A>): Stream<A> {
   checkStream('seq', 'x', x);
   checkStream('seq', 'y', y);
-  return makeStream(
-    (base) => {
-      const [b1, b2] = unriffle(base);
-      const fx = x.frames(b1);
-      const L = fx.length;
-      if (L === Infinity) return fx;
-      const fy = y.frames(b2);
-      return { length: L + fy.length, at: (i) => (i < L ? fx.at(i) : fy.at(i - L)) };
-    },
-    { infinite: x.infinite },
-  );
+  if (x.infinite) {
+    throw new TypeError('seq: the first argument is infinite (constant, loop or built from one), so the second would never be reached');
+  }
+  return new Node<A>(Kind.Seq, false, x, y, undefined, 0, false);
 }
 
 /**
@@ -200,14 +147,10 @@ export function seq<A>(x: Stream<A>, y: Stream<A>): Stream<A> {
  * @example
  * sample(reverse(linear(numberInterp, 0, 4)), baseWith(4)); // [4, 3, 2, 1, 0]
  */
-export function reverse<A>(x: Stream<A>): Stream<A> {
+export function reverse<A>(x: FiniteStream<A>): Stream<A> {
   checkStream('reverse', 'x', x);
   refuseInfinite('reverse', x);
-  return makeStream((base) => {
-    const fx = finiteFrames('reverse', x, base);
-    const last = fx.length - 1;
-    return { length: fx.length, at: (i) => fx.at(last - i) };
-  });
+  return new Node<A>(Kind.Reverse, false, x, undefined, undefined, 0, false);
 }
 
 /**
@@ -216,7 +159,7 @@ export function reverse<A>(x: Stream<A>): Stream<A> {
  * @example
  * sample(rock(linear(numberInterp, 0, 4)), baseWith(4)); // [0, 2, 4, 3, 1]
  */
-export function rock<A>(x: Stream<A>): Stream<A> {
+export function rock<A>(x: FiniteStream<A>): Stream<A> {
   checkStream('rock', 'x', x);
   refuseInfinite('rock', x);
   return seq(x, reverse(x));
@@ -230,51 +173,17 @@ export function rock<A>(x: Stream<A>): Stream<A> {
  * const s = par(map(linear(numberInterp, 0, 1), (v) => () => log.push(`a${v}`)), map(linear(numberInterp, 0, 1), (v) => () => log.push(`b${v}`)));
  * run(withTime(s, instantaneous), baseWith(1)); // log: a0 b0 a1 b1
  */
+export function par(s1: InfiniteStream<Action>, s2: InfiniteStream<Action>): InfiniteStream<Action>;
+/** Parallel action streams: `s1`'s action, then `s2`'s, at each frame; truncates to the shorter. */
+export function par(s1: Stream<Action>, s2: Stream<Action>): Stream<Action>;
 export function par(s1: Stream<Action>, s2: Stream<Action>): Stream<Action> {
   checkStream('par', 's1', s1);
   checkStream('par', 's2', s2);
-  return makeStream(
-    (base) => {
-      const f1 = s1.frames(base);
-      const f2 = s2.frames(base);
-      return {
-        length: Math.min(f1.length, f2.length),
-        at: (i) => {
-          const a = f1.at(i);
-          const b = f2.at(i);
-          return () => {
-            a();
-            b();
-          };
-        },
-      };
-    },
-    { infinite: s1.infinite && s2.infinite },
-  );
+  return new Node<Action>(Kind.Par, s1.infinite && s2.infinite, s1, s2, undefined, 0, false);
 }
 
 function refuseInfinite(fn: string, x: Stream<unknown>): void {
   if (x.infinite) {
     throw new RangeError(`${fn}: the stream is infinite (constant, loop or built from one), so it has no last frame`);
   }
-}
-
-function finiteFrames<A>(fn: string, x: Stream<A>, base: Base): Frames<A> {
-  const fx = x.frames(base);
-  if (fx.length === Infinity) {
-    throw new RangeError(`${fn}: the stream is infinite on this base (${base.length} values), so it has no last frame`);
-  }
-  return fx;
-}
-
-function emptyAt(fn: string): (i: number) => never {
-  return (i) => {
-    throw new RangeError(`${fn}: the stream has no frames, got index ${show(i)}`);
-  };
-}
-
-function emptyPass(fn: string, length: number): (i: number) => never {
-  return () => {
-    throw new RangeError(`${fn}: one pass of the stream has ${length} frame(s) on this base, so there is nothing to cycle`);
-  };
 }

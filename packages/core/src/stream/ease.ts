@@ -23,7 +23,8 @@
  * @module
  */
 import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
-import { checkStream, makeStream, type Stream } from './stream.js';
+import { Kind, Node } from './node.js';
+import { checkStream, type InfiniteStream, type Stream } from './stream.js';
 
 /** A map from a base value (usually in [0, 1]) to a base value. */
 export type Easing = (t: number) => number;
@@ -33,14 +34,13 @@ export type Easing = (t: number) => number;
  * @example
  * sample(ease(linear(numberInterp, 0, 1), easings.quadIn), baseWith(2)); // [0, 0.25, 1]
  */
+export function ease<A>(x: InfiniteStream<A>, easing: Easing): InfiniteStream<A>;
+/** Remaps the base through `easing` before `x` sees it. */
+export function ease<A>(x: Stream<A>, easing: Easing): Stream<A>;
 export function ease<A>(x: Stream<A>, easing: Easing): Stream<A> {
   checkStream('ease', 'x', x);
   checkFunction('ease', 'easing', easing);
-  const px = x.point;
-  return makeStream(
-    (base) => x.frames(base.map((t) => easing(t))),
-    { infinite: x.infinite, ...(px ? { point: (t: number) => px(easing(t)) } : {}) },
-  );
+  return new Node<A>(Kind.Ease, x.infinite, x, undefined, easing, 0, !!x.point);
 }
 
 const MAX = Number.MAX_VALUE;

@@ -14,7 +14,7 @@
  */
 import { show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
-import { makeStream, pointwise, type Stream } from './stream.js';
+import { asInfinite, makeStream, pointwise, type InfiniteStream, type Stream } from './stream.js';
 import { curveFill, linearFill } from './fill.js';
 import { bSplineAt, catmullRomAt, checkAlpha, windowSpline, type CatmullRomOptions, type SlidingWindowOptions } from './splines.js';
 
@@ -28,11 +28,11 @@ const constants = new WeakMap<object, { readonly value: unknown }>();
  * @example
  * take(constant(7), baseWith(4), 3); // [7, 7, 7]
  */
-export function constant<A>(a: A): Stream<A> {
+export function constant<A>(a: A): InfiniteStream<A> {
   const at = (): A => a;
   const s = makeStream<A>(() => ({ length: Infinity, at }), { infinite: true, point: at });
   constants.set(s, { value: a });
-  return s;
+  return asInfinite(s);
 }
 
 /** The value of a stream made by {@link constant}, or `undefined` for any other stream. */

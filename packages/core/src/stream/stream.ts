@@ -50,6 +50,36 @@ export interface Stream<A> {
   readonly width?: number;
 }
 
+declare const infiniteMark: unique symbol;
+
+/**
+ * A stream the compiler knows is infinite on every base: what `constant`, `loop` and
+ * `loopDropped` return, and what `map`, `zip`, `ease`, `withBase` and `par` keep when their
+ * inputs are all infinite. Passing one where a finite stream is needed (`sample`, `reverse`,
+ * `rock`, `repeat`, `repeatDropped`, `loopDropped`, the first argument of `seq`) is a compile-time
+ * error. A plain `Stream<A>` may be finite or infinite; run-time checks cover it.
+ * @example
+ * const forever: InfiniteStream<number> = loop(linear(numberInterp, 0, 1));
+ * forever.infinite; // true
+ */
+export interface InfiniteStream<A> extends Stream<A> {
+  readonly infinite: true;
+  /** A mark in the types only (no run-time property) that tells infinite streams apart. */
+  readonly [infiniteMark]: true;
+}
+
+/**
+ * What a parameter that needs a finite stream accepts: any `Stream<A>` except one the compiler
+ * knows is infinite ({@link InfiniteStream}). A `Stream<A>` that is infinite at run time is
+ * refused there, with a `RangeError` or `TypeError` naming the function.
+ */
+export type FiniteStream<A> = Stream<A> & { readonly [infiniteMark]?: never };
+
+/** Types a stream known to be infinite as one (for the library's own generators and combinators). */
+export function asInfinite<A>(x: Stream<A>): InfiniteStream<A> {
+  return x as InfiniteStream<A>;
+}
+
 /** A bulk kernel writing a numeric stream sampled on `base` into a typed array. */
 export type Fill = (base: Base, out: NumericArray, offset: number, stride: number) => void;
 
@@ -173,7 +203,7 @@ export function frames<A>(x: Stream<A>, base: Base): Frames<A> {
  * @example
  * sample(linear(numberInterp, 0, 5), baseWith(10)); // [0, 0.5, 1, …, 5]
  */
-export function sample<A>(x: Stream<A>, base: Base): A[] {
+export function sample<A>(x: FiniteStream<A>, base: Base): A[] {
   checkStream('sample', 'x', x);
   checkBase('sample', base);
   const f = x.frames(base);

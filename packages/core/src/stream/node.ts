@@ -1,0 +1,669 @@
+/**
+ * How the combinators are applied and read: each combinator builds a {@link Node}, a stream that
+ * keeps its kind and its inputs, and three small machines with explicit stacks (no recursion)
+ * apply a node to a base, read a frame of the result, and evaluate a pointwise node at a
+ * parameter. Generators and user streams are the leaves: the machines call their own `frames`,
+ * `at` and `point`.
+ *
+ * Laws (property-tested in `tests/unit/core/structure.test.ts`; values are exactly those of the
+ * direct definitions in semantics.md section 6):
+ * - **Cost of application.** Applying a stream to a base applies every distinct (stream, sub-base)
+ *   pair of its expression at most once: a stream used more than once (by two combinators, or
+ *   twice by one, as `rock(x)` and `seq(x, x)` use `x`) remembers its frames per sub-base for
+ *   the length of the application, keyed by the sub-base's identity (every empty sub-base is one
+ *   key). `seq` splits a base of at most one value without copying it (`[a]` gives `[a]` itself
+ *   and the shared empty base), so an expression of `m` distinct nodes costs O(m · (n + 1))
+ *   on a base of `n` values, plus the work of the leaves and of `withBase`/`ease` functions, and
+ *   O(m) on a base of at most one value. Nested `rock` or `x = seq(x, x)` no longer doubles per
+ *   level.
+ * - **Depth.** Applying, reading a frame (`at(i)`) and `point(t)` use explicit stacks: nesting is
+ *   limited by memory, not by the call stack (depth 10^5 of every combinator is tested).
+ * - **Cost of reading.** `at(i)` visits each combinator on the path to the leaves that frame `i`
+ *   reads, once: O(1) each for `seq`, `reverse`, `repeat`, `loop`, `withBase` and `ease`
+ *   (the last two leave no trace in the frames), so seeking stays O(depth) whatever `i` is, and
+ *   a chain of `seq` reads only the sub-streams of non-empty sub-bases along the way (at most
+ *   about log2(n) + 1 of them for a base of `n` values, since each `seq` halves its base).
+ * - A frame is computed on each access; nothing is cached between accesses (values of impure
+ *   `map` functions are recomputed, as before).
+ * @module
+ */
+import { show } from '../errors.js';
+import { checkBase, type Base, type Frames, type Stream } from './stream.js';
+
+/** The kinds of {@link Node}, one per combinator. */
+export const Kind = {
+  Map: 0,
+  Zip: 1,
+  WithBase: 2,
+  Ease: 3,
+  Repeat: 4,
+  RepeatDropped: 5,
+  Loop: 6,
+  LoopDropped: 7,
+  Seq: 8,
+  Reverse: 9,
+  Par: 10,
+} as const;
+
+/** One of {@link Kind}. */
+export type Kind = (typeof Kind)[keyof typeof Kind];
+
+/**
+ * What a stream remembers during one application: its use count, and its frames per sub-base
+ * (the first two sub-bases inline, the others in `mMore`), valid while `mEpoch` is the application's.
+ */
+interface Memo {
+  uses: number;
+  mEpoch: number;
+  mBase: Base | undefined;
+  mFrames: Frames<unknown> | undefined;
+  mBase2: Base | undefined;
+  mFrames2: Frames<unknown> | undefined;
+  mMore: Map<Base, Frames<unknown>> | undefined;
+}
+
+/** The memo of a leaf stream (a generator or a user stream) taken as input by a combinator. */
+class LeafMemo implements Memo {
+  uses = 0;
+  mEpoch = 0;
+  mBase: Base | undefined = undefined;
+  mFrames: Frames<unknown> | undefined = undefined;
+  mBase2: Base | undefined = undefined;
+  mFrames2: Frames<unknown> | undefined = undefined;
+  mMore: Map<Base, Frames<unknown>> | undefined = undefined;
+}
+
+const leafMemos = new WeakMap<object, LeafMemo>();
+
+/** Counts a use of `x` as an input; returns its memo. */
+function use(x: Stream<unknown>): Memo {
+  let m: Memo | undefined = x instanceof Node ? x : leafMemos.get(x);
+  if (!m) leafMemos.set(x, (m = new LeafMemo()));
+  m.uses++;
+  return m;
+}
+
+/**
+ * A combinator's stream: its kind and inputs. `frames` runs {@link applyNode}, `point` (present
+ * when the combinator is pointwise over pointwise inputs: `map`, `zip`, `ease`) runs
+ * {@link pointOf}.
+ */
+export class Node<A> implements Stream<A>, Memo {
+  readonly frames: (base: Base) => Frames<A>;
+  declare readonly point?: (t: number) => A;
+  /** Number of combinators that take this stream as an input (each use counted). */
+  uses = 0;
+  mEpoch = 0;
+  mBase: Base | undefined = undefined;
+  mFrames: Frames<unknown> | undefined = undefined;
+  mBase2: Base | undefined = undefined;
+  mFrames2: Frames<unknown> | undefined = undefined;
+  mMore: Map<Base, Frames<unknown>> | undefined = undefined;
+  /** The memos of the inputs (the input itself for a node). */
+  readonly xm: Memo;
+  readonly ym: Memo | undefined;
+  /** Nesting of `point` closures below this node ({@link BUDGET} once `point` runs the machine). */
+  readonly pointDepth: number = 0;
+  constructor(
+    readonly kind: Kind,
+    readonly infinite: boolean,
+    readonly x: Stream<unknown>,
+    readonly y: Stream<unknown> | undefined,
+    readonly fn: ((v: never) => unknown) | undefined,
+    readonly n: number,
+    pointwise: boolean,
+  ) {
+    this.xm = use(x);
+    this.ym = y ? use(y) : undefined;
+    this.frames = (base) => applyRoot(this, base) as Frames<A>;
+    if (pointwise) {
+      const d = 1 + Math.max(pointDepth(x), y ? pointDepth(y) : 0);
+      const self = this as { point?: (t: number) => A; pointDepth: number };
+      self.pointDepth = Math.min(d, BUDGET);
+      self.point = (d < BUDGET ? shallowPoint(kind, x, y, fn) : (t: number) => pointAt(this, t)) as (t: number) => A;
+    }
+  }
+}
+
+function pointDepth(x: Stream<unknown>): number {
+  return x instanceof Node ? x.pointDepth : 0;
+}
+
+/** `point` as a closure over the inputs' `point` (what the combinators always did). */
+function shallowPoint(kind: Kind, x: Stream<unknown>, y: Stream<unknown> | undefined, fn: ((v: never) => unknown) | undefined): (t: number) => unknown {
+  const px = x.point as (t: number) => unknown;
+  if (kind === Kind.Zip) {
+    const py = (y as Stream<unknown>).point as (t: number) => unknown;
+    return (t) => [px(t), py(t)] as const;
+  }
+  const f = fn as (v: unknown) => unknown;
+  if (kind === Kind.Map) return (t) => f(px(t));
+  return (t) => px(f(t) as number);
+}
+
+/**
+ * Nesting up to which frames and `point` are plain closures over their inputs' (what the
+ * combinators always built, and what V8 inlines); deeper ones are {@link NodeFrames} and
+ * machine-run points, so a call stack never holds more than this many nested combinators.
+ */
+const BUDGET = 48;
+
+/** The shared empty base: the key of every empty sub-base. */
+const EMPTY: Base = Object.freeze([]) as Base;
+
+// ---------------------------------------------------------------------------------------------
+// Frames of combinators.
+
+const enum F {
+  Map,
+  Zip,
+  Par,
+  Seq,
+  Reverse,
+  Mod,
+}
+
+/** Frames built by a combinator; `at` runs the reading machine ({@link read}). */
+class NodeFrames implements Frames<unknown> {
+  constructor(
+    readonly kind: F,
+    readonly length: number,
+    readonly a: Frames<unknown> | undefined,
+    readonly b: Frames<unknown> | undefined,
+    /** Seq: the length of `a`; Reverse: the last index; Mod: the period. */
+    readonly n: number,
+    readonly fn: ((v: never) => unknown) | undefined,
+  ) {}
+  at(i: number): unknown {
+    return read(this, i);
+  }
+}
+
+function throwing(length: number, error: (i: number) => never): Frames<unknown> {
+  return { length, at: error };
+}
+
+function depth(f: Frames<unknown>): number {
+  return f instanceof NodeFrames ? BUDGET : f instanceof Small ? f.d : 0;
+}
+
+/** Frames of a combinator nested less than {@link BUDGET} deep: `at` calls its inputs' `at`. */
+abstract class Small implements Frames<unknown> {
+  constructor(
+    readonly length: number,
+    readonly a: Frames<unknown>,
+    /** Nesting of these frames over non-combinator frames. */
+    readonly d: number,
+  ) {}
+  abstract at(i: number): unknown;
+}
+
+class MapFrames extends Small {
+  constructor(length: number, a: Frames<unknown>, d: number, private readonly f: (v: unknown) => unknown) {
+    super(length, a, d);
+  }
+  at(i: number): unknown {
+    return this.f(this.a.at(i));
+  }
+}
+
+class ZipFrames extends Small {
+  constructor(length: number, a: Frames<unknown>, d: number, private readonly b: Frames<unknown>) {
+    super(length, a, d);
+  }
+  at(i: number): unknown {
+    return [this.a.at(i), this.b.at(i)] as const;
+  }
+}
+
+class ParFrames extends Small {
+  constructor(length: number, a: Frames<unknown>, d: number, private readonly b: Frames<unknown>) {
+    super(length, a, d);
+  }
+  at(i: number): unknown {
+    return tie(this.a.at(i) as Action, this.b.at(i) as Action);
+  }
+}
+
+class SeqFrames extends Small {
+  constructor(length: number, a: Frames<unknown>, d: number, private readonly b: Frames<unknown>, private readonly n: number) {
+    super(length, a, d);
+  }
+  at(i: number): unknown {
+    return i < this.n ? this.a.at(i) : this.b.at(i - this.n);
+  }
+}
+
+class ReverseFrames extends Small {
+  constructor(length: number, a: Frames<unknown>, d: number, private readonly last: number) {
+    super(length, a, d);
+  }
+  at(i: number): unknown {
+    return this.a.at(this.last - i);
+  }
+}
+
+class ModFrames extends Small {
+  constructor(length: number, a: Frames<unknown>, d: number, private readonly period: number) {
+    super(length, a, d);
+  }
+  at(i: number): unknown {
+    return this.a.at(i % this.period);
+  }
+}
+
+/**
+ * The frames of a combinator: small frames calling their inputs' `at` (as the combinators always
+ * did) while they nest less than {@link BUDGET} deep, else a {@link NodeFrames} for the machine.
+ */
+function make(
+  kind: F,
+  length: number,
+  a: Frames<unknown>,
+  b: Frames<unknown> | undefined,
+  n: number,
+  fn: ((v: never) => unknown) | undefined,
+): Frames<unknown> {
+  const d = 1 + Math.max(depth(a), b ? depth(b) : 0);
+  if (d >= BUDGET) return new NodeFrames(kind, length, a, b, n, fn);
+  switch (kind) {
+    case F.Map:
+      return new MapFrames(length, a, d, fn as (v: unknown) => unknown);
+    case F.Zip:
+      return new ZipFrames(length, a, d, b as Frames<unknown>);
+    case F.Par:
+      return new ParFrames(length, a, d, b as Frames<unknown>);
+    case F.Seq:
+      return new SeqFrames(length, a, d, b as Frames<unknown>, n);
+    case F.Reverse:
+      return new ReverseFrames(length, a, d, n);
+    default:
+      return new ModFrames(length, a, d, n);
+  }
+}
+
+type Action = () => void;
+
+// ---------------------------------------------------------------------------------------------
+// Application: plain recursion for the first levels, then an explicit stack of (node, base,
+// state); frames remembered per sub-base for streams used more than once.
+
+/** The current application (outermost `frames` call and the applications nested in it). */
+let epoch = 0;
+let applying = 0;
+/** Memos written in this application, cleared at its end so nothing outlives it. */
+const touched: Memo[] = [];
+
+function recall(m: Memo, base: Base): Frames<unknown> | undefined {
+  if (m.mEpoch !== epoch) return undefined;
+  const key = base.length === 0 ? EMPTY : base;
+  return m.mBase === key ? m.mFrames : m.mBase2 === key ? m.mFrames2 : m.mMore?.get(key);
+}
+
+function remember(m: Memo, base: Base, f: Frames<unknown>): void {
+  const key = base.length === 0 ? EMPTY : base;
+  if (m.mEpoch !== epoch) {
+    m.mEpoch = epoch;
+    m.mBase = key;
+    m.mFrames = f;
+    m.mBase2 = m.mFrames2 = m.mMore = undefined;
+    touched.push(m);
+  } else if (m.mBase2 === undefined) {
+    m.mBase2 = key;
+    m.mFrames2 = f;
+  } else (m.mMore ??= new Map()).set(key, f);
+}
+
+let half1: Base = EMPTY;
+let half2: Base = EMPTY;
+
+/** The riffle split of `seq` into `half1`, `half2`; a base of at most one value is not copied. */
+function split(base: Base): void {
+  const n = base.length;
+  if (n <= 1) {
+    half1 = n === 0 ? EMPTY : base;
+    half2 = EMPTY;
+    return;
+  }
+  const even = new Array<number>((n + 1) >> 1);
+  const odd = new Array<number>(n >> 1);
+  for (let i = 0; i < n; i++) {
+    if ((i & 1) === 0) even[i >> 1] = base[i] as number;
+    else odd[i >> 1] = base[i] as number;
+  }
+  half1 = even;
+  half2 = odd;
+}
+
+function finite(fn: string, f: Frames<unknown>, base: Base): Frames<unknown> {
+  if (f.length === Infinity) {
+    throw new RangeError(`${fn}: the stream is infinite on this base (${base.length} values), so it has no last frame`);
+  }
+  return f;
+}
+
+/** The base that the single input of `x` (not `seq`, `zip`, `par`) sees. */
+function inputBase(x: Node<unknown>, b: Base): Base {
+  if (x.kind === Kind.WithBase) {
+    const b2 = (x.fn as (b: Base) => Base)(b);
+    checkBase('withBase', b2);
+    return b2;
+  }
+  if (x.kind === Kind.Ease) {
+    const f = x.fn as (t: number) => number;
+    return b.map((t) => f(t));
+  }
+  return b;
+}
+
+/** The frames of a one-input node from its input's frames `r` (applied on {@link inputBase}). */
+function finish1(x: Node<unknown>, b: Base, r: Frames<unknown>): Frames<unknown> {
+  switch (x.kind) {
+    case Kind.Map:
+      return make(F.Map, r.length, r, undefined, 0, x.fn);
+    case Kind.Repeat:
+      return r.length === Infinity ? r : make(F.Mod, x.n * r.length, r, undefined, r.length, undefined);
+    case Kind.RepeatDropped: {
+      const m = Math.max(0, finite('repeatDropped', r, b).length - 1);
+      return make(F.Mod, x.n * m, r, undefined, m, undefined);
+    }
+    case Kind.Loop: {
+      const L = r.length;
+      return L === Infinity ? r : L === 0 ? throwing(Infinity, emptyPass('loop', 0)) : make(F.Mod, Infinity, r, undefined, L, undefined);
+    }
+    case Kind.LoopDropped: {
+      const L = finite('loopDropped', r, b).length;
+      return L <= 1 ? throwing(Infinity, emptyPass('loopDropped', L)) : make(F.Mod, Infinity, r, undefined, L - 1, undefined);
+    }
+    case Kind.Reverse:
+      return make(F.Reverse, finite('reverse', r, b).length, r, undefined, r.length - 1, undefined);
+    default:
+      return r; // withBase, ease: the input's frames on the transformed base
+  }
+}
+
+/** The frames of a two-input node (`seq` with a finite first part, `zip`, `par`). */
+function finish2(x: Node<unknown>, a: Frames<unknown>, r: Frames<unknown>): Frames<unknown> {
+  if (x.kind === Kind.Seq) return make(F.Seq, a.length + r.length, a, r, a.length, undefined);
+  return make(x.kind === Kind.Zip ? F.Zip : F.Par, Math.min(a.length, r.length), a, r, 0, undefined);
+}
+
+function twoInputs(x: Node<unknown>): boolean {
+  return x.kind === Kind.Seq || x.kind === Kind.Zip || x.kind === Kind.Par;
+}
+
+/** Applies a node to a base (its `frames`): the outermost call opens an application. */
+function applyRoot(x: Node<unknown>, base: Base): Frames<unknown> {
+  if (applying++ === 0) epoch++;
+  try {
+    return applyTo(x, x, base, BUDGET);
+  } finally {
+    if (--applying === 0) {
+      while (touched.length > 0) {
+        const m = touched.pop() as Memo;
+        m.mBase = m.mFrames = m.mBase2 = m.mFrames2 = m.mMore = undefined;
+      }
+    }
+  }
+}
+
+/** Applies `x` (whose memo is `m`) to `b`, recursing at most `d` levels before the machine. */
+function applyTo(x: Stream<unknown>, m: Memo, b: Base, d: number): Frames<unknown> {
+  const shared = m.uses > 1;
+  if (shared) {
+    const hit = recall(m, b);
+    if (hit) return hit;
+  }
+  let f: Frames<unknown>;
+  if (!(x instanceof Node)) f = x.frames(b);
+  else if (d === 0) f = applyNode(x, b);
+  else if (x.kind === Kind.Repeat && x.n === 0) f = throwing(0, emptyAt('repeat'));
+  else if (x.kind === Kind.Seq) {
+    split(b);
+    const h2 = half2;
+    const a = applyTo(x.x, x.xm, half1, d - 1);
+    f = a.length === Infinity ? a : finish2(x, a, applyTo(x.y as Stream<unknown>, x.ym as Memo, h2, d - 1));
+  } else if (twoInputs(x)) {
+    const a = applyTo(x.x, x.xm, b, d - 1);
+    f = finish2(x, a, applyTo(x.y as Stream<unknown>, x.ym as Memo, b, d - 1));
+  } else f = finish1(x, b, applyTo(x.x, x.xm, inputBase(x, b), d - 1));
+  if (shared) remember(m, b, f);
+  return f;
+}
+
+const sNode: (Node<unknown> | undefined)[] = [];
+const sBase: (Base | undefined)[] = [];
+const sBase2: (Base | undefined)[] = [];
+const sLeft: (Frames<unknown> | undefined)[] = [];
+const sState: number[] = [];
+let sp = 0;
+
+/** Applies `x` to `base`: the frames at once for a leaf or a remembered pair, else `null` after pushing the node. */
+function call(x: Stream<unknown>, m: Memo, base: Base): Frames<unknown> | null {
+  const shared = m.uses > 1;
+  if (shared) {
+    const hit = recall(m, base);
+    if (hit) return hit;
+  }
+  if (x instanceof Node) {
+    sNode[sp] = x;
+    sBase[sp] = base;
+    sState[sp] = 0;
+    sp++;
+    return null;
+  }
+  const f = x.frames(base);
+  if (shared) remember(m, base, f);
+  return f;
+}
+
+/** Applies a node to a base without recursion (for deep expressions). */
+function applyNode(root: Node<unknown>, base: Base): Frames<unknown> {
+  const bottom = sp;
+  try {
+    let r = call(root, root, base);
+    while (sp > bottom) {
+      const i = sp - 1;
+      const x = sNode[i] as Node<unknown>;
+      const b = sBase[i] as Base;
+      let done: Frames<unknown> | undefined;
+      if (sState[i] === 0) {
+        sState[i] = 1;
+        if (x.kind === Kind.Repeat && x.n === 0) done = throwing(0, emptyAt('repeat'));
+        else if (x.kind === Kind.Seq) {
+          split(b);
+          sBase2[i] = half2;
+          if ((r = call(x.x, x.xm, half1)) === null) continue;
+        } else if ((r = call(x.x, x.xm, twoInputs(x) ? b : inputBase(x, b))) === null) continue;
+      }
+      if (done === undefined && sState[i] === 1) {
+        if (!twoInputs(x)) done = finish1(x, b, r!);
+        else if (x.kind === Kind.Seq && r!.length === Infinity) done = r!;
+        else {
+          sLeft[i] = r!;
+          sState[i] = 2;
+          if ((r = call(x.y as Stream<unknown>, x.ym as Memo, x.kind === Kind.Seq ? (sBase2[i] as Base) : b)) === null) continue;
+        }
+      }
+      if (done === undefined) done = finish2(x, sLeft[i] as Frames<unknown>, r!);
+      sp = i;
+      sNode[i] = undefined;
+      sBase[i] = undefined;
+      sBase2[i] = undefined;
+      sLeft[i] = undefined;
+      if (x.uses > 1) remember(x, b, done);
+      r = done;
+    }
+    return r as Frames<unknown>;
+  } catch (e) {
+    for (let i = bottom; i < sp; i++) sNode[i] = sBase[i] = sBase2[i] = sLeft[i] = undefined;
+    sp = bottom;
+    throw e;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading a frame, and evaluating a pointwise node: continuations on an explicit stack.
+
+const enum K {
+  /** Apply `kObj` (a map function) to the value. */
+  Map,
+  /** The first value of a zip/par is known: read `kObj` (frames) at `kNum`. */
+  ZipFrames,
+  ParFrames,
+  /** The first value of a pointwise zip is known: evaluate `kObj` (a stream) at `kNum`. */
+  ZipPoint,
+  /** Pair `kObj` (the first value) with the value. */
+  Pair,
+  /** Tie `kObj` (the first action) with the value (the second). */
+  Tie,
+}
+
+const kOp: K[] = [];
+const kObj: unknown[] = [];
+const kNum: number[] = [];
+let kp = 0;
+
+function push(op: K, obj: unknown, num: number): void {
+  kOp[kp] = op;
+  kObj[kp] = obj;
+  kNum[kp] = num;
+  kp++;
+}
+
+function tie(a: () => void, b: () => void): () => void {
+  return () => {
+    a();
+    b();
+  };
+}
+
+/**
+ * Unwinds the continuations above `bottom` with value `v`: returns the final value, or sets
+ * `next` (and `nextNum`) and returns `PENDING` when a second branch must be computed first.
+ */
+const PENDING: unique symbol = Symbol('pending');
+let next: unknown;
+let nextNum = 0;
+
+function unwind(bottom: number, v: unknown): unknown {
+  while (kp > bottom) {
+    const k = kp - 1;
+    const op = kOp[k];
+    const o = kObj[k];
+    switch (op) {
+      case K.Map:
+        kObj[k] = undefined;
+        kp = k;
+        v = (o as (a: unknown) => unknown)(v);
+        break;
+      case K.Pair:
+        kObj[k] = undefined;
+        kp = k;
+        v = [o, v] as const;
+        break;
+      case K.Tie:
+        kObj[k] = undefined;
+        kp = k;
+        v = tie(o as () => void, v as () => void);
+        break;
+      default:
+        kOp[k] = op === K.ParFrames ? K.Tie : K.Pair;
+        kObj[k] = v;
+        next = o;
+        nextNum = kNum[k] as number;
+        return PENDING;
+    }
+  }
+  return v;
+}
+
+function reset(bottom: number): void {
+  for (let k = bottom; k < kp; k++) kObj[k] = undefined;
+  kp = bottom;
+}
+
+/** Frame `i` of combinator frames, without recursion. */
+function read(root: Frames<unknown>, i: number): unknown {
+  const bottom = kp;
+  let f: Frames<unknown> = root;
+  try {
+    for (;;) {
+      while (f instanceof NodeFrames) {
+        switch (f.kind) {
+          case F.Map:
+            push(K.Map, f.fn, 0);
+            f = f.a as Frames<unknown>;
+            break;
+          case F.Zip:
+            push(K.ZipFrames, f.b, i);
+            f = f.a as Frames<unknown>;
+            break;
+          case F.Par:
+            push(K.ParFrames, f.b, i);
+            f = f.a as Frames<unknown>;
+            break;
+          case F.Seq:
+            if (i < f.n) f = f.a as Frames<unknown>;
+            else {
+              i -= f.n;
+              f = f.b as Frames<unknown>;
+            }
+            break;
+          case F.Reverse:
+            i = f.n - i;
+            f = f.a as Frames<unknown>;
+            break;
+          case F.Mod:
+            i %= f.n;
+            f = f.a as Frames<unknown>;
+            break;
+        }
+      }
+      const v = unwind(bottom, f.at(i));
+      if (v !== PENDING) return v;
+      f = next as Frames<unknown>;
+      i = nextNum;
+      next = undefined;
+    }
+  } catch (e) {
+    reset(bottom);
+    throw e;
+  }
+}
+
+/** `point(t)` of a pointwise node (`map`, `zip`, `ease` over pointwise inputs), without recursion. */
+function pointAt(root: Node<unknown>, t: number): unknown {
+  const bottom = kp;
+  let x: Stream<unknown> = root;
+  try {
+    for (;;) {
+      while (x instanceof Node) {
+        if (x.kind === Kind.Map) push(K.Map, x.fn, 0);
+        else if (x.kind === Kind.Zip) push(K.ZipPoint, x.y, t);
+        else t = (x.fn as (t: number) => number)(t);
+        x = x.x;
+      }
+      const v = unwind(bottom, (x.point as (t: number) => unknown)(t));
+      if (v !== PENDING) return v;
+      x = next as Stream<unknown>;
+      t = nextNum;
+      next = undefined;
+    }
+  } catch (e) {
+    reset(bottom);
+    throw e;
+  }
+}
+
+function emptyAt(fn: string): (i: number) => never {
+  return (i) => {
+    throw new RangeError(`${fn}: the stream has no frames, got index ${show(i)}`);
+  };
+}
+
+function emptyPass(fn: string, length: number): (i: number) => never {
+  return () => {
+    throw new RangeError(`${fn}: one pass of the stream has ${length} frame(s) on this base, so there is nothing to cycle`);
+  };
+}
