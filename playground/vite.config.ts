@@ -10,11 +10,52 @@
 import { readFileSync, writeFileSync, readdirSync, unlinkSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { resolve } from 'node:path';
-import { build, defaultClientConditions, defineConfig, type Plugin } from 'vite';
+import { build, defaultClientConditions, defineConfig, type Connect, type Plugin } from 'vite';
+import { editorCsp, runnerCsp } from './csp.ts';
 
 const root = fileURLToPath(new URL('.', import.meta.url));
 const conditions = ['kinema-source', ...defaultClientConditions];
 const localOrigin = /^https?:\/\/(?:localhost|127\.0\.0\.1|\[::1\])(?::\d+)?$/;
+
+/**
+ * The pages' Content-Security-Policies (`csp.ts`): a `<meta>` first in each page's `<head>`, so the
+ * built site carries them on any static host, and the same policy as a header from the dev and
+ * preview servers.
+ */
+function contentSecurityPolicy(): Plugin {
+  const runnerUrl = process.env['VITE_RUNNER_URL'];
+  let dev = false;
+  const forPath = (path: string): string | null => {
+    const page = path.split('?')[0] ?? '';
+    if (page.endsWith('/runner.html')) return runnerCsp({ dev, runnerUrl });
+    if (page === '/' || page.endsWith('/index.html')) return editorCsp({ dev, runnerUrl });
+    return null;
+  };
+  const headers: Connect.NextHandleFunction = (req, res, next) => {
+    const csp = forPath(req.url ?? '/');
+    if (csp) res.setHeader('Content-Security-Policy', csp);
+    next();
+  };
+  return {
+    name: 'kinema-csp',
+    configResolved(config) {
+      dev = config.command === 'serve' && !config.isProduction;
+    },
+    configureServer(server) {
+      server.middlewares.use(headers);
+    },
+    configurePreviewServer(server) {
+      server.middlewares.use(headers);
+    },
+    transformIndexHtml: {
+      order: 'post',
+      handler(_html, ctx) {
+        const csp = forPath(ctx.path);
+        return csp ? [{ tag: 'meta', attrs: { 'http-equiv': 'Content-Security-Policy', content: csp }, injectTo: 'head-prepend' }] : [];
+      },
+    },
+  };
+}
 
 /** After the main build: rebuild the runner as a classic IIFE script and point runner.html at it. */
 function classicRunner(): Plugin {
@@ -94,5 +135,5 @@ export default defineConfig({
       },
     },
   },
-  plugins: [classicRunner()],
+  plugins: [contentSecurityPolicy(), classicRunner()],
 });

@@ -7,9 +7,10 @@ import './style.css';
 import LZString from 'lz-string';
 import { examples, exampleBySlug, type Example } from '../shared/examples.js';
 import type { FromRunner, PlotData, ProgramError, TransportState } from '../shared/protocol.js';
+import { decodeSharedProgram } from '../shared/share-code.js';
 import { createEditor } from './editor.js';
 import { PlotPanel } from './plots.js';
-import { RunnerHost, WATCHDOG_MS } from './runner-host.js';
+import { BUILD_MS, RunnerHost, SLOW_BUILD_MS, WATCHDOG_MS, type Restart } from './runner-host.js';
 
 /** Frames the scrubber spans for an infinite stream. */
 const INFINITE_SCRUB = 600;
@@ -199,7 +200,7 @@ function showToast(text: string): void {
   }, 2500);
 }
 
-function setError(e: ProgramError | null, extra: readonly string[] = []): void {
+function setError(e: ProgramError | null, extra: readonly string[] = [], action?: { label: string; run: () => void }): void {
   error = e;
   editor.setProgramError(e);
   errorPanel.replaceChildren();
@@ -213,6 +214,11 @@ function setError(e: ProgramError | null, extra: readonly string[] = []): void {
     message.addEventListener('click', () => editor.goToLine(line));
   }
   errorPanel.append(message);
+  if (action) {
+    const b = el('button', { 'data-testid': 'error-action' }, action.label);
+    b.addEventListener('click', action.run);
+    errorPanel.append(b);
+  }
   const note =
     e.phase === 'timeout'
       ? ''
@@ -225,9 +231,40 @@ function setError(e: ProgramError | null, extra: readonly string[] = []): void {
   if (extra.length) errorPanel.append(el('pre', { class: 'error-output' }, extra.slice(-50).join('\n')));
 }
 
-function renderOutput(): void {
+/**
+ * Panel updates are drawn at most once per animation frame, however many reports arrive: the
+ * editor's own responsiveness does not depend on how fast the runner talks.
+ */
+const dirty = { output: false, transport: false, plots: false };
+let renderScheduled = false;
+function scheduleRender(part: keyof typeof dirty): void {
+  dirty[part] = true;
+  if (renderScheduled) return;
+  renderScheduled = true;
+  requestAnimationFrame(() => {
+    renderScheduled = false;
+    if (dirty.output) renderOutputNow();
+    if (dirty.plots) {
+      plotPanel.set(plots);
+      plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
+    }
+    if (dirty.transport) renderTransport();
+    dirty.output = dirty.plots = dirty.transport = false;
+  });
+}
+
+function renderOutputNow(): void {
   output.textContent = outputLines.join('\n');
   output.scrollTop = output.scrollHeight;
+}
+function renderOutput(): void {
+  scheduleRender('output');
+}
+
+/** Appends output lines, keeping the last {@link MAX_OUTPUT_LINES} (no spread: any count works). */
+function appendOutput(lines: readonly string[]): void {
+  for (const line of lines) outputLines.push(line);
+  if (outputLines.length > MAX_OUTPUT_LINES) outputLines = outputLines.slice(outputLines.length - MAX_OUTPUT_LINES);
 }
 
 function scrubMax(): number {
@@ -269,26 +306,72 @@ function runnerLocation(n: number, sameSite: boolean): string {
   if (loopback && !sameSite && params.get('runner') !== 'same') url.hostname = `r${n}.localhost`;
   return url.href;
 }
+/** What the error panel says after the runner was replaced. */
+function restartMessage(r: Restart): string {
+  const cause = {
+    hang: `The program did not respond for ${WATCHDOG_MS / 1000} s (an endless loop?)`,
+    'build-timeout': `The program did not finish building within ${(r.pending ? BUILD_MS : SLOW_BUILD_MS) / 1000} s (an endless loop, or a slow build)`,
+    navigated: 'The program navigated its frame away (that is not allowed)',
+    flood: 'The program sent the editor more messages than it can take',
+    invalid: 'The runner sent malformed messages',
+  }[r.reason];
+  const next = {
+    'last-good': r.playing ? 'the last good program plays on' : 'the last good program is back, paused',
+    retry: `it is being built again with ${SLOW_BUILD_MS / 1000} s to finish`,
+    none: anyGood ? 'the last good program failed too, so nothing is running: fix the program and run it' : 'nothing is running yet: fix the program and run it',
+  }[r.restored];
+  return `${cause}, so the runner was replaced; ${next}.`;
+}
+
 const host = new RunnerHost(runnerBox, runnerLocation, {
   message: onRunnerMessage,
-  restarted(pendingLoad) {
-    keepRestartNotice = true;
-    setStatus('restarted');
-    setError({
-      message: `The program did not respond for ${WATCHDOG_MS / 1000} s (an endless loop?), so the runner was restarted${pendingLoad ? ' with the last good program' : ''}.`,
-      phase: 'timeout',
-      line: null,
-      column: null,
-    });
+  restarted(r) {
+    keepRestartNotice = r.restored !== 'retry';
+    setStatus(r.restored === 'retry' ? 'running' : 'restarted');
+    const pending = r.pending;
+    const slowRetry =
+      r.reason === 'build-timeout' && r.restored === 'last-good' && pending
+        ? {
+            label: `Run with ${SLOW_BUILD_MS / 1000} s to build`,
+            run: () => run({ frame: pending.frame, budget: SLOW_BUILD_MS }),
+          }
+        : undefined;
+    setError({ message: restartMessage(r), phase: 'timeout', line: null, column: null }, [], slowRetry);
+    delete document.documentElement.dataset['ready'];
     document.documentElement.dataset['restarts'] = String(host.restarts);
+    document.documentElement.dataset['restartReason'] = r.reason;
   },
 });
+
+/** Export requests sent and not answered yet: an export the editor did not ask for is dropped. */
+let exportsRequested = 0;
+
+/** Encodes RGBA pixels as a PNG and downloads it; the file is made here, never by the runner. */
+function downloadPng(pixels: ArrayBuffer, width: number, height: number, name: string): void {
+  const canvas = document.createElement('canvas');
+  canvas.width = width;
+  canvas.height = height;
+  const ctx = canvas.getContext('2d');
+  if (!ctx) return;
+  ctx.putImageData(new ImageData(new Uint8ClampedArray(pixels), width, height), 0, 0);
+  canvas.toBlob((blob) => {
+    if (!blob) return;
+    lastExport.dataset['bytes'] = String(blob.size);
+    const url = URL.createObjectURL(blob);
+    const a = el('a', { href: url, download: name });
+    document.body.append(a);
+    a.click();
+    a.remove();
+    window.setTimeout(() => URL.revokeObjectURL(url), 60_000);
+    lastExport.dataset['done'] = String(Number(lastExport.dataset['done'] ?? '0') + 1);
+  }, 'image/png');
+}
 
 function onRunnerMessage(msg: FromRunner): void {
   switch (msg.type) {
     case 'state':
       transport = msg.state;
-      renderTransport();
+      scheduleRender('transport');
       break;
     case 'loaded':
       lastLoadOk = msg.ok;
@@ -305,29 +388,27 @@ function onRunnerMessage(msg: FromRunner): void {
       break;
     case 'print':
       if (msg.reset) outputLines = [];
-      outputLines.push(...msg.lines);
-      if (outputLines.length > MAX_OUTPUT_LINES) outputLines = outputLines.slice(-MAX_OUTPUT_LINES);
+      appendOutput(msg.lines);
       renderOutput();
       break;
     case 'plots':
       plots = msg.plots;
-      plotPanel.set(plots);
-      plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
+      scheduleRender('plots');
       break;
     case 'drawn':
+      // Ready means: the latest program asked for is on screen (not an earlier one).
+      if (msg.id !== host.latestLoadId) break;
       document.documentElement.dataset['ready'] = 'true';
       document.documentElement.dataset['frame'] = String(msg.frame);
       break;
     case 'export': {
+      if (exportsRequested === 0) break;
+      exportsRequested--;
       lastExport.dataset['width'] = String(msg.width);
       lastExport.dataset['height'] = String(msg.height);
-      lastExport.dataset['length'] = String(msg.dataUrl.length);
       lastExport.dataset['frame'] = String(transport.frame);
       lastExport.textContent = `${msg.width}×${msg.height}`;
-      const a = el('a', { href: msg.dataUrl, download: `kinema-${current?.slug ?? 'program'}-frame-${transport.frame}.png` });
-      document.body.append(a);
-      a.click();
-      a.remove();
+      downloadPng(msg.pixels, msg.width, msg.height, `kinema-${current?.slug ?? 'program'}-frame-${transport.frame}.png`);
       showToast(`Exported ${msg.width}×${msg.height} PNG`);
       break;
     }
@@ -344,15 +425,17 @@ function setStatus(s: 'running' | 'ok' | 'error' | 'restarted'): void {
   statusEl.textContent = { running: 'running…', ok: '✓ running', error: '✗ error', restarted: '⟲ restarted' }[s];
 }
 
-function run(options: { frame?: number } = {}): void {
+function run(options: { frame?: number; budget?: number } = {}): void {
   loads++;
   setStatus('running');
   keepRestartNotice = false;
+  delete document.documentElement.dataset['ready'];
   const id = host.load(editor.source(), {
     frame: options.frame ?? transport.frame,
     playing: wantPlaying,
     speed: Number(speed.value),
     repeat: loop.checked,
+    ...(options.budget === undefined ? {} : { budget: options.budget }),
   });
   document.documentElement.dataset['loads'] = String(loads);
   document.documentElement.dataset['loadId'] = String(id);
@@ -547,18 +630,27 @@ resetBtn.addEventListener('click', () => {
   showToast(`Reset ${current.title}`);
 });
 
-exportBtn.addEventListener('click', () => send({ type: 'export' }));
+exportBtn.addEventListener('click', () => {
+  exportsRequested++;
+  send({ type: 'export' });
+});
 
 // ---------------------------------------------------------------- start
+
+/** The share link's fault, when its program could not be opened (shown over the fallback example). */
+let linkError: string | null = null;
 
 function loadFromHash(hp: URLSearchParams): boolean {
   const code = hp.get('code');
   if (!code) return false;
-  const source = LZString.decompressFromEncodedURIComponent(code);
-  if (source === null || source === '') {
-    setError({ message: 'The link does not contain a readable program.', phase: 'syntax', line: null, column: null });
+  // Bounded: a link of a few kilobytes must not expand to megabytes in the editor.
+  const decoded = decodeSharedProgram(code);
+  if (!decoded.ok) {
+    linkError = decoded.reason;
+    setError({ message: decoded.reason, phase: 'syntax', line: null, column: null });
     return false;
   }
+  const source = decoded.source;
   current = null;
   resetBtn.disabled = true;
   renderGallery();
@@ -583,6 +675,11 @@ if (!loadFromHash(hashParams)) {
     const frame = deterministic ? Math.max(0, Math.floor(Number(frameParam)) || 0) : 0;
     // ?example=<slug>&frame=<k>: the original source at frame k, paused.
     selectExample(ex, { frame, playing: !deterministic, pushUrl: false, original: deterministic });
+  }
+  if (linkError) {
+    // The link's fault stays in view over the example shown instead, until the next run.
+    setError({ message: linkError, phase: 'syntax', line: null, column: null });
+    keepRestartNotice = true;
   }
 }
 renderTransport();

@@ -1,40 +1,137 @@
 /**
- * The editor side of the runner: the sandboxed iframe, the typed postMessage channel and the
- * watchdog. Every command must be acknowledged within {@link WATCHDOG_MS} and the runner sends a
- * heartbeat twice a second; when either stops, the iframe is torn down and a new one is started
- * with the last good program at its frame.
+ * The editor side of the runner: the sandboxed iframe, its channel and the watchdog.
+ *
+ * **Channel.** When the runner page has loaded (before any program ran in it), the editor hands
+ * it one end of a `MessageChannel`; every command and report travels over that port, and the
+ * editor listens to no `window` message at all. Every report is checked by
+ * {@link parseRunnerMessage} before anything reads it.
+ *
+ * **Navigation.** A program can navigate its own frame (`location.href = …`, a link, a reload).
+ * The iframe's second `load` event shows it: that runner is abandoned at once (its port closed,
+ * nothing more sent to it) and a fresh one is started, so the page the frame went to never
+ * receives a command or a program.
+ *
+ * **Watchdog.** Every command must be acknowledged in time ({@link WATCHDOG_MS}) and the runner
+ * sends a heartbeat twice a second. A load is built synchronously, so the runner reports each
+ * step as it begins (`progress`): the steps that run program code get {@link BUILD_MS} each, the
+ * runner's own (creating the WebGL context, compiling shaders) {@link RUNNER_STEP_MS}. When a
+ * limit passes, the iframe is torn down and a new one is started:
+ * - a load that did not finish building is retried once with {@link SLOW_BUILD_MS} when nothing
+ *   good was running yet (a slow first build is not mistaken for a hang), otherwise the last
+ *   good program is restored, playing as it was;
+ * - a hang of the live program restores it paused at its frame (playing, it would hang again).
+ * Deadlines are moved on by the editor's own timer lag, so a machine too busy to run the editor's
+ * timers on time is not taken for a hung runner.
+ *
+ * **Floods.** At most {@link MAX_MESSAGES_PER_SECOND} reports a second are read; more are dropped
+ * unread, and a runner that sends more than {@link FLOOD_MESSAGES_PER_SECOND} in a second, or
+ * breaks the schema {@link MAX_INVALID} times, is replaced like a hung one.
  * @module
  */
-import { TAG, isProtocolMessage, type Command, type FromRunner, type LoadCommand } from '../shared/protocol.js';
+import { PROGRAM_STEPS, TAG, type Command, type FromRunner, type LoadCommand } from '../shared/protocol.js';
+import { parseRunnerMessage, whyInvalid } from '../shared/validate.js';
 
-/** How long a command may wait for its acknowledgement. */
+/** How long a transport command may wait for its acknowledgement. */
 export const WATCHDOG_MS = 2000;
+/** How long a load may take to build and acknowledge, first try. */
+export const BUILD_MS = 2000;
+/** The build limit of a retried (or explicitly slow) load. */
+export const SLOW_BUILD_MS = 10_000;
+/** The limit of the runner's own heavy steps of a load (WebGL context, shader compilation). */
+export const RUNNER_STEP_MS = 30_000;
 /** How long a new runner may take to say hello (a cold dev server compiles its modules first). */
 export const HELLO_TIMEOUT_MS = 20_000;
+/** Reports read per second; the rest are dropped unread. */
+export const MAX_MESSAGES_PER_SECOND = 400;
+/** Reports per second past which the runner counts as flooding the editor and is replaced. */
+export const FLOOD_MESSAGES_PER_SECOND = 4000;
+/** Malformed reports a runner may send before it is replaced. */
+export const MAX_INVALID = 50;
+/** The loop guard's limit inside a build with {@link SLOW_BUILD_MS} (normally 1 s). */
+export const SLOW_LOOP_LIMIT_MS = 8000;
+
+const WATCH_INTERVAL_MS = 250;
+
+/** Why a runner was replaced. */
+export type RestartReason = 'hang' | 'build-timeout' | 'navigated' | 'flood' | 'invalid';
+
+/** What the host did after replacing a runner. */
+export interface Restart {
+  readonly reason: RestartReason;
+  /** The load that was in flight, if any (the likely cause). */
+  readonly pending: LoadCommand | null;
+  /**
+   * `'last-good'`: the last good program was loaded again (`playing` says how);
+   * `'retry'`: the pending load is built again with {@link SLOW_BUILD_MS};
+   * `'none'`: nothing is loaded (no good program, or the good one itself kept failing).
+   */
+  readonly restored: 'last-good' | 'retry' | 'none';
+  readonly playing: boolean;
+}
 
 /** Callbacks of a {@link RunnerHost}. */
 export interface RunnerHostEvents {
-  /** Every runner message (after the host's own bookkeeping). */
+  /** Every valid runner message of the current runner (after the host's own bookkeeping). */
   message(msg: FromRunner): void;
-  /** The runner hung and was restarted; `pending` is the load that was in flight, if any. */
-  restarted(pending: LoadCommand | null): void;
+  /** The runner was replaced. */
+  restarted(restart: Restart): void;
+}
+
+/** Options of one load. */
+export interface LoadOptions {
+  readonly frame: number;
+  readonly playing: boolean;
+  readonly speed: number;
+  readonly repeat: boolean;
+  /** Build limit in ms ({@link BUILD_MS} unless given). */
+  readonly budget?: number;
+}
+
+interface Pending {
+  sentAt: number;
+  limit: number;
+  readonly command: Command;
+}
+
+/** One runner iframe and its channel. */
+interface Runner {
+  readonly iframe: HTMLIFrameElement;
+  port: MessagePort | null;
+  loads: number;
+  ready: boolean;
+  /** Messages read in the current one-second window, and all received in it. */
+  read: number;
+  received: number;
+  windowStart: number;
+  invalid: number;
+  dead: boolean;
 }
 
 /** The runner iframe and its channel. */
 export class RunnerHost {
-  private iframe: HTMLIFrameElement | null = null;
-  private ready = false;
+  private runner: Runner | null = null;
   private queue: Command[] = [];
   private seq = 0;
-  private pending = new Map<number, { sentAt: number; command: Command }>();
+  private pending = new Map<number, Pending>();
   private lastBeat = 0;
+  private lastWatch = 0;
   private lastGood: LoadCommand | null = null;
   private inFlight: LoadCommand | null = null;
+  /** Build limit of each load id sent. */
+  private budgets = new Map<number, number>();
   /** Latest known frame and play state, for restarts. */
   private frame = 0;
+  private playing = false;
   private loadId = 0;
+  /** Restarts in a row caused by the last good program itself (not by an edit). */
+  private goodFailures = 0;
   /** Times restarted (for the UI and tests). */
   restarts = 0;
+  /** Reports dropped unread (over the rate) and dropped as malformed, over all runners. */
+  dropped = 0;
+  rejected = 0;
+  /** The last malformed report's fault (for the console and tests). */
+  lastRejection: string | null = null;
   /** Whether any runner ever said hello. */
   private everReady = false;
   /** Load the runner from the editor's own site (the isolated site did not load). */
@@ -49,40 +146,58 @@ export class RunnerHost {
     private readonly url: (n: number, sameSite: boolean) => string,
     private readonly events: RunnerHostEvents,
   ) {
-    window.addEventListener('message', (e: MessageEvent<unknown>) => this.onMessage(e));
     document.addEventListener('visibilitychange', () => {
       // Timers in a hidden tab are throttled: do not mistake that for a hang.
-      this.lastBeat = performance.now();
-      for (const p of this.pending.values()) p.sentAt = performance.now();
+      this.shiftDeadlines(Infinity);
     });
-    setInterval(() => this.watch(), 250);
+    this.lastWatch = performance.now();
+    setInterval(() => this.watch(), WATCH_INTERVAL_MS);
     this.start();
   }
 
   /** The iframe element. */
   get element(): HTMLIFrameElement | null {
-    return this.iframe;
+    return this.runner?.iframe ?? null;
   }
 
   /** Sends a command (queued until the runner said hello). */
   send(command: Command): void {
-    if (!this.ready) {
+    const r = this.runner;
+    if (!r || !r.ready || !r.port) {
       // Only the newest load matters; transport commands before hello are replayed in order.
       if (command.type === 'load') this.queue = this.queue.filter((c) => c.type !== 'load');
       this.queue.push(command);
       return;
     }
     const seq = ++this.seq;
-    this.pending.set(seq, { sentAt: performance.now(), command });
+    const limit = command.type === 'load' ? (this.budgets.get(command.id) ?? BUILD_MS) : WATCHDOG_MS;
+    this.pending.set(seq, { sentAt: performance.now(), limit, command });
     if (command.type === 'load') this.inFlight = command;
-    this.iframe?.contentWindow?.postMessage({ ...command, kinema: TAG, seq }, '*');
+    r.port.postMessage({ ...command, kinema: TAG, seq });
   }
 
   /** Loads a program; returns its id. */
-  load(source: string, options: { frame: number; playing: boolean; speed: number; repeat: boolean }): number {
+  load(source: string, options: LoadOptions): number {
     const id = ++this.loadId;
-    this.send({ type: 'load', id, source, ...options });
+    const budget = options.budget ?? BUILD_MS;
+    this.budgets.set(id, budget);
+    this.goodFailures = 0;
+    this.send({
+      type: 'load',
+      id,
+      source,
+      frame: options.frame,
+      playing: options.playing,
+      speed: options.speed,
+      repeat: options.repeat,
+      loopLimitMs: budget > BUILD_MS ? SLOW_LOOP_LIMIT_MS : 0,
+    });
     return id;
+  }
+
+  /** The id of the newest load asked for (by the editor, or by a restart). */
+  get latestLoadId(): number {
+    return this.loadId;
   }
 
   /** Notes the current frame (from state reports), for restarts. */
@@ -91,76 +206,186 @@ export class RunnerHost {
   }
 
   private start(): void {
-    this.iframe?.remove();
-    this.ready = false;
+    if (this.runner) this.abandon(this.runner);
     this.pending.clear();
     const iframe = document.createElement('iframe');
     // allow-scripts without allow-same-origin: the program gets an opaque origin, so it cannot
-    // reach the editor's DOM, cookies or localStorage.
+    // reach the editor's DOM, cookies or localStorage; no allow-popups, allow-top-navigation,
+    // allow-forms or allow-modals: it cannot open windows, navigate the editor or submit forms.
     iframe.setAttribute('sandbox', 'allow-scripts');
     iframe.setAttribute('data-testid', 'runner');
     iframe.setAttribute('title', 'Program output');
+    iframe.setAttribute('referrerpolicy', 'no-referrer');
     iframe.width = '640';
     iframe.height = '400';
+    const r: Runner = { iframe, port: null, loads: 0, ready: false, read: 0, received: 0, windowStart: performance.now(), invalid: 0, dead: false };
+    iframe.addEventListener('load', () => this.onFrameLoad(r));
     iframe.src = this.url(this.restarts, this.sameSite);
-    this.iframe = iframe;
+    this.runner = r;
     this.lastBeat = performance.now();
+    document.documentElement.dataset['runnerGeneration'] = String(this.restarts);
     this.container.append(iframe);
   }
 
-  private onMessage(e: MessageEvent<unknown>): void {
-    if (!this.iframe || e.source !== this.iframe.contentWindow || !isProtocolMessage(e.data)) return;
-    const msg = e.data as FromRunner;
-    this.lastBeat = performance.now();
+  /** Stops talking to `r` for good. */
+  private abandon(r: Runner): void {
+    r.dead = true;
+    if (r.port) {
+      r.port.onmessage = null;
+      r.port.close();
+      r.port = null;
+    }
+    r.iframe.remove();
+  }
+
+  private onFrameLoad(r: Runner): void {
+    if (r.dead || r !== this.runner) return;
+    r.loads++;
+    if (r.loads > 1) {
+      // The frame navigated (the program went elsewhere or reloaded): it gets nothing more.
+      this.replace('navigated');
+      return;
+    }
+    const channel = new MessageChannel();
+    r.port = channel.port1;
+    channel.port1.onmessage = (e: MessageEvent<unknown>) => this.onPortMessage(r, e);
+    // The one window message: no program has run in the frame yet, so this is the runner page.
+    r.iframe.contentWindow?.postMessage({ kinema: TAG, type: 'connect' }, '*', [channel.port2]);
+  }
+
+  private onPortMessage(r: Runner, e: MessageEvent<unknown>): void {
+    if (r.dead || r !== this.runner) return;
+    const now = performance.now();
+    if (now - r.windowStart >= 1000) {
+      r.windowStart = now;
+      r.read = 0;
+      r.received = 0;
+    }
+    r.received++;
+    if (r.received > FLOOD_MESSAGES_PER_SECOND) {
+      this.replace('flood');
+      return;
+    }
+    if (r.read >= MAX_MESSAGES_PER_SECOND) {
+      // Dropped without reading `e.data`: the browser does not even deserialise it.
+      this.dropped++;
+      return;
+    }
+    r.read++;
+    const data = e.data;
+    const msg = parseRunnerMessage(data);
+    if (!msg) {
+      this.rejected++;
+      this.lastRejection = whyInvalid(data);
+      document.documentElement.dataset['rejected'] = String(this.rejected);
+      if (++r.invalid > MAX_INVALID) this.replace('invalid');
+      return;
+    }
+    this.lastBeat = now;
     switch (msg.type) {
       case 'hello': {
-        this.ready = true;
+        if (r.ready) return;
+        r.ready = true;
         this.everReady = true;
         const queued = this.queue;
         this.queue = [];
         for (const c of queued) this.send(c);
         break;
       }
-      case 'ack':
+      case 'ack': {
+        const done = this.pending.get(msg.seq);
         this.pending.delete(msg.seq);
+        // Commands queued behind a load waited for it: their time starts now.
+        if (done?.command.type === 'load') for (const p of this.pending.values()) p.sentAt = now;
+        break;
+      }
+      case 'progress':
+        for (const p of this.pending.values()) {
+          if (p.command.type !== 'load' || p.command.id !== msg.id) continue;
+          p.sentAt = now;
+          p.limit = PROGRAM_STEPS.includes(msg.step) ? (this.budgets.get(msg.id) ?? BUILD_MS) : RUNNER_STEP_MS;
+        }
         break;
       case 'loaded':
         if (this.inFlight?.id === msg.id) {
-          if (msg.ok) this.lastGood = this.inFlight;
+          if (msg.ok) {
+            this.lastGood = this.inFlight;
+            this.playing = this.inFlight.playing;
+          }
           this.inFlight = null;
         }
         break;
       case 'state':
         this.frame = msg.state.frame;
+        this.playing = msg.state.playing;
         break;
     }
     this.events.message(msg);
   }
 
-  private watch(): void {
-    if (document.hidden || !this.iframe) return;
+  /** Moves every deadline on by `ms` (all of them to now for `Infinity`). */
+  private shiftDeadlines(ms: number): void {
     const now = performance.now();
-    let hung = this.ready && now - this.lastBeat > WATCHDOG_MS + 500;
-    for (const p of this.pending.values()) if (now - p.sentAt > WATCHDOG_MS) hung = true;
+    this.lastBeat = ms === Infinity ? now : Math.min(now, this.lastBeat + ms);
+    for (const p of this.pending.values()) p.sentAt = ms === Infinity ? now : Math.min(now, p.sentAt + ms);
+  }
+
+  private watch(): void {
+    const now = performance.now();
+    // A late tick means the editor itself was kept from running: the runner was too.
+    const lag = now - this.lastWatch - WATCH_INTERVAL_MS;
+    this.lastWatch = now;
+    if (lag > 50) this.shiftDeadlines(lag);
+    const r = this.runner;
+    if (document.hidden || !r) return;
+    // While a load builds (synchronously) the runner sends no heartbeat and answers nothing else:
+    // the limits of its steps stand in for both.
+    const pending = [...this.pending.values()];
+    const building = pending.filter((p) => p.command.type === 'load');
+    let late = (building.length > 0 ? building : pending).some((p) => now - p.sentAt > p.limit);
+    if (r.ready && building.length === 0 && now - this.lastBeat > WATCHDOG_MS + 500) late = true;
     // A runner that never says hello (a crash while starting, or a host name the browser does not
     // resolve) counts as hung too; if none ever did, fall back to the editor's own site.
-    if (!this.ready && now - this.lastBeat > HELLO_TIMEOUT_MS) {
-      hung = true;
+    if (!r.ready && now - this.lastBeat > HELLO_TIMEOUT_MS) {
+      late = true;
       if (!this.everReady) this.sameSite = true;
     }
-    if (!hung) return;
+    if (late) this.replace(this.inFlight && r.ready ? 'build-timeout' : 'hang');
+  }
+
+  /** Replaces the current runner and decides what the new one runs. */
+  private replace(reason: RestartReason): void {
+    const neverStarted = !this.runner?.ready;
     const pendingLoad = this.inFlight;
-    const neverStarted = !this.ready;
     this.inFlight = null;
     this.restarts++;
     // Commands queued for a runner that never started are still wanted by the next one.
     if (!neverStarted) this.queue = [];
     this.start();
-    if (neverStarted) return;
-    if (this.lastGood) {
-      // The last good program, at its frame, paused (if it was what hung, it must not hang again at once).
-      this.send({ ...this.lastGood, id: ++this.loadId, frame: this.frame, playing: false });
+    if (neverStarted && reason === 'hang') return;
+    let restored: Restart['restored'] = 'none';
+    let playing = false;
+    const retryable = pendingLoad && (this.budgets.get(pendingLoad.id) ?? BUILD_MS) < SLOW_BUILD_MS;
+    if (pendingLoad && !this.lastGood && retryable && reason === 'build-timeout') {
+      // Nothing good to fall back on: perhaps the build is just slow. Once more, with time.
+      const id = ++this.loadId;
+      this.budgets.set(id, SLOW_BUILD_MS);
+      this.send({ ...pendingLoad, id, loopLimitMs: SLOW_LOOP_LIMIT_MS });
+      restored = 'retry';
+      playing = pendingLoad.playing;
+    } else if (this.lastGood) {
+      // The edit in flight was the likely cause: the last good program plays on as it did. When
+      // nothing was in flight the good program itself failed: it comes back paused, and after it
+      // failed twice in a row it does not come back at all.
+      if (!pendingLoad) this.goodFailures++;
+      if (this.goodFailures <= 1) {
+        playing = pendingLoad ? this.playing : false;
+        const id = ++this.loadId;
+        this.budgets.set(id, SLOW_BUILD_MS);
+        this.send({ ...this.lastGood, id, frame: this.frame, playing, loopLimitMs: 0 });
+        restored = 'last-good';
+      }
     }
-    this.events.restarted(pendingLoad);
+    this.events.restarted({ reason, pending: pendingLoad, restored, playing });
   }
 }

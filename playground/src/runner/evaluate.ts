@@ -16,10 +16,16 @@ export const PROGRAM_URL = 'kinema-program.ts';
 /** How long one task may spend inside guarded loops before the guard stops it. */
 export const LOOP_LIMIT_MS = 1000;
 
+let loopLimit = LOOP_LIMIT_MS;
+/** Sets the loop guard's limit (`null`: back to {@link LOOP_LIMIT_MS}), e.g. for a build allowed to be slow. */
+export function setLoopLimit(ms: number | null): void {
+  loopLimit = ms ?? LOOP_LIMIT_MS;
+}
+
 /** Thrown by the loop guard. */
 export class EndlessLoopError extends Error {
   constructor(readonly line: number) {
-    super(`The loop at line ${line} ran for more than ${LOOP_LIMIT_MS / 1000} s without finishing (an endless loop?), so it was stopped`);
+    super(`The loop at line ${line} ran for more than ${loopLimit / 1000} s without finishing (an endless loop?), so it was stopped`);
     this.name = 'EndlessLoopError';
   }
 }
@@ -35,7 +41,8 @@ export class ProgramFailure extends Error {
 let armedAt = -1;
 /**
  * The loop guard: the first guarded iteration of a task notes the time and queues a microtask that
- * disarms it when the task ends; an iteration more than {@link LOOP_LIMIT_MS} after that throws.
+ * disarms it when the task ends; an iteration more than the limit ({@link LOOP_LIMIT_MS} unless
+ * {@link setLoopLimit} says otherwise) after that throws.
  * A synchronous endless loop never reaches the microtask, so it is stopped.
  */
 export function loopGuard(line: number): true {
@@ -45,7 +52,7 @@ export function loopGuard(line: number): true {
     queueMicrotask(() => {
       armedAt = -1;
     });
-  } else if (now - armedAt > LOOP_LIMIT_MS) {
+  } else if (now - armedAt > loopLimit) {
     throw new EndlessLoopError(line);
   }
   return true;

@@ -15,8 +15,8 @@ import type { FrameTime, Player, Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 import * as teapot from 'three/addons/geometries/TeapotGeometry.js';
 import { exampleBySlug } from '../shared/examples.js';
-import { TAG, isProtocolMessage, type FromRunnerBody, type LoadCommand, type PlotData, type ProgramError, type ToRunner, type TransportState } from '../shared/protocol.js';
-import { ProgramFailure, evaluate, messageOf, toProgramError, transpile } from './evaluate.js';
+import { LIMITS, TAG, isProtocolMessage, type FromRunnerBody, type LoadCommand, type LoadStep, type PlotData, type ProgramError, type ToRunner, type TransportState } from '../shared/protocol.js';
+import { ProgramFailure, evaluate, messageOf, setLoopLimit, toProgramError, transpile } from './evaluate.js';
 import { samplePlot } from './plots.js';
 import { Scope, currentScope, installScopes, native, setCurrentScope } from './scope.js';
 
@@ -29,8 +29,32 @@ export const HEIGHT = 400;
 const embedded = window.parent !== window;
 const stageEl = document.getElementById('stage') as HTMLDivElement;
 
-function post(body: FromRunnerBody): void {
-  if (embedded) window.parent.postMessage({ ...body, kinema: TAG }, '*');
+/** The channel to the editor, handed over once by its `connect` message. */
+let port: MessagePort | null = null;
+// Captured before any program runs: a program that patches MessagePort cannot see our reports.
+const nativePost = MessagePort.prototype.postMessage as (this: MessagePort, message: unknown, transfer: Transferable[]) => void;
+
+function post(body: FromRunnerBody, transfer: Transferable[] = []): void {
+  if (port) nativePost.call(port, { ...body, kinema: TAG }, transfer);
+}
+
+/** `text` cut to `max` characters. */
+function clip(text: string, max: number = LIMITS.line): string {
+  return text.length > max ? `${text.slice(0, max - 1)}…` : text;
+}
+
+/** The last {@link LIMITS.printLines} of `lines`, each clipped, with a note of what was left out. */
+function clipLines(lines: readonly string[]): string[] {
+  const keep = LIMITS.printLines - 1;
+  const start = Math.max(0, lines.length - keep);
+  const out: string[] = start > 0 ? [`… ${start} earlier lines not shown`] : [];
+  for (let i = start; i < lines.length; i++) out.push(clip(lines[i] as string));
+  return out;
+}
+
+/** A program error with its message within the protocol's limit. */
+function clipError(e: ProgramError): ProgramError {
+  return { ...e, message: clip(e.message) };
 }
 
 interface PlotRequest {
@@ -55,26 +79,49 @@ interface Live {
 
 let live: Live | null = null;
 
-// Print lines are batched: an instantaneous run can print thousands in one task.
+/**
+ * Print lines are batched and throttled: at most one `print` report every
+ * {@link PRINT_INTERVAL_MS}, with the latest {@link LIMITS.printLines} lines; lines printed in
+ * between beyond that are counted, not kept (a program printing 10^4 lines a frame costs the
+ * editor one small message per interval).
+ */
+const PRINT_INTERVAL_MS = 100;
 let printQueue: string[] = [];
+let printDropped = 0;
 let printReset = false;
 let printScheduled = false;
+let lastPrint = -Infinity;
 function queuePrint(lines: readonly string[], reset: boolean): void {
   if (reset) {
     printQueue = [];
+    printDropped = 0;
     printReset = true;
   }
-  printQueue.push(...lines);
+  const keep = LIMITS.printLines - 1;
+  const start = Math.max(0, lines.length - keep);
+  printDropped += start;
+  for (let i = start; i < lines.length; i++) printQueue.push(lines[i] as string);
+  // Trimmed when twice the limit: amortised O(1) per line.
+  if (printQueue.length > 2 * keep) {
+    printDropped += printQueue.length - keep;
+    printQueue = printQueue.slice(printQueue.length - keep);
+  }
   if (printScheduled) return;
   printScheduled = true;
-  native.setTimeout(() => {
-    printScheduled = false;
-    const lines = printQueue;
-    const r = printReset;
-    printQueue = [];
-    printReset = false;
-    post({ type: 'print', lines, reset: r });
-  }, 0);
+  native.setTimeout(flushPrint, Math.max(0, lastPrint + PRINT_INTERVAL_MS - performance.now()));
+}
+function flushPrint(): void {
+  printScheduled = false;
+  lastPrint = performance.now();
+  const start = Math.max(0, printQueue.length - (LIMITS.printLines - 1));
+  const dropped = printDropped + start;
+  const lines: string[] = dropped > 0 ? [`… ${dropped} lines not shown (output is limited to ${LIMITS.printLines} lines every ${PRINT_INTERVAL_MS} ms)`] : [];
+  for (let i = start; i < printQueue.length; i++) lines.push(clip(printQueue[i] as string));
+  const r = printReset;
+  printQueue = [];
+  printDropped = 0;
+  printReset = false;
+  post({ type: 'print', lines, reset: r });
 }
 
 /** While a program builds, its console output is kept with its print lines. */
@@ -141,12 +188,24 @@ function samplePlots(l: Live): void {
       continue;
     }
     try {
-      out.push(samplePlot(p.name, p.stream, base, p.base === undefined || p.base === runBase));
+      out.push(clipPlot(samplePlot(p.name, p.stream, base, p.base === undefined || p.base === runBase)));
     } catch (err) {
-      out.push({ name: p.name, length: 0, index: [], series: [], sameBase: false, note: `not plotted: ${messageOf(err)}` });
+      out.push({ name: clip(p.name), length: 0, index: [], series: [], sameBase: false, note: clip(`not plotted: ${messageOf(err)}`) });
     }
   }
-  post({ type: 'plots', plots: out });
+  post({ type: 'plots', plots: out.slice(0, LIMITS.plots) });
+}
+
+/** A plot within the protocol's limits (names and notes clipped, at most {@link LIMITS.series} series). */
+function clipPlot(p: PlotData): PlotData {
+  const extra = p.series.length - LIMITS.series;
+  const note = extra > 0 ? `${p.note ? `${p.note}; ` : ''}the first ${LIMITS.series} of ${p.series.length} components` : p.note;
+  return {
+    ...p,
+    name: clip(p.name),
+    series: p.series.slice(0, LIMITS.series).map((s) => ({ label: clip(s.label), values: s.values })),
+    note: note === null ? null : clip(note),
+  };
 }
 
 function disposeLive(l: Live): void {
@@ -170,7 +229,7 @@ function afterTwoFrames(fn: () => void): void {
 }
 
 function fail(id: number, error: ProgramError, output: readonly string[]): void {
-  post({ type: 'loaded', id, ok: false, error, output });
+  post({ type: 'loaded', id, ok: false, error: clipError(error), output: clipLines(output) });
   if (!embedded) showFatal(`${error.line !== null ? `line ${error.line}: ` : ''}${error.message}`);
 }
 
@@ -235,8 +294,14 @@ function load(cmd: LoadCommand): boolean {
   const scope = new Scope();
   const outerScope = currentScope();
   setCurrentScope(scope);
+  setLoopLimit(cmd.loopLimitMs > 0 ? cmd.loopLimitMs : null);
+  // Each step is reported as it begins (delivered at once, though this task runs on), so the
+  // editor's watchdog can tell the runner's own slow work from a program that hangs.
+  const step = (s: LoadStep): void => post({ type: 'progress', id: cmd.id, step: s });
   try {
+    step('transpile');
     const code = transpile(cmd.source);
+    step('module');
     const mod = evaluate(code, modules, plotGlobal);
     const fps = mod['fps'] ?? 30;
     if (typeof fps !== 'number' || !Number.isFinite(fps) || fps <= 0) {
@@ -251,6 +316,7 @@ function load(cmd: LoadCommand): boolean {
         column: null,
       });
     }
+    step('stage');
     const canvas = document.createElement('canvas');
     canvas.width = WIDTH;
     canvas.height = HEIGHT;
@@ -296,6 +362,7 @@ function load(cmd: LoadCommand): boolean {
     const programStage = new Proxy(realStage, {
       get: (target, key) => (key === 'time' ? time : Reflect.get(target, key)),
     });
+    step('build');
     try {
       result = (main as (s: Stage) => unknown)(programStage);
     } catch (err) {
@@ -305,6 +372,16 @@ function load(cmd: LoadCommand): boolean {
       result.catch(() => {});
       throw new ProgramFailure({ message: 'The default function must return a Player, a RunHandle or nothing, not a Promise', phase: 'build', line: null, column: null });
     }
+    if (shownForTests.scene && shownForTests.camera) {
+      // Shaders of what the program shows compile now, in a step of the runner's own.
+      step('compile');
+      try {
+        stage.renderer.compile(shownForTests.scene, shownForTests.camera);
+      } catch (err) {
+        throw new ProgramFailure(toProgramError(err, 'first-frame'));
+      }
+    }
+    step('first-frame');
     const player = isPlayer(result) ? result : stage.player;
     try {
       if (player && player.length > 0) {
@@ -343,6 +420,7 @@ function load(cmd: LoadCommand): boolean {
     return false;
   } finally {
     buildSink = null;
+    setLoopLimit(null);
     setCurrentScope(outerScope);
   }
 
@@ -381,7 +459,7 @@ function reportRuntimeError(err: unknown): void {
       : toProgramError(err, 'frame');
   // A frame that throws would throw again on every display frame: stop there.
   live.player?.pause();
-  post({ type: 'error', error });
+  post({ type: 'error', error: clipError(error) });
   reportState();
 }
 
@@ -425,10 +503,20 @@ function handle(msg: ToRunner): void {
       if (p) p.repeat = msg.value;
       break;
     case 'export': {
-      const canvas = live?.canvas;
-      if (canvas) {
-        live?.stage.render();
-        post({ type: 'export', seq: msg.seq, dataUrl: canvas.toDataURL('image/png'), width: canvas.width, height: canvas.height });
+      // Pixels, not a file: the editor encodes the PNG itself.
+      const l = live;
+      if (l) {
+        l.stage.render();
+        const { width, height } = l.canvas;
+        const copy = document.createElement('canvas');
+        copy.width = width;
+        copy.height = height;
+        const ctx = copy.getContext('2d');
+        if (ctx) {
+          ctx.drawImage(l.canvas, 0, 0);
+          const pixels = ctx.getImageData(0, 0, width, height).data.buffer;
+          post({ type: 'export', seq: msg.seq, width, height, pixels }, [pixels]);
+        }
       }
       break;
     }
@@ -446,23 +534,33 @@ function probeStorage(): string {
   }
 }
 
+function onCommand(e: MessageEvent<unknown>): void {
+  if (!isProtocolMessage(e.data)) return;
+  const msg = e.data as ToRunner;
+  try {
+    handle(msg);
+  } catch (err) {
+    // Transport calls on a program's player can run its actions, which may throw.
+    reportRuntimeError(err);
+  } finally {
+    post({ type: 'ack', seq: msg.seq });
+    if (msg.type !== 'load' && msg.type !== 'export' && msg.type !== 'ping') reportState();
+  }
+}
+
 if (embedded) {
-  window.addEventListener('message', (e: MessageEvent<unknown>) => {
-    if (e.source !== window.parent || !isProtocolMessage(e.data)) return;
-    const msg = e.data as ToRunner;
-    try {
-      handle(msg);
-    } catch (err) {
-      // Transport calls on a program's player can run its actions, which may throw.
-      reportRuntimeError(err);
-    } finally {
-      post({ type: 'ack', seq: msg.seq });
-      if (msg.type !== 'load' && msg.type !== 'export' && msg.type !== 'ping') reportState();
-    }
-  });
-  native.setInterval(() => post({ type: 'heartbeat' }), 500);
-  post({ type: 'probe', localStorage: probeStorage() });
-  post({ type: 'hello' });
+  // The editor hands over the channel once, after this page loaded and before any program ran.
+  const connect = (e: MessageEvent<unknown>): void => {
+    const p = e.ports[0];
+    if (port || e.source !== window.parent || !p || !isProtocolMessage(e.data) || e.data.type !== 'connect') return;
+    window.removeEventListener('message', connect);
+    port = p;
+    port.onmessage = onCommand;
+    native.setInterval(() => post({ type: 'heartbeat' }), 500);
+    post({ type: 'probe', localStorage: probeStorage() });
+    post({ type: 'hello' });
+  };
+  window.addEventListener('message', connect);
 } else {
   // Standalone: runner.html?example=<slug>&frame=<k>[&play=1].
   const params = new URLSearchParams(location.search);
@@ -470,5 +568,5 @@ if (embedded) {
   const frame = Number(params.get('frame') ?? '0');
   const example = exampleBySlug(slug);
   if (!example) showFatal(`No example '${slug}'.`);
-  else load({ type: 'load', id: 1, source: example.source, frame: Number.isFinite(frame) ? frame : 0, playing: params.get('play') === '1', speed: 1, repeat: true });
+  else load({ type: 'load', id: 1, source: example.source, frame: Number.isFinite(frame) ? frame : 0, playing: params.get('play') === '1', speed: 1, repeat: true, loopLimitMs: 0 });
 }

@@ -1,15 +1,48 @@
 /**
  * The postMessage protocol between the editor page and the sandboxed runner iframe.
  *
+ * The channel is a `MessagePort` handed to the runner once, when its page has loaded and before
+ * any program ran ({@link ConnectMessage}); nothing else travels over `window.postMessage`, so a
+ * page the runner frame is navigated to never receives a command. The editor treats everything
+ * that arrives on the port as untrusted: `validate.ts` checks each message against the schema
+ * below (types, sizes, enums) and builds a fresh object from the fields it knows.
+ *
  * The editor sends commands, each with a sequence number `seq`; the runner acknowledges every
  * command (`ack`) as soon as it has handled it and sends a `heartbeat` twice a second, so the
  * editor can tell a hung runner (an endless loop) from a busy one. Every message carries
- * `kinema: 1` so stray messages (extensions, devtools) are ignored.
+ * `kinema: 1`.
  * @module
  */
 
 /** Marker carried by every protocol message. */
 export const TAG = 1;
+
+/** The one message sent over `window.postMessage`: it transfers the runner's end of the channel. */
+export interface ConnectMessage {
+  readonly kinema: typeof TAG;
+  readonly type: 'connect';
+}
+
+/**
+ * Size limits of runner messages. The runner keeps within them (it truncates and batches); the
+ * editor drops any message beyond them.
+ */
+export const LIMITS = {
+  /** Characters of one output line, of an error message, of a plot name or note. */
+  line: 2000,
+  /** Lines in one `print` message, and in the output of a failed load. */
+  printLines: 1000,
+  /** Plots in one `plots` message. */
+  plots: 32,
+  /** Series in one plot. */
+  series: 16,
+  /** Samples in one plot series (and in its index). */
+  samples: 4096,
+  /** Width or height of an exported frame, in pixels. */
+  exportSide: 8192,
+  /** Bytes of one exported frame (RGBA). */
+  exportBytes: 64 * 1024 * 1024,
+} as const;
 
 /** Where an evaluation failed. */
 export type ErrorPhase = 'syntax' | 'module' | 'build' | 'first-frame' | 'frame' | 'loop' | 'timeout';
@@ -37,6 +70,18 @@ export interface PlotData {
   readonly note: string | null;
 }
 
+/**
+ * Steps of building a load, reported as each begins. The editor's watchdog gives each step its own
+ * limit: the steps that run the program's code (`module`, `build`, `first-frame`) get the short
+ * build limit, the runner's own heavy steps (`transpile`, `stage`: creating the WebGL context,
+ * `compile`: compiling the shown scene's shaders) a long one, so a slow machine is not taken for a
+ * hung program.
+ */
+export type LoadStep = 'transpile' | 'module' | 'stage' | 'build' | 'compile' | 'first-frame';
+
+/** The steps that run program code. */
+export const PROGRAM_STEPS: readonly LoadStep[] = ['module', 'build', 'first-frame'];
+
 /** What the runner's transport is doing. */
 export interface TransportState {
   readonly frame: number;
@@ -59,6 +104,8 @@ export interface LoadCommand {
   readonly playing: boolean;
   readonly speed: number;
   readonly repeat: boolean;
+  /** The loop guard's limit while this program builds, in ms (0: the normal limit). */
+  readonly loopLimitMs: number;
 }
 
 /** Commands of the editor page (without their sequence number). */
@@ -82,6 +129,7 @@ export type FromRunnerBody =
   | { readonly type: 'hello' }
   | { readonly type: 'ack'; readonly seq: number }
   | { readonly type: 'heartbeat' }
+  | { readonly type: 'progress'; readonly id: number; readonly step: LoadStep }
   | { readonly type: 'state'; readonly state: TransportState }
   | { readonly type: 'loaded'; readonly id: number; readonly ok: true }
   | { readonly type: 'loaded'; readonly id: number; readonly ok: false; readonly error: ProgramError; readonly output: readonly string[] }
@@ -89,13 +137,14 @@ export type FromRunnerBody =
   | { readonly type: 'print'; readonly lines: readonly string[]; readonly reset: boolean }
   | { readonly type: 'plots'; readonly plots: readonly PlotData[] }
   | { readonly type: 'drawn'; readonly id: number; readonly frame: number }
-  | { readonly type: 'export'; readonly seq: number; readonly dataUrl: string; readonly width: number; readonly height: number }
+  /** The canvas as RGBA pixels, rows top to bottom (`width * height * 4` bytes); the editor encodes the PNG. */
+  | { readonly type: 'export'; readonly seq: number; readonly width: number; readonly height: number; readonly pixels: ArrayBuffer }
   | { readonly type: 'probe'; readonly localStorage: string };
 
 /** A runner message as sent. */
 export type FromRunner = FromRunnerBody & { readonly kinema: typeof TAG };
 
-/** `true` when `data` looks like a protocol message. */
+/** `true` when `data` looks like a protocol message (the runner's check of the editor's commands). */
 export function isProtocolMessage(data: unknown): data is { kinema: typeof TAG; type: string } {
   return typeof data === 'object' && data !== null && (data as { kinema?: unknown }).kinema === TAG && typeof (data as { type?: unknown }).type === 'string';
 }
