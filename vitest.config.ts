@@ -36,8 +36,8 @@ export default defineConfig({
           globalSetup: ['tests/e2e/setup.ts'],
           // One browser per file; files run one at a time (2 cores, software WebGL).
           fileParallelism: false,
-          testTimeout: 120_000,
-          hookTimeout: 180_000,
+          testTimeout: 240_000,
+          hookTimeout: 300_000,
         },
       },
     ],

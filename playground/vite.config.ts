@@ -24,6 +24,7 @@ const localOrigin = /^https?:\/\/(?:localhost|127\.0\.0\.1|\[::1\])(?::\d+)?$/;
  */
 function contentSecurityPolicy(): Plugin {
   const runnerUrl = process.env['VITE_RUNNER_URL'];
+  // Only the dev server (configureServer) relaxes the runner's connect-src for its hot reload.
   let dev = false;
   const forPath = (path: string): string | null => {
     const page = path.split('?')[0] ?? '';
@@ -38,10 +39,8 @@ function contentSecurityPolicy(): Plugin {
   };
   return {
     name: 'kinema-csp',
-    configResolved(config) {
-      dev = config.command === 'serve' && !config.isProduction;
-    },
     configureServer(server) {
+      dev = true;
       server.middlewares.use(headers);
     },
     configurePreviewServer(server) {

@@ -25,7 +25,7 @@ import {
   zip,
   type Vec3,
 } from '@kinema/core';
-import { gotoReady, launchBrowser, openPage, screenshotCanvas } from './helpers.js';
+import { gotoReady, launchBrowser, openPage, screenshotCanvas, EVENT_TIMEOUT } from './helpers.js';
 import { PNG } from 'pngjs';
 
 const base = inject('playgroundUrl');
@@ -222,7 +222,7 @@ describe('SceneInteraction (§11.6)', () => {
         const d = ctx.getImageData(0, 0, 1, 1).data;
         return Math.abs((d[0] ?? 0) - (c[0] ?? 0)) + Math.abs((d[1] ?? 0) - (c[1] ?? 0)) + Math.abs((d[2] ?? 0) - (c[2] ?? 0)) > 30;
       },
-      { timeout: 30_000, polling: 50 },
+      { timeout: EVENT_TIMEOUT, polling: 50 },
       colourBefore,
     );
     const colourAfter = await corner(page);

@@ -8,7 +8,7 @@ import { mkdirSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { afterAll, beforeAll, beforeEach, describe, expect, inject, it } from 'vitest';
 import type { Browser, Frame, Page } from 'puppeteer';
-import { canvasPixels, compareImages, gotoReady, launchBrowser, openPage, OUTPUT_DIR, pngSize } from './helpers.js';
+import { canvasPixels, compareImages, gotoReady, launchBrowser, openPage, OUTPUT_DIR, pngSize, EVENT_TIMEOUT } from './helpers.js';
 import { exampleSlugs } from './examples.js';
 
 const base = inject('playgroundUrl');
@@ -52,7 +52,7 @@ const PLOT_LINE = PROGRAM.split('\n').findIndex((line) => line.includes("plot('s
 
 /** The runner iframe's frame (re-queried: a restart replaces the iframe). */
 async function runner(target: Page): Promise<Frame> {
-  const handle = await target.waitForSelector('[data-testid="runner"]', { timeout: 30_000 });
+  const handle = await target.waitForSelector('[data-testid="runner"]', { timeout: EVENT_TIMEOUT });
   const frame = await handle?.contentFrame();
   if (!frame) throw new Error('runner: the iframe has no frame');
   return frame;
@@ -68,7 +68,7 @@ async function clearFlags(target: Page): Promise<void> {
 
 /** Waits until the last load failed (the runner reported an error). */
 async function waitLoadError(target: Page): Promise<void> {
-  await target.waitForFunction(() => document.documentElement.dataset.lastLoad === 'error', { timeout: 30_000, polling: 50 });
+  await target.waitForFunction(() => document.documentElement.dataset.lastLoad === 'error', { timeout: EVENT_TIMEOUT, polling: 50 });
 }
 
 /** Replaces the whole document, as a paste does (no auto-indent, no bracket closing). */
@@ -114,7 +114,7 @@ interface KinemaWindow {
 
 /** Waits for the ready flag after {@link clearFlags}. */
 async function gotoReadyAgain(target: Page): Promise<void> {
-  await target.waitForFunction(() => document.documentElement.dataset.ready === 'true', { timeout: 60_000, polling: 50 });
+  await target.waitForFunction(() => document.documentElement.dataset.ready === 'true', { timeout: EVENT_TIMEOUT, polling: 50 });
 }
 
 describe('editor page', () => {
@@ -154,7 +154,7 @@ describe('editor page', () => {
     const marked = await page
       .waitForFunction(
         (line: number) => document.querySelectorAll('[data-testid="editor"] .cm-line')[line - 1]?.querySelector('.cm-lintRange-error') != null,
-        { timeout: 30_000, polling: 50 },
+        { timeout: EVENT_TIMEOUT, polling: 50 },
         PLOT_LINE,
       )
       .then(
@@ -175,7 +175,7 @@ describe('editor page', () => {
     await page.keyboard.press('Backspace');
     await gotoReadyAgain(page);
     await page.waitForFunction(() => (document.querySelector('[data-testid="error-panel"]') as HTMLElement).innerText.trim() === '', {
-      timeout: 30_000,
+      timeout: EVENT_TIMEOUT,
       polling: 50,
     });
     expect(await editorText(page)).toBe(PROGRAM);
@@ -191,7 +191,7 @@ describe('editor page', () => {
     // the silent runner with the last good program.
     await page.waitForFunction(
       () => document.documentElement.dataset.lastLoad === 'error' || Number(document.documentElement.dataset.restarts ?? '0') >= 1,
-      { timeout: 30_000, polling: 100 },
+      { timeout: EVENT_TIMEOUT, polling: 100 },
     );
     if (Number(await page.evaluate(() => document.documentElement.dataset.restarts ?? '0')) >= 1) await gotoReadyAgain(page);
     const panel = await page.$eval('[data-testid="error-panel"]', (el) => (el as HTMLElement).innerText);
@@ -220,16 +220,16 @@ describe('editor page', () => {
       () =>
         document.querySelector('[data-testid="frame-readout"]')?.textContent === '21' &&
         (window as unknown as KinemaWindow).__kinema.state().frame === 21,
-      { timeout: 30_000, polling: 50 },
+      { timeout: EVENT_TIMEOUT, polling: 50 },
     );
     expect(await page.$eval('[data-testid="time-readout"]', (el) => el.textContent)).toBe('0.70 s');
     const scrubbed = await canvasPixels(await runner(page));
 
     // Step forward and back through the buttons.
     await page.click('[data-testid="step-forward"]');
-    await page.waitForFunction(() => document.querySelector('[data-testid="frame-readout"]')?.textContent === '22', { timeout: 30_000 });
+    await page.waitForFunction(() => document.querySelector('[data-testid="frame-readout"]')?.textContent === '22', { timeout: EVENT_TIMEOUT });
     await page.click('[data-testid="step-back"]');
-    await page.waitForFunction(() => document.querySelector('[data-testid="frame-readout"]')?.textContent === '21', { timeout: 30_000 });
+    await page.waitForFunction(() => document.querySelector('[data-testid="frame-readout"]')?.textContent === '21', { timeout: EVENT_TIMEOUT });
     expect(compareImages(await canvasPixels(await runner(page)), scrubbed).differing).toBe(0);
 
     const direct = await browser.newPage();
@@ -251,7 +251,7 @@ describe('editor page', () => {
       input.dispatchEvent(new Event('input', { bubbles: true }));
     });
     await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame === 12, {
-      timeout: 30_000,
+      timeout: EVENT_TIMEOUT,
       polling: 50,
     });
     const atTwelve = await canvasPixels(await runner(page));
@@ -274,7 +274,7 @@ describe('editor page', () => {
 
   it('shows plots of a program calling plot(...)', async () => {
     await openWithProgram(page);
-    await page.waitForSelector('[data-testid="plots"] [data-testid="plot"][data-name="slide"]', { timeout: 30_000 });
+    await page.waitForSelector('[data-testid="plots"] [data-testid="plot"][data-name="slide"]', { timeout: EVENT_TIMEOUT });
     const names = await page.$$eval('[data-testid="plots"] [data-testid="plot"]', (plots) => plots.map((p) => p.getAttribute('data-name')));
     expect(names).toEqual(['slide']);
     expect(errors).toEqual([]);
@@ -289,7 +289,7 @@ describe('editor page', () => {
     await session.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
     try {
       await page.click('[data-testid="export-png"]');
-      await page.waitForSelector('[data-testid="last-export"][data-width]', { timeout: 30_000 });
+      await page.waitForSelector('[data-testid="last-export"][data-width]', { timeout: EVENT_TIMEOUT });
       const size = await page.$eval('[data-testid="last-export"]', (el) => [el.getAttribute('data-width'), el.getAttribute('data-height')]);
       expect(size).toEqual(['640', '400']);
       // The downloaded file is that PNG, and it shows the runner's frame.
@@ -311,13 +311,13 @@ describe('editor page', () => {
       input.value = '15';
       input.dispatchEvent(new Event('input', { bubbles: true }));
     });
-    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame === 15, { timeout: 30_000, polling: 50 });
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame === 15, { timeout: EVENT_TIMEOUT, polling: 50 });
 
     await page.click('[data-testid="play"]');
-    await page.waitForFunction(() => document.querySelector('[data-testid="play"]')?.getAttribute('aria-pressed') === 'true', { timeout: 30_000 });
-    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame > 16, { timeout: 30_000, polling: 50 });
+    await page.waitForFunction(() => document.querySelector('[data-testid="play"]')?.getAttribute('aria-pressed') === 'true', { timeout: EVENT_TIMEOUT });
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame > 16, { timeout: EVENT_TIMEOUT, polling: 50 });
     await page.click('[data-testid="play"]');
-    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().playing === false, { timeout: 30_000, polling: 50 });
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().playing === false, { timeout: EVENT_TIMEOUT, polling: 50 });
     const paused = await state();
     expect(await readout()).toBe(paused.frame);
 
@@ -327,12 +327,12 @@ describe('editor page', () => {
       input.value = '20';
       input.dispatchEvent(new Event('input', { bubbles: true }));
     });
-    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame === 20, { timeout: 30_000, polling: 50 });
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame === 20, { timeout: EVENT_TIMEOUT, polling: 50 });
     await page.select('[data-testid="speed"]', '-1');
     await page.click('[data-testid="play"]');
-    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame < 19, { timeout: 30_000, polling: 50 });
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame < 19, { timeout: EVENT_TIMEOUT, polling: 50 });
     await page.click('[data-testid="play"]');
-    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().playing === false, { timeout: 30_000, polling: 50 });
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().playing === false, { timeout: EVENT_TIMEOUT, polling: 50 });
     await page.select('[data-testid="speed"]', '1');
     expect(errors).toEqual([]);
   });

@@ -5,7 +5,7 @@
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Page } from 'puppeteer';
-import { canvasPixels, differingPixels, gotoReady, launchBrowser, openPage, compareImages } from './helpers.js';
+import { canvasPixels, differingPixels, gotoReady, launchBrowser, openPage, compareImages, EVENT_TIMEOUT } from './helpers.js';
 
 /** What the embedding pages expose to the test (see embed/spinner.js). */
 interface EmbedPlayer {
@@ -49,7 +49,7 @@ describe('embedding with an import map', () => {
     // Infinity does not survive serialisation: compare its string.
     expect(await onEmbed(page, (e) => [e.player.playing, String(e.player.length)])).toEqual([true, 'Infinity']);
     // The frame loop really advances the player.
-    await page.waitForFunction('window.embed.player.frame >= 5', { timeout: 30_000, polling: 50 });
+    await page.waitForFunction('window.embed.player.frame >= 5', { timeout: EVENT_TIMEOUT, polling: 50 });
 
     await onEmbed(page, (e) => {
       e.player.pause();
@@ -83,7 +83,7 @@ describe('embedding with an import map', () => {
 
     // Playing b leaves a paused on frame 20, pixels unchanged.
     await onEmbed(page, (e) => e.b.player.play());
-    await page.waitForFunction('window.embed.b.player.frame >= 5', { timeout: 30_000, polling: 50 });
+    await page.waitForFunction('window.embed.b.player.frame >= 5', { timeout: EVENT_TIMEOUT, polling: 50 });
     expect(await onEmbed(page, (e) => [e.a.player.frame, e.a.player.playing, e.b.player.playing])).toEqual([20, false, true]);
     expect(compareImages(await canvasPixels(page, '#a'), a20).differing).toBe(0);
 
@@ -93,7 +93,7 @@ describe('embedding with an import map', () => {
       e.b.player.seek(20);
       e.a.player.play();
     });
-    await page.waitForFunction('window.embed.a.player.frame !== 20', { timeout: 30_000, polling: 50 });
+    await page.waitForFunction('window.embed.a.player.frame !== 20', { timeout: EVENT_TIMEOUT, polling: 50 });
     expect(await onEmbed(page, (e) => [e.a.player.playing, e.b.player.playing, e.b.player.frame])).toEqual([true, false, 20]);
     // Same program, same frame: b at 20 looks like a did at 20.
     expect(compareImages(await canvasPixels(page, '#b'), a20).differing).toBe(0);

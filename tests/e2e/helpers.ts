@@ -62,27 +62,37 @@ export async function openPage(browser: Browser, width = 1280, height = 900): Pr
   return { page, errors };
 }
 
-/** Waits until `document.documentElement.dataset.ready === "true"` in `target`. */
-export async function waitReady(target: Page | Frame, timeout = 60_000): Promise<void> {
+/**
+ * How long a test waits for an event before it gives up. Tests wait on events (a ready flag, a
+ * state report), never for a fixed time; this bound is reached only when the event never comes,
+ * so it is generous: a saturated machine is slow, not wrong.
+ */
+export const EVENT_TIMEOUT = 200_000;
+
+/**
+ * Waits until `document.documentElement.dataset.ready === "true"` in `target`: the latest program
+ * asked for has drawn its frame (the editor clears the flag on every run and restart).
+ */
+export async function waitReady(target: Page | Frame, timeout = EVENT_TIMEOUT): Promise<void> {
   await target.waitForFunction(() => document.documentElement.dataset.ready === 'true', { timeout, polling: 50 });
 }
 
 /** Navigates to `url` and waits for the ready flag. */
-export async function gotoReady(page: Page, url: string, timeout = 60_000): Promise<void> {
+export async function gotoReady(page: Page, url: string, timeout = EVENT_TIMEOUT): Promise<void> {
   await page.goto(url, { waitUntil: 'load', timeout });
   await waitReady(page, timeout);
 }
 
 /** Screenshot (PNG bytes) of the first `canvas` in `target`. */
 export async function screenshotCanvas(target: Page | Frame, selector = 'canvas'): Promise<Buffer> {
-  const canvas = (await target.waitForSelector(selector, { timeout: 30_000 })) as ElementHandle<Element> | null;
+  const canvas = (await target.waitForSelector(selector, { timeout: EVENT_TIMEOUT })) as ElementHandle<Element> | null;
   if (canvas === null) throw new Error(`screenshotCanvas: no element matches ${selector}`);
   return Buffer.from(await canvas.screenshot({ type: 'png' }));
 }
 
 /** The drawing buffer of the first `canvas` in `target` as PNG bytes (independent of CSS scaling). */
 export async function canvasPixels(target: Page | Frame, selector = 'canvas'): Promise<Buffer> {
-  await target.waitForSelector(selector, { timeout: 30_000 });
+  await target.waitForSelector(selector, { timeout: EVENT_TIMEOUT });
   const dataUrl = await target.$eval(selector, (el) => (el as HTMLCanvasElement).toDataURL('image/png'));
   return Buffer.from(dataUrl.slice(dataUrl.indexOf(',') + 1), 'base64');
 }

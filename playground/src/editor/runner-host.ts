@@ -14,8 +14,10 @@
  * **Watchdog.** Every command must be acknowledged in time ({@link WATCHDOG_MS}) and the runner
  * sends a heartbeat twice a second. A load is built synchronously, so the runner reports each
  * step as it begins (`progress`): the steps that run program code get {@link BUILD_MS} each, the
- * runner's own (creating the WebGL context, compiling shaders) {@link RUNNER_STEP_MS}. When a
- * limit passes, the iframe is torn down and a new one is started:
+ * runner's own (creating the WebGL context, compiling shaders) {@link RUNNER_STEP_MS}. A program
+ * that prints or plots while it builds gives signs of life, each of which lets its step run on,
+ * up to {@link SLOW_BUILD_MS} in all; a hang (a regex, an allocation bomb, an overridden loop
+ * guard) gives none. When a limit passes, the iframe is torn down and a new one is started:
  * - a load that did not finish building is retried once with {@link SLOW_BUILD_MS} when nothing
  *   good was running yet (a slow first build is not mistaken for a hang), otherwise the last
  *   good program is restored, playing as it was;
@@ -88,8 +90,14 @@ export interface LoadOptions {
 }
 
 interface Pending {
+  /** When it was sent, or when the runner last gave a sign of life for it. */
   sentAt: number;
+  /** How long the runner may stay silent. */
   limit: number;
+  /** When the current build step began, and how long it may take in all. */
+  stepStart: number;
+  cap: number;
+  step: string | null;
   readonly command: Command;
 }
 
@@ -119,6 +127,8 @@ export class RunnerHost {
   private inFlight: LoadCommand | null = null;
   /** Build limit of each load id sent. */
   private budgets = new Map<number, number>();
+  /** Loads sent again by a restart (never retried a second time). */
+  private retries = new Set<number>();
   /** Latest known frame and play state, for restarts. */
   private frame = 0;
   private playing = false;
@@ -171,7 +181,8 @@ export class RunnerHost {
     }
     const seq = ++this.seq;
     const limit = command.type === 'load' ? (this.budgets.get(command.id) ?? BUILD_MS) : WATCHDOG_MS;
-    this.pending.set(seq, { sentAt: performance.now(), limit, command });
+    const now = performance.now();
+    this.pending.set(seq, { sentAt: now, limit, stepStart: now, cap: Infinity, step: null, command });
     if (command.type === 'load') this.inFlight = command;
     r.port.postMessage({ ...command, kinema: TAG, seq });
   }
@@ -303,7 +314,13 @@ export class RunnerHost {
         for (const p of this.pending.values()) {
           if (p.command.type !== 'load' || p.command.id !== msg.id) continue;
           p.sentAt = now;
-          p.limit = PROGRAM_STEPS.includes(msg.step) ? (this.budgets.get(msg.id) ?? BUILD_MS) : RUNNER_STEP_MS;
+          if (p.step === msg.step) continue; // a sign of life within the step: its cap still holds
+          const budget = this.budgets.get(msg.id) ?? BUILD_MS;
+          const program = PROGRAM_STEPS.includes(msg.step);
+          p.step = msg.step;
+          p.stepStart = now;
+          p.limit = program ? budget : RUNNER_STEP_MS;
+          p.cap = program ? Math.max(budget, SLOW_BUILD_MS) : RUNNER_STEP_MS;
         }
         break;
       case 'loaded':
@@ -342,7 +359,7 @@ export class RunnerHost {
     // the limits of its steps stand in for both.
     const pending = [...this.pending.values()];
     const building = pending.filter((p) => p.command.type === 'load');
-    let late = (building.length > 0 ? building : pending).some((p) => now - p.sentAt > p.limit);
+    let late = (building.length > 0 ? building : pending).some((p) => now - p.sentAt > p.limit || now - p.stepStart > p.cap);
     if (r.ready && building.length === 0 && now - this.lastBeat > WATCHDOG_MS + 500) late = true;
     // A runner that never says hello (a crash while starting, or a host name the browser does not
     // resolve) counts as hung too; if none ever did, fall back to the editor's own site.
@@ -365,14 +382,23 @@ export class RunnerHost {
     if (neverStarted && reason === 'hang') return;
     let restored: Restart['restored'] = 'none';
     let playing = false;
-    const retryable = pendingLoad && (this.budgets.get(pendingLoad.id) ?? BUILD_MS) < SLOW_BUILD_MS;
-    if (pendingLoad && !this.lastGood && retryable && reason === 'build-timeout') {
-      // Nothing good to fall back on: perhaps the build is just slow. Once more, with time.
+    const retry = (budget: number, loopLimitMs: number): void => {
+      if (!pendingLoad) return;
       const id = ++this.loadId;
-      this.budgets.set(id, SLOW_BUILD_MS);
-      this.send({ ...pendingLoad, id, loopLimitMs: SLOW_LOOP_LIMIT_MS });
+      this.budgets.set(id, budget);
+      this.retries.add(id);
+      this.send({ ...pendingLoad, id, loopLimitMs });
       restored = 'retry';
       playing = pendingLoad.playing;
+    };
+    const retried = pendingLoad !== null && this.retries.has(pendingLoad.id);
+    if (pendingLoad && !retried && reason === 'navigated') {
+      // Builds run synchronously and navigation comes after them, so the frame was navigated by
+      // the program that was live, not by the edit on its way: that edit goes to the new runner.
+      retry(this.budgets.get(pendingLoad.id) ?? BUILD_MS, pendingLoad.loopLimitMs);
+    } else if (pendingLoad && !retried && !this.lastGood && reason === 'build-timeout') {
+      // Nothing good to fall back on: perhaps the build is just slow. Once more, with time.
+      retry(SLOW_BUILD_MS, SLOW_LOOP_LIMIT_MS);
     } else if (this.lastGood) {
       // The edit in flight was the likely cause: the last good program plays on as it did. When
       // nothing was in flight the good program itself failed: it comes back paused, and after it

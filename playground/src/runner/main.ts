@@ -124,6 +124,9 @@ function flushPrint(): void {
   post({ type: 'print', lines, reset: r });
 }
 
+/** While a program builds: reports that it is still working (see `load`). */
+let signOfLife: (() => void) | null = null;
+
 /** While a program builds, its console output is kept with its print lines. */
 let buildSink: ((line: string) => void) | null = null;
 
@@ -134,6 +137,7 @@ for (const level of ['log', 'info', 'warn', 'error'] as const) {
     original(...args);
     const text = args.map((a) => (typeof a === 'string' ? a : a instanceof Error ? messageOf(a) : safeString(a))).join(' ');
     const line = level === 'log' || level === 'info' ? text : `${level}: ${text}`;
+    signOfLife?.();
     if (buildSink) buildSink(line);
     else queuePrint([line], false);
   };
@@ -162,10 +166,29 @@ function isRunHandle(x: unknown): x is RunHandle {
   return typeof x === 'object' && x !== null && typeof (x as RunHandle).stop === 'function';
 }
 
+/** A frame index as the protocol has it: a non-negative safe integer (a program's player may say anything). */
+function frameOf(x: unknown): number {
+  return typeof x === 'number' && Number.isSafeInteger(x) && x >= 0 ? x : 0;
+}
+function finiteOr(x: unknown, fallback: number): number {
+  return typeof x === 'number' && Number.isFinite(x) ? x : fallback;
+}
+
 function transportState(): TransportState {
   const p = live?.player ?? null;
   if (!p) return { frame: 0, length: 1, fps: 30, time: 0, playing: false, speed: 1, repeat: false, hasPlayer: false };
-  return { frame: p.frame, length: p.length, fps: p.fps, time: p.time, playing: p.playing, speed: p.speed, repeat: p.repeat, hasPlayer: true };
+  const length: unknown = p.length;
+  const fps: unknown = p.fps;
+  return {
+    frame: frameOf(p.frame),
+    length: typeof length === 'number' && length >= 0 ? length : 0,
+    fps: typeof fps === 'number' && Number.isFinite(fps) && fps > 0 ? fps : 30,
+    time: finiteOr(p.time, 0),
+    playing: p.playing === true,
+    speed: finiteOr(p.speed, 1),
+    repeat: p.repeat === true,
+    hasPlayer: true,
+  };
 }
 
 let stateScheduled = false;
@@ -252,10 +275,12 @@ function load(cmd: LoadCommand): boolean {
 
   // Lines printed while building are kept until the program goes live (or fails).
   const print = (line: string): void => {
+    signOfLife?.();
     if (isLive()) queuePrint([line], false);
     else if (!candidate) output.push(line);
   };
   const registerPlot = (name: string, stream: Stream<unknown>, base: Base | undefined): void => {
+    signOfLife?.();
     if (typeof name !== 'string') throw new TypeError(`plot: name must be a string, got ${safeString(name)}`);
     if (typeof stream !== 'object' || stream === null || typeof stream.frames !== 'function') {
       throw new TypeError(`plot: stream must be a stream, got ${safeString(stream)}`);
@@ -297,7 +322,21 @@ function load(cmd: LoadCommand): boolean {
   setLoopLimit(cmd.loopLimitMs > 0 ? cmd.loopLimitMs : null);
   // Each step is reported as it begins (delivered at once, though this task runs on), so the
   // editor's watchdog can tell the runner's own slow work from a program that hangs.
-  const step = (s: LoadStep): void => post({ type: 'progress', id: cmd.id, step: s });
+  let current: LoadStep = 'transpile';
+  let lastSign = performance.now();
+  const step = (s: LoadStep): void => {
+    current = s;
+    lastSign = performance.now();
+    post({ type: 'progress', id: cmd.id, step: s });
+  };
+  // A program that prints or plots while it builds shows it is working, not hung: the step is
+  // reported again (at most every 250 ms), which the watchdog counts as a sign of life.
+  signOfLife = () => {
+    const now = performance.now();
+    if (now - lastSign < 250) return;
+    lastSign = now;
+    post({ type: 'progress', id: cmd.id, step: current });
+  };
   try {
     step('transpile');
     const code = transpile(cmd.source);
@@ -420,6 +459,7 @@ function load(cmd: LoadCommand): boolean {
     return false;
   } finally {
     buildSink = null;
+    signOfLife = null;
     setLoopLimit(null);
     setCurrentScope(outerScope);
   }
@@ -446,7 +486,7 @@ function load(cmd: LoadCommand): boolean {
   afterTwoFrames(() => {
     if (live !== drawn) return;
     document.documentElement.dataset['ready'] = 'true';
-    post({ type: 'drawn', id: drawn.id, frame: drawn.player?.frame ?? 0 });
+    post({ type: 'drawn', id: drawn.id, frame: frameOf(drawn.player?.frame) });
   });
   return true;
 }
