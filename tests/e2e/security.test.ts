@@ -17,7 +17,7 @@
  * they depend on the machine.
  */
 import LZString from 'lz-string';
-import type { Browser, Frame, HTTPRequest, Page } from 'puppeteer';
+import type { Browser, Frame, HTTPResponse, Page } from 'puppeteer';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { EVENT_TIMEOUT, canvasPixels, launchBrowser, openPage } from './helpers.js';
 
@@ -32,7 +32,10 @@ const LONG = 240_000;
 let browser: Browser;
 let page: Page;
 let errors: string[];
-/** Every request any frame of the editor page made. */
+/**
+ * Every request of any frame of the editor page that reached a server (it has a response). A
+ * request the Content-Security-Policy refuses is reported to DevTools too, but never answered.
+ */
 const requests: string[] = [];
 
 interface KinemaState {
@@ -125,7 +128,7 @@ async function expectUsable(target: Page, colour = '0x115533'): Promise<void> {
 beforeAll(async () => {
   browser = await launchBrowser();
   ({ page, errors } = await openPage(browser, 1400, 1000));
-  page.on('request', (r: HTTPRequest) => requests.push(r.url()));
+  page.on('response', (r: HTTPResponse) => requests.push(r.url()));
   // The editor's origin holds something worth stealing.
   await page.goto(`${base}index.html?example=simple&frame=0`, { waitUntil: 'load' });
   await page.evaluate((secret: string) => {

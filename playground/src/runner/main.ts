@@ -546,23 +546,45 @@ function handle(msg: ToRunner): void {
       // Pixels, not a file: the editor encodes the PNG itself.
       const l = live;
       if (l) {
-        l.stage.render();
-        const { width, height } = l.canvas;
-        const copy = document.createElement('canvas');
-        copy.width = width;
-        copy.height = height;
-        const ctx = copy.getContext('2d');
-        if (ctx) {
-          ctx.drawImage(l.canvas, 0, 0);
-          const pixels = ctx.getImageData(0, 0, width, height).data.buffer;
-          post({ type: 'export', seq: msg.seq, width, height, pixels }, [pixels]);
-        }
+        const pixels = readPixels(l.stage);
+        post({ type: 'export', seq: msg.seq, ...pixels }, [pixels.pixels]);
       }
       break;
     }
     case 'ping':
       break;
   }
+}
+
+/**
+ * The stage's frame as straight-alpha RGBA rows, top to bottom, read from its drawing buffer right
+ * after a render (reading through a 2-D canvas can stall an out-of-process frame on SwiftShader).
+ */
+function readPixels(stage: Stage): { width: number; height: number; pixels: ArrayBuffer } {
+  const renderer = stage.renderer;
+  renderer.setRenderTarget(null);
+  stage.render();
+  const gl = renderer.getContext();
+  const width = gl.drawingBufferWidth;
+  const height = gl.drawingBufferHeight;
+  const raw = new Uint8Array(width * height * 4);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+  const out = new Uint8Array(raw.length);
+  const row = width * 4;
+  for (let y = 0; y < height; y++) {
+    const from = (height - 1 - y) * row;
+    const to = y * row;
+    for (let i = 0; i < row; i += 4) {
+      const a = raw[from + i + 3] as number;
+      // The drawing buffer is premultiplied; PNG pixels are not.
+      const k = a === 0 || a === 255 ? 1 : 255 / a;
+      out[to + i] = Math.min(255, Math.round((raw[from + i] as number) * k));
+      out[to + i + 1] = Math.min(255, Math.round((raw[from + i + 1] as number) * k));
+      out[to + i + 2] = Math.min(255, Math.round((raw[from + i + 2] as number) * k));
+      out[to + i + 3] = a;
+    }
+  }
+  return { width, height, pixels: out.buffer };
 }
 
 function probeStorage(): string {
