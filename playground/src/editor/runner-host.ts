@@ -43,6 +43,13 @@ export const SLOW_BUILD_MS = 10_000;
 export const RUNNER_STEP_MS = 30_000;
 /** How long a new runner may take to say hello (a cold dev server compiles its modules first). */
 export const HELLO_TIMEOUT_MS = 20_000;
+/**
+ * A transport command may take this many times as long as the runner's recent slowest one (a
+ * decaying maximum of the handling times it reports), within [{@link WATCHDOG_MS},
+ * {@link SLOW_BUILD_MS}]; likewise the heartbeat's gap. A machine that got slow is told apart
+ * from a runner that hung by the runner's own recent pace.
+ */
+export const PACE_FACTOR = 4;
 /** Reports read per second; the rest are dropped unread. */
 export const MAX_MESSAGES_PER_SECOND = 400;
 /** Reports per second past which the runner counts as flooding the editor and is replaced. */
@@ -135,6 +142,9 @@ export class RunnerHost {
   private loadId = 0;
   /** Restarts in a row caused by the last good program itself (not by an edit). */
   private goodFailures = 0;
+  /** Decaying maxima of the runner's reported command times and of its heartbeat gaps (ms). */
+  private slowestCommand = 0;
+  private slowestBeat = 0;
   /** Times restarted (for the UI and tests). */
   restarts = 0;
   /** Reports dropped unread (over the rate) and dropped as malformed, over all runners. */
@@ -180,7 +190,8 @@ export class RunnerHost {
       return;
     }
     const seq = ++this.seq;
-    const limit = command.type === 'load' ? (this.budgets.get(command.id) ?? BUILD_MS) : WATCHDOG_MS;
+    // An export reads the drawing buffer back from the GPU: the runner's own work, slow on software GL.
+    const limit = command.type === 'load' ? (this.budgets.get(command.id) ?? BUILD_MS) : command.type === 'export' ? RUNNER_STEP_MS : this.paced(WATCHDOG_MS, this.slowestCommand);
     const now = performance.now();
     this.pending.set(seq, { sentAt: now, limit, stepStart: now, cap: Infinity, step: null, command });
     if (command.type === 'load') this.inFlight = command;
@@ -283,6 +294,7 @@ export class RunnerHost {
       return;
     }
     r.read++;
+    const gap = now - this.lastBeat;
     const data = e.data;
     const msg = parseRunnerMessage(data);
     if (!msg) {
@@ -293,6 +305,7 @@ export class RunnerHost {
       return;
     }
     this.lastBeat = now;
+    if (msg.type === 'heartbeat') this.slowestBeat = Math.max(gap, this.slowestBeat * 0.9);
     switch (msg.type) {
       case 'hello': {
         if (r.ready) return;
@@ -305,6 +318,8 @@ export class RunnerHost {
       }
       case 'ack': {
         const done = this.pending.get(msg.seq);
+        // Loads have limits of their own (per step); the pace is that of transport commands.
+        if (done && done.command.type !== 'load') this.slowestCommand = Math.max(msg.ms, this.slowestCommand * 0.9);
         this.pending.delete(msg.seq);
         // Commands queued behind a load waited for it: their time starts now.
         if (done?.command.type === 'load') for (const p of this.pending.values()) p.sentAt = now;
@@ -340,6 +355,11 @@ export class RunnerHost {
     this.events.message(msg);
   }
 
+  /** `base`, or {@link PACE_FACTOR} × the runner's recent slowest, within {@link SLOW_BUILD_MS}. */
+  private paced(base: number, slowest: number): number {
+    return Math.min(SLOW_BUILD_MS, Math.max(base, PACE_FACTOR * slowest));
+  }
+
   /** Moves every deadline on by `ms` (all of them to now for `Infinity`). */
   private shiftDeadlines(ms: number): void {
     const now = performance.now();
@@ -360,7 +380,7 @@ export class RunnerHost {
     const pending = [...this.pending.values()];
     const building = pending.filter((p) => p.command.type === 'load');
     let late = (building.length > 0 ? building : pending).some((p) => now - p.sentAt > p.limit || now - p.stepStart > p.cap);
-    if (r.ready && building.length === 0 && now - this.lastBeat > WATCHDOG_MS + 500) late = true;
+    if (r.ready && building.length === 0 && now - this.lastBeat > this.paced(WATCHDOG_MS + 500, this.slowestBeat)) late = true;
     // A runner that never says hello (a crash while starting, or a host name the browser does not
     // resolve) counts as hung too; if none ever did, fall back to the editor's own site.
     if (!r.ready && now - this.lastBeat > HELLO_TIMEOUT_MS) {

@@ -599,13 +599,14 @@ function probeStorage(): string {
 function onCommand(e: MessageEvent<unknown>): void {
   if (!isProtocolMessage(e.data)) return;
   const msg = e.data as ToRunner;
+  const t0 = performance.now();
   try {
     handle(msg);
   } catch (err) {
     // Transport calls on a program's player can run its actions, which may throw.
     reportRuntimeError(err);
   } finally {
-    post({ type: 'ack', seq: msg.seq });
+    post({ type: 'ack', seq: msg.seq, ms: performance.now() - t0 });
     if (msg.type !== 'load' && msg.type !== 'export' && msg.type !== 'ping') reportState();
   }
 }

@@ -127,7 +127,8 @@ export type ToRunner = Command & { readonly kinema: typeof TAG; readonly seq: nu
 /** Messages of the runner. */
 export type FromRunnerBody =
   | { readonly type: 'hello' }
-  | { readonly type: 'ack'; readonly seq: number }
+  /** `ms`: how long the runner took to handle the command (its own measure of how busy it is). */
+  | { readonly type: 'ack'; readonly seq: number; readonly ms: number }
   | { readonly type: 'heartbeat' }
   | { readonly type: 'progress'; readonly id: number; readonly step: LoadStep }
   | { readonly type: 'state'; readonly state: TransportState }

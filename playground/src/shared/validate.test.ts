@@ -11,7 +11,7 @@ const error = { message: 'boom', phase: 'build', line: 3, column: 1 };
 const valid: Record<string, unknown>[] = [
   { kinema: TAG, type: 'hello' },
   { kinema: TAG, type: 'heartbeat' },
-  { kinema: TAG, type: 'ack', seq: 4 },
+  { kinema: TAG, type: 'ack', seq: 4, ms: 1.5 },
   { kinema: TAG, type: 'progress', id: 1, step: 'compile' },
   { kinema: TAG, type: 'state', state },
   { kinema: TAG, type: 'state', state: { ...state, length: Infinity } },

@@ -136,7 +136,7 @@ function parse(data: unknown): FromRunner {
     case 'heartbeat':
       return { type, kinema: TAG };
     case 'ack':
-      return { type, seq: seq(), kinema: TAG };
+      return { type, seq: seq(), ms: num(field(o, 'ms'), 'ms', { min: 0 }), kinema: TAG };
     case 'progress': {
       const step = field(o, 'step');
       if (typeof step !== 'string' || !(STEPS as readonly string[]).includes(step)) fail('progress.step: not a step');
