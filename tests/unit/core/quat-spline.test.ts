@@ -21,6 +21,7 @@ import {
   quatSlerp,
   quatSpline,
   sample,
+  sampleInto,
   squad,
   squadControlPoint,
   type Quat,
@@ -289,6 +290,22 @@ describe('quatSpline', () => {
         for (let i = 0; i <= 50; i++) expect(rotDiff(g(i / 50), f(i / 50))).toBeLessThan(1e-12);
         // Consecutive samples stay close: no detour through the other hemisphere.
         for (let i = 1; i <= 200; i++) expect(qdot(g(i / 200), g((i - 1) / 200))).toBeGreaterThan(0.9);
+      }),
+      { numRuns: 50 },
+    );
+  });
+
+  it('its bulk kernel writes exactly what its points are (sampleInto, open and closed)', () => {
+    fc.assert(
+      fc.property(keysArb(3, 6), fc.boolean(), fc.array(fc.double({ min: -0.5, max: 1.5, noNaN: true }), { maxLength: 30 }), (ks, closed, base) => {
+        const s = quatSpline(ks, { closed });
+        expect(s.width).toBe(4);
+        const out = new Float64Array(4 * base.length + 2);
+        sampleInto(s, base, out, 4);
+        expect(Array.from(out.subarray(0, 4 * base.length))).toEqual(sample(s, base).flat());
+        const typed = new Float64Array(8 * base.length);
+        s.fill!(base, typed, 1, 8);
+        base.forEach((t, i) => expect(Array.from(typed.subarray(1 + 8 * i, 5 + 8 * i))).toEqual([...point(s)(t)]));
       }),
       { numRuns: 50 },
     );

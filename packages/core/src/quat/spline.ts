@@ -30,11 +30,12 @@
  * key (aligned to its predecessor's hemisphere); the angular velocity is continuous at every key
  * (one-sided differences agree); on keys equally spaced along one great circle it is that
  * constant-speed slerp; `quatAlign` changes only signs and leaves no negative dot between
- * neighbours.
+ * neighbours; the stream's `fill` kernel writes exactly what its `point` returns.
  * @module
  */
 import { show } from '../errors.js';
-import { pointwise, type Stream } from '../stream/stream.js';
+import { markKernel, type BaseLike } from '../stream/fill.js';
+import { pointwise, type NumericArray, type Stream } from '../stream/stream.js';
 import { qexp, qlog, qmul, quatSlerp, type Quat } from './quat.js';
 
 function checkQuat(fn: string, what: string, q: unknown): Quat {
@@ -83,34 +84,66 @@ export function quatAlign(keys: readonly Quat[]): Quat[] {
   return out;
 }
 
-/** Faithful slerp of unit quaternions (no hemisphere flip), the angle taken stably by atan2. */
-function slerpUnit(t: number, p: Quat, q: Quat): Quat {
-  if (t === 0) return p;
-  if (t === 1) return q;
-  const d0 = q[0] - p[0], d1 = q[1] - p[1], d2 = q[2] - p[2], d3 = q[3] - p[3];
-  const s0 = q[0] + p[0], s1 = q[1] + p[1], s2 = q[2] + p[2], s3 = q[3] + p[3];
-  const dn = Math.hypot(d0, d1, d2, d3);
-  const sn = Math.hypot(s0, s1, s2, s3);
-  if (sn < 1e-9) return quatSlerp.interp(t, p, q); // antipodal: the guarded great circle
-  const theta = 2 * Math.atan2(dn, sn);
+/**
+ * Faithful slerp of unit quaternions (no hemisphere flip), the angle taken stably by atan2:
+ * writes slerp(t, p, q) into dst[o..o + 3], allocating nothing (but for exact antipodes).
+ */
+function slerpTo(dst: { [k: number]: number }, o: number, t: number, p: ArrayLike<number>, q: ArrayLike<number>): void {
+  const p0 = p[0] as number, p1 = p[1] as number, p2 = p[2] as number, p3 = p[3] as number;
+  const q0 = q[0] as number, q1 = q[1] as number, q2 = q[2] as number, q3 = q[3] as number;
+  if (t === 0 || t === 1) {
+    dst[o] = t === 0 ? p0 : q0;
+    dst[o + 1] = t === 0 ? p1 : q1;
+    dst[o + 2] = t === 0 ? p2 : q2;
+    dst[o + 3] = t === 0 ? p3 : q3;
+    return;
+  }
+  const d0 = q0 - p0, d1 = q1 - p1, d2 = q2 - p2, d3 = q3 - p3;
+  const s0 = q0 + p0, s1 = q1 + p1, s2 = q2 + p2, s3 = q3 + p3;
+  const dn = Math.sqrt(d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3);
+  const sn = Math.sqrt(s0 * s0 + s1 * s1 + s2 * s2 + s3 * s3);
   let r0: number, r1: number, r2: number, r3: number;
-  if (theta < 1e-9) {
-    r0 = p[0] + d0 * t;
-    r1 = p[1] + d1 * t;
-    r2 = p[2] + d2 * t;
-    r3 = p[3] + d3 * t;
+  if (sn < 1e-9) {
+    // Antipodal: the guarded great circle of quatSlerp.
+    const r = quatSlerp.interp(t, [p0, p1, p2, p3], [q0, q1, q2, q3]);
+    r0 = r[0];
+    r1 = r[1];
+    r2 = r[2];
+    r3 = r[3];
   } else {
-    const st = Math.sin(theta);
-    const wa = Math.sin((1 - t) * theta) / st;
-    const wb = Math.sin(t * theta) / st;
-    r0 = wa * p[0] + wb * q[0];
-    r1 = wa * p[1] + wb * q[1];
-    r2 = wa * p[2] + wb * q[2];
-    r3 = wa * p[3] + wb * q[3];
+    const theta = 2 * Math.atan2(dn, sn);
+    if (theta < 1e-9) {
+      r0 = p0 + d0 * t;
+      r1 = p1 + d1 * t;
+      r2 = p2 + d2 * t;
+      r3 = p3 + d3 * t;
+    } else {
+      const st = Math.sin(theta);
+      const wa = Math.sin((1 - t) * theta) / st;
+      const wb = Math.sin(t * theta) / st;
+      r0 = wa * p0 + wb * q0;
+      r1 = wa * p1 + wb * q1;
+      r2 = wa * p2 + wb * q2;
+      r3 = wa * p3 + wb * q3;
+    }
   }
   // Renormalised, so the length is 1 to rounding whatever the angle.
-  const n = Math.hypot(r0, r1, r2, r3);
-  return [r0 / n, r1 / n, r2 / n, r3 / n];
+  const n = Math.sqrt(r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3);
+  dst[o] = r0 / n;
+  dst[o + 1] = r1 / n;
+  dst[o + 2] = r2 / n;
+  dst[o + 3] = r3 / n;
+}
+
+// Scratch for squadTo (single-threaded, no re-entrance).
+const squadA = new Float64Array(4);
+const squadB = new Float64Array(4);
+
+/** squad(t, q0, a, b, q1) into dst[o..o + 3], allocating nothing. */
+function squadTo(dst: { [k: number]: number }, o: number, t: number, q0: Quat, a: Quat, b: Quat, q1: Quat): void {
+  slerpTo(squadA, 0, t, q0, q1);
+  slerpTo(squadB, 0, t, a, b);
+  slerpTo(dst, o, 2 * t * (1 - t), squadA, squadB);
 }
 
 /**
@@ -122,7 +155,9 @@ function slerpUnit(t: number, p: Quat, q: Quat): Quat {
  * squad(0.5, [1, 0, 0, 0], [1, 0, 0, 0], [0, 1, 0, 0], [0, 1, 0, 0]); // ≈ [0.7071, 0.7071, 0, 0]
  */
 export function squad(t: number, q0: Quat, a: Quat, b: Quat, q1: Quat): Quat {
-  return slerpUnit(2 * t * (1 - t), slerpUnit(t, q0, q1), slerpUnit(t, a, b));
+  const out: [number, number, number, number] = [0, 0, 0, 0];
+  squadTo(out, 0, t, q0, a, b, q1);
+  return out;
 }
 
 /**
@@ -183,7 +218,8 @@ function vec(q: Quat): [number, number, number] {
 
 /**
  * A C1 quaternion spline through `keys` (squad with tangents from the neighbouring keys; see the
- * module notes), as a pointwise stream of unit quaternions: base value `t` is a parameter in the
+ * module notes), as a pointwise stream of unit quaternions, with a bulk kernel (`fill`, width 4)
+ * so `sampleInto` and `bindQuaternion` write it without allocating: base value `t` is a parameter in the
  * keys' `times` (default evenly spaced over [0, 1]). Keys are normalised and aligned to one
  * hemisphere first ({@link quatAlign}), so it never turns the long way between neighbours; each
  * key is met exactly as aligned. Outside the first and last times an open spline holds its end
@@ -281,24 +317,44 @@ export function quatSpline(keys: readonly Quat[], options: QuatSplineOptions = {
   const first = times[0] as number;
   const last = times[segCount] as number;
   const period = last - first;
-  const f = (t: number): Quat => {
+  /** The value at t into dst[o..o + 3]: the one evaluation behind both the point and the kernel. */
+  const at = (dst: { [k: number]: number }, o: number, t: number): void => {
     let s = t;
-    if (closed) {
-      s = first + ((((t - first) % period) + period) % period);
-    } else if (s <= first) return Q[0] as Quat;
-    else if (s >= last) return Q[m - 1] as Quat;
-    // Binary search for the segment containing s.
-    let lo = 0;
-    let hi = segCount - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if ((segments[mid] as Segment).t0 <= s) lo = mid;
-      else hi = mid - 1;
+    let end: Quat | null = null;
+    if (closed) s = first + ((((t - first) % period) + period) % period);
+    else if (s <= first) end = Q[0] as Quat;
+    else if (s >= last) end = Q[m - 1] as Quat;
+    if (end === null) {
+      // Binary search for the segment containing s.
+      let lo = 0;
+      let hi = segCount - 1;
+      while (lo < hi) {
+        const mid = (lo + hi + 1) >> 1;
+        if ((segments[mid] as Segment).t0 <= s) lo = mid;
+        else hi = mid - 1;
+      }
+      const g = segments[lo] as Segment;
+      const u = (s - g.t0) * g.inv;
+      if (u !== 0) {
+        squadTo(dst, o, u, g.q0, g.b, g.a, g.q1);
+        return;
+      }
+      end = g.q0;
     }
-    const g = segments[lo] as Segment;
-    const u = (s - g.t0) * g.inv;
-    if (u === 0) return g.q0;
-    return squad(u, g.q0, g.b, g.a, g.q1);
+    dst[o] = end[0];
+    dst[o + 1] = end[1];
+    dst[o + 2] = end[2];
+    dst[o + 3] = end[3];
   };
-  return pointwise(f);
+  const f = (t: number): Quat => {
+    const out: [number, number, number, number] = [0, 0, 0, 0];
+    at(out, 0, t);
+    return out;
+  };
+  // The bulk kernel (sampleInto, bindQuaternion): four numbers per frame, allocation-free.
+  const fill = markKernel((base: BaseLike, out: NumericArray, offset: number, stride: number) => {
+    const n = base.length;
+    for (let i = 0, k = offset; i < n; i++, k += stride) at(out, k, base[i] as number);
+  });
+  return pointwise(f, { fill, width: 4 });
 }
