@@ -205,7 +205,9 @@ export function gamutMapSrgb(c: Rgba, method: 'css' | 'clip' = 'css'): Rgba {
  * (CSS `none`), and its chroma 0.
  * @example
  * const lch = new Float64Array(3);
- * srgbToOklchInto(lch, 1, 1, 1); // lch ≈ [1, 0, NaN]
+ * srgbToOklchInto(lch, 1, 1, 1);
+ * lch[0]; // ≈ 1
+ * Number.isNaN(lch[2]); // true (white has no hue)
  */
 export function srgbToOklchInto(out: Float64Array | number[], r: number, g: number, b: number): void {
   srgbToOklabInto(out, r, g, b);
@@ -229,7 +231,7 @@ export function srgbToOklchInto(out: Float64Array | number[], r: number, g: numb
  * powerless (an achromatic colour: chroma ≤ {@link OKLCH_ACHROMATIC_EPSILON}, then 0).
  * @example
  * srgbToOklch([1, 0, 0]); // ≈ [0.627955, 0.257683, 29.2339]
- * srgbToOklch([0.5, 0.5, 0.5])[2]; // NaN
+ * Number.isNaN(srgbToOklch([0.5, 0.5, 0.5])[2]); // true
  */
 export function srgbToOklch(rgb: readonly [number, number, number] | Rgba): [number, number, number] {
   const out: [number, number, number] = [0, 0, 0];
