@@ -5,6 +5,19 @@
 import { expectTypeOf, test } from 'vitest';
 import {
   baseWith,
+  ease,
+  loop,
+  loopDropped,
+  par,
+  repeat,
+  repeatDropped,
+  reverse,
+  rock,
+  seq,
+  take,
+  withBase,
+  type FiniteStream,
+  type InfiniteStream,
   callbackTime,
   constant,
   frames,
@@ -73,4 +86,53 @@ test('run returns the handle of the time', () => {
   expectTypeOf(run(withTime(acts, callbackTime()), b)).toEqualTypeOf<CallbackHandle>();
   // @ts-expect-error a stream of numbers is not an action stream
   withTime(linear(numberInterp, 0, 1), instantaneous);
+});
+
+test('constant, loop and loopDropped are infinite in the types; map, zip, ease, withBase and par of infinite ones stay so', () => {
+  const x = linear(numberInterp, 0, 1);
+  expectTypeOf(constant(1)).toEqualTypeOf<InfiniteStream<number>>();
+  expectTypeOf(loop(x)).toEqualTypeOf<InfiniteStream<number>>();
+  expectTypeOf(loopDropped(x)).toEqualTypeOf<InfiniteStream<number>>();
+  expectTypeOf(map(loop(x), (v) => `${v}`)).toEqualTypeOf<InfiniteStream<string>>();
+  expectTypeOf(zip(constant(1), loop(x))).toEqualTypeOf<InfiniteStream<readonly [number, number]>>();
+  expectTypeOf(ease(loop(x), (t) => t)).toEqualTypeOf<InfiniteStream<number>>();
+  expectTypeOf(withBase(loop(x), (b) => b)).toEqualTypeOf<InfiniteStream<number>>();
+  const act = map(x, () => () => {});
+  expectTypeOf(par(loop(act), constant(() => {}))).toEqualTypeOf<InfiniteStream<() => void>>();
+  // zip with a finite stream has the finite one's length (semantics.md 6.1): not known infinite.
+  expectTypeOf(zip(x, constant('c'))).toEqualTypeOf<Stream<readonly [number, string]>>();
+  expectTypeOf(map(x, (v) => v)).toEqualTypeOf<Stream<number>>();
+  // An InfiniteStream is a Stream: everything that takes either takes it.
+  expectTypeOf(take(loop(x), baseWith(2), 3)).toEqualTypeOf<number[]>();
+  expectTypeOf(frames(constant(1), baseWith(2))).toEqualTypeOf<Frames<number>>();
+  expectTypeOf(seq(x, loop(x))).toEqualTypeOf<Stream<number>>();
+});
+
+test('a known infinite stream where a finite one is needed is a compile-time error', () => {
+  const x = linear(numberInterp, 0, 1);
+  const b = baseWith(2);
+  // @ts-expect-error sample needs a finite stream
+  void (() => sample(constant(1), b));
+  // @ts-expect-error sample needs a finite stream (map keeps infiniteness)
+  void (() => sample(map(loop(x), (v) => v), b));
+  // @ts-expect-error reverse needs a finite stream
+  void (() => reverse(loop(x)));
+  // @ts-expect-error rock needs a finite stream
+  void (() => rock(loopDropped(x)));
+  // @ts-expect-error repeat needs a finite stream
+  void (() => repeat(constant(1), 2));
+  // @ts-expect-error repeatDropped needs a finite stream
+  void (() => repeatDropped(loop(x), 2));
+  // @ts-expect-error loopDropped needs a finite stream
+  void (() => loopDropped(constant(1)));
+  // @ts-expect-error seq's first argument must be finite
+  void (() => seq(loop(x), x));
+  // @ts-expect-error seq's first argument must be finite (zip of two infinite ones is infinite)
+  void (() => seq(zip(constant(1), constant(2)), zip(x, x)));
+  // A plain Stream may be either: it compiles, and run-time checks refuse an infinite one.
+  const either: Stream<number> = loop(x);
+  expectTypeOf(sample(either, b)).toEqualTypeOf<number[]>();
+  expectTypeOf(rock(x)).toEqualTypeOf<Stream<number>>();
+  expectTypeOf<Stream<number>>().toMatchTypeOf<FiniteStream<number>>();
+  expectTypeOf<InfiniteStream<number>>().not.toMatchTypeOf<FiniteStream<number>>();
 });

@@ -18,6 +18,22 @@
  * map(x, v => g(f(v)))`; `length(zip(x, y)) = min`; `length(seq(x, y))` on `n` base values is
  * `length(x on ceil(n/2)) + length(y on floor(n/2))`; `length(repeat(x, n)) = n * length(x)`;
  * `length(repeatDropped(x, n)) = n * (length(x) - 1)`; `loop(x).at(i) = x.at(i mod length)`.
+ *
+ * Infinite streams: `loop` and `loopDropped` return an {@link InfiniteStream}; `map`, `zip`,
+ * `withBase`, `par` (and `ease`) keep it when every input is one (`zip` of a finite and an
+ * infinite stream has the finite one's length). `reverse`, `rock`, `repeat`, `repeatDropped`,
+ * `loopDropped` and the first argument of `seq` take a {@link FiniteStream}: a known infinite
+ * stream there is a compile-time error. At run time `reverse`, `rock`, `repeatDropped` and
+ * `loopDropped` throw a `RangeError` for one, `seq` a `TypeError` (it would never reach its
+ * second argument), and `repeat` of one stays infinite.
+ *
+ * Cost and depth (`stream/node.ts`): every combinator builds a node. Applying an expression to a
+ * base applies each distinct (stream, sub-base) pair at most once, so time is linear in the
+ * size of the expression's DAG (shared sub-streams, as in `rock(x)` or `seq(x, x)`, are applied
+ * once per sub-base, not once per path); a base of at most one value is never copied. Applying
+ * and reading (`at(i)`, `point(t)`) use explicit stacks past a few dozen levels, so nesting
+ * depth is bounded by memory (10^5 of every combinator is tested), and `at(i)` costs one step
+ * per combinator on its path whatever `i` is.
  * @module
  */
 import { checkFunction, checkInteger } from '../errors.js';

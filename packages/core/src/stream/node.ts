@@ -7,16 +7,20 @@
  *
  * Laws (property-tested in `tests/unit/core/structure.test.ts`; values are exactly those of the
  * direct definitions in semantics.md section 6):
- * - **Cost of application.** Applying a stream to a base applies every distinct (stream, sub-base)
- *   pair of its expression at most once: a stream used more than once (by two combinators, or
- *   twice by one, as `rock(x)` and `seq(x, x)` use `x`) remembers its frames per sub-base for
- *   the length of the application, keyed by the sub-base's identity (every empty sub-base is one
- *   key). `seq` splits a base of at most one value without copying it (`[a]` gives `[a]` itself
- *   and the shared empty base), so an expression of `m` distinct nodes costs O(m · (n + 1))
- *   on a base of `n` values, plus the work of the leaves and of `withBase`/`ease` functions, and
- *   O(m) on a base of at most one value. Nested `rock` or `x = seq(x, x)` no longer doubles per
- *   level.
- * - **Depth.** Applying, reading a frame (`at(i)`) and `point(t)` use explicit stacks: nesting is
+ * - **Cost of application.** Applying a stream to a base applies every distinct (stream,
+ *   sub-base) pair of its expression at most once, sub-bases compared by identity and every
+ *   empty one equal. A stream used more than once (by two combinators, or twice by one, as
+ *   `rock(x)` and `seq(x, x)` use `x`), a stream fed by a `withBase` function, and a stream on an
+ *   empty sub-base remember their frames per sub-base for the length of the application (and
+ *   forget them after); any other stream is applied once per application of its one user.
+ *   `seq` splits a base of at most one value without copying it (`[a]` gives `[a]` itself and
+ *   the shared empty base), so an expression of `m` distinct nodes costs O(m · (n + 1)) on a
+ *   base of `n` values, plus the work of the leaves and of `withBase`/`ease` functions, and
+ *   O(m) on a one-value base (only `ease` and `withBase` functions make new bases). Nested
+ *   `rock` or `x = seq(x, x)` no longer doubles per level.
+ * - **Depth.** Applying, reading a frame (`at(i)`) and `point(t)` recurse through at most
+ *   {@link BUDGET} nested combinators (plain calls, fast for everyday expressions), then use
+ *   explicit stacks; the action of a deep `par` runs its parts with a stack too. Nesting is
  *   limited by memory, not by the call stack (depth 10^5 of every combinator is tested).
  * - **Cost of reading.** `at(i)` visits each combinator on the path to the leaves that frame `i`
  *   reads, once: O(1) each for `seq`, `reverse`, `repeat`, `loop`, `withBase` and `ease`
@@ -408,8 +412,8 @@ function applyRoot(x: Node<unknown>, base: Base): Frames<unknown> {
 }
 
 /** Applies `x` (whose memo is `m`) to `b`, recursing at most `d` levels before the machine. */
-function applyTo(x: Stream<unknown>, m: Memo, b: Base, d: number): Frames<unknown> {
-  const shared = m.uses > 1;
+function applyTo(x: Stream<unknown>, m: Memo, b: Base, d: number, fromUser = false): Frames<unknown> {
+  const shared = m.uses > 1 || fromUser || b.length === 0;
   if (shared) {
     const hit = recall(m, b);
     if (hit) return hit;
@@ -426,7 +430,7 @@ function applyTo(x: Stream<unknown>, m: Memo, b: Base, d: number): Frames<unknow
   } else if (twoInputs(x)) {
     const a = applyTo(x.x, x.xm, b, d - 1);
     f = finish2(x, a, applyTo(x.y as Stream<unknown>, x.ym as Memo, b, d - 1));
-  } else f = finish1(x, b, applyTo(x.x, x.xm, inputBase(x, b), d - 1));
+  } else f = finish1(x, b, applyTo(x.x, x.xm, inputBase(x, b), d - 1, x.kind === Kind.WithBase));
   if (shared) remember(m, b, f);
   return f;
 }
@@ -436,11 +440,12 @@ const sBase: (Base | undefined)[] = [];
 const sBase2: (Base | undefined)[] = [];
 const sLeft: (Frames<unknown> | undefined)[] = [];
 const sState: number[] = [];
+const sFromUser: boolean[] = [];
 let sp = 0;
 
 /** Applies `x` to `base`: the frames at once for a leaf or a remembered pair, else `null` after pushing the node. */
-function call(x: Stream<unknown>, m: Memo, base: Base): Frames<unknown> | null {
-  const shared = m.uses > 1;
+function call(x: Stream<unknown>, m: Memo, base: Base, fromUser = false): Frames<unknown> | null {
+  const shared = m.uses > 1 || fromUser || base.length === 0;
   if (shared) {
     const hit = recall(m, base);
     if (hit) return hit;
@@ -449,6 +454,7 @@ function call(x: Stream<unknown>, m: Memo, base: Base): Frames<unknown> | null {
     sNode[sp] = x;
     sBase[sp] = base;
     sState[sp] = 0;
+    sFromUser[sp] = fromUser;
     sp++;
     return null;
   }
@@ -474,7 +480,7 @@ function applyNode(root: Node<unknown>, base: Base): Frames<unknown> {
           split(b);
           sBase2[i] = half2;
           if ((r = call(x.x, x.xm, half1)) === null) continue;
-        } else if ((r = call(x.x, x.xm, twoInputs(x) ? b : inputBase(x, b))) === null) continue;
+        } else if ((r = call(x.x, x.xm, twoInputs(x) ? b : inputBase(x, b), x.kind === Kind.WithBase)) === null) continue;
       }
       if (done === undefined && sState[i] === 1) {
         if (!twoInputs(x)) done = finish1(x, b, r!);
@@ -491,7 +497,8 @@ function applyNode(root: Node<unknown>, base: Base): Frames<unknown> {
       sBase[i] = undefined;
       sBase2[i] = undefined;
       sLeft[i] = undefined;
-      if (x.uses > 1) remember(x, b, done);
+      if (x.uses > 1 || b.length === 0 || sFromUser[i]) remember(x, b, done);
+      sFromUser[i] = false;
       r = done;
     }
     return r as Frames<unknown>;
@@ -538,6 +545,27 @@ function tie(a: () => void, b: () => void): () => void {
   };
 }
 
+/** The two halves of each action made by {@link deepTie}. */
+const tieParts = new WeakMap<object, readonly [() => void, () => void]>();
+
+/**
+ * `a` then `b`, as one action that runs nested ties of its own kind with an explicit stack (a
+ * `par` nested 10^5 deep gives an action of 10^5 + 1 parts, run without recursion).
+ */
+function deepTie(a: () => void, b: () => void): () => void {
+  const run = (): void => {
+    const stack: (() => void)[] = [run];
+    while (stack.length > 0) {
+      const f = stack.pop() as () => void;
+      const parts = tieParts.get(f);
+      if (parts) stack.push(parts[1], parts[0]);
+      else f();
+    }
+  };
+  tieParts.set(run, [a, b]);
+  return run;
+}
+
 /**
  * Unwinds the continuations above `bottom` with value `v`: returns the final value, or sets
  * `next` (and `nextNum`) and returns `PENDING` when a second branch must be computed first.
@@ -565,7 +593,7 @@ function unwind(bottom: number, v: unknown): unknown {
       case K.Tie:
         kObj[k] = undefined;
         kp = k;
-        v = tie(o as () => void, v as () => void);
+        v = deepTie(o as () => void, v as () => void);
         break;
       default:
         kOp[k] = op === K.ParFrames ? K.Tie : K.Pair;

@@ -10,6 +10,11 @@
  * - `take(x, b, n)` is the first `min(n, length)` frames.
  * - A pointwise stream (one with `point`) has exactly one frame per base value:
  *   `frames(x, b).at(i) = x.point(b[i])`.
+ * - {@link InfiniteStream} (`constant`, `loop`, `loopDropped`) is infinite on every base;
+ *   `sample` takes a {@link FiniteStream}, so passing one is a compile-time error, and a
+ *   `Stream` that is infinite at run time gives a `RangeError`.
+ * - Applying a combinator expression costs time linear in its DAG, each shared sub-stream
+ *   applied once per sub-base, and works at any nesting depth (see `stream/node.ts`).
  * @module
  */
 import { checkInteger, show } from '../errors.js';
