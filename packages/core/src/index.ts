@@ -75,6 +75,7 @@ export {
   bSplineAt,
 } from './stream/generators.js';
 export { type CatmullRomOptions, type SlidingWindowOptions, catmullRomKnotsAt } from './stream/splines.js';
+export { DERIVATIVE_STEP, derivative } from './stream/derivative.js';
 export { type ArcLengthOptions, type ArcLengthTable, arcLength, arcLengthTable, constantSpeed } from './stream/arc-length.js';
 export {
   zip,
