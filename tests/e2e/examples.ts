@@ -41,6 +41,7 @@ export const CHOSEN_FRAMES: Readonly<Record<string, readonly number[]>> = {
   stagger: [0, 60, 150], // rise then fall, 181 frames
   'spring-retarget': [0, 25, 50], // heading out, swung round by a retarget, the third leg
   choreography: [0, 60, 110], // a 186-frame cycle: hovering, landed (2 s), turning orange (3.7 s)
+  'constant-speed-flight': [0, 120, 250], // a 360-frame lap: a long leg, the far side, the climb
 };
 
 /** Frames to screenshot for an example whose player has `length` frames (`null`: no player, a static demo). */

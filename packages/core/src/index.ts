@@ -76,7 +76,8 @@ export {
 } from './stream/generators.js';
 export { type CatmullRomOptions, type SlidingWindowOptions, catmullRomKnotsAt } from './stream/splines.js';
 export { DERIVATIVE_STEP, derivative } from './stream/derivative.js';
-export { type ArcLengthOptions, type ArcLengthTable, arcLength, arcLengthTable, constantSpeed } from './stream/arc-length.js';
+export { type PathRotationOptions, pathRotation } from './stream/orient.js';
+export { type ArcLengthOptions, type ArcLengthTable, arcLength, arcLengthTable, constantSpeed, isPeriodic } from './stream/arc-length.js';
 export {
   zip,
   map,

@@ -44,3 +44,4 @@ export { createStage } from './stage.js';
 export { type CopyableValue, bindPosition, bindScale, bindQuaternion, bindRotation, bindColor, bindUniform } from './bind.js';
 export { curveGeometry, updateCurveGeometry, curvePoints, curveLine } from './curve.js';
 export { type DataTextureOptions, fillTextureData, fillDataTexture } from './texture.js';
+export { type AlongPathOptions, bindAlongPath } from './along-path.js';

@@ -10,6 +10,7 @@ import * as bezCurveTime from '../../../playground/examples/bez-curve-time.ts';
 import * as bezCurve from '../../../playground/examples/bez-curve.ts';
 import * as cameraFlight from '../../../playground/examples/camera-flight.ts';
 import * as choreography from '../../../playground/examples/choreography.ts';
+import * as constantSpeedFlight from '../../../playground/examples/constant-speed-flight.ts';
 import * as easingsEx from '../../../playground/examples/easings.ts';
 import * as oklabRamp from '../../../playground/examples/oklab-ramp.ts';
 import * as oklchRamp from '../../../playground/examples/oklch-ramp.ts';
@@ -39,6 +40,7 @@ const examples: Record<string, ExampleModule> = {
   'scene-interaction': sceneInteraction,
   texture,
   'camera-flight': cameraFlight,
+  'constant-speed-flight': constantSpeedFlight,
   'oklab-ramp': oklabRamp,
   'oklch-ramp': oklchRamp,
   easings: easingsEx,

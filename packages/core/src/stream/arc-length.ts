@@ -192,7 +192,7 @@ function inverter(table: ArcLengthTable, periodic: boolean): (u: number) => numb
 export function constantSpeed<A>(x: Stream<A>, D: Metric<A>, options?: ArcLengthOptions): Stream<A> {
   const { point, tolerance } = check('constantSpeed', x, D, options);
   const table = buildTable('constantSpeed', point, D, tolerance, true);
-  const periodic = splineInfo(x)?.periodic ?? false;
+  const periodic = isPeriodic(x);
   const tOf = inverter(table, periodic);
   const kernel = x.fill ? kernelOf(x.fill) : undefined;
   const extras: { fill?: (base: Base, out: NumericArray, offset: number, stride: number) => void; width?: number } = {};
@@ -205,5 +205,17 @@ export function constantSpeed<A>(x: Stream<A>, D: Metric<A>, options?: ArcLength
     };
     extras.width = x.width;
   }
-  return pointwise((u) => point(tOf(u)), extras);
+  const y = pointwise((u) => point(tOf(u)), extras);
+  if (periodic) periodicStreams.add(y);
+  return y;
+}
+
+const periodicStreams = new WeakSet<object>();
+
+/**
+ * Whether `x` is known to be periodic with period 1: a closed `slidingWindow`, or
+ * `constantSpeed` of one. (`pathRotation` closes its frame for these by default.)
+ */
+export function isPeriodic(x: Stream<unknown>): boolean {
+  return (splineInfo(x)?.periodic ?? false) || periodicStreams.has(x);
 }
