@@ -41,3 +41,61 @@ export function checkFinite(fn: string, name: string, x: unknown): asserts x is 
 export function checkFunction(fn: string, name: string, f: unknown): asserts f is (...args: never[]) => unknown {
   if (typeof f !== 'function') throw new TypeError(`${fn}: ${name} must be a function, got ${show(f)}`);
 }
+
+/**
+ * The size cap: at most `MAX_SIZE` (2^24 = 16,777,216) values in a base (`baseWith`, `baseBy`,
+ * `typedBase`, any base a stream is applied to), frames materialised at once (`sample`, `take`,
+ * `sampleInto`), control points of a `slidingWindow` and elements of an `arrayInterp` value,
+ * bindings of a timeline. Past it, the function throws a `RangeError` naming itself and the
+ * size, at once, instead of running for minutes or running out of memory. Lazy lengths are not
+ * capped: `repeat(x, 1e16)` and `loop(x)` cost nothing until frames are read.
+ * @example
+ * MAX_SIZE; // 16777216
+ */
+export const MAX_SIZE = 2 ** 24;
+
+/**
+ * The largest magnitude of a base value: every base value must be a finite number in
+ * `[-MAX_BASE_VALUE, MAX_BASE_VALUE]` (2^53, the range of exact integers), or the function that
+ * receives or makes the base throws a `RangeError`. With {@link MAX_MAGNITUDE}, this bound keeps
+ * every generator's result finite, extrapolation included.
+ * @example
+ * MAX_BASE_VALUE; // 9007199254740992
+ */
+export const MAX_BASE_VALUE = 2 ** 53;
+
+/**
+ * The largest magnitude of a number in a value given to a core dictionary (`numberInterp`,
+ * `vec3Interp`, quaternion, colour components…): `1e100`. Generators refuse larger control
+ * values with a `RangeError`; below it, curves evaluated on bases within {@link MAX_BASE_VALUE}
+ * stay finite (no overflow to Infinity, no NaN from `Infinity - Infinity`).
+ * @example
+ * MAX_MAGNITUDE; // 1e100
+ */
+export const MAX_MAGNITUDE = 1e100;
+
+/** Throws a `RangeError` naming `fn` when `n` (a count of `what`) is more than {@link MAX_SIZE}. */
+export function checkSize(fn: string, what: string, n: number): void {
+  if (n > MAX_SIZE) throw new RangeError(`${fn}: ${what} ${show(n)} is more than MAX_SIZE (${MAX_SIZE})`);
+}
+
+/** Throws a `RangeError` naming `fn` unless `x` is a finite number of magnitude at most {@link MAX_MAGNITUDE}. */
+export function checkMagnitude(fn: string, name: string, x: unknown): asserts x is number {
+  if (typeof x !== 'number' || !(Math.abs(x) <= MAX_MAGNITUDE)) {
+    throw new RangeError(`${fn}: ${name} must be a finite number of magnitude at most 1e100, got ${show(x)}`);
+  }
+}
+
+/** Throws a `TypeError` naming `fn` unless `options` is `undefined` or a non-null object (not an array or function). */
+export function checkOptions(fn: string, options: unknown): asserts options is object | undefined {
+  if (options !== undefined && (typeof options !== 'object' || options === null || Array.isArray(options))) {
+    throw new TypeError(`${fn}: options must be an object, got ${show(options)}`);
+  }
+}
+
+/** Throws a `TypeError` naming `fn` unless `I` is an `Interp` dictionary (an object with an `interp` function). */
+export function checkDict(fn: string, name: string, I: unknown): void {
+  if (typeof I !== 'object' || I === null || typeof (I as { interp?: unknown }).interp !== 'function') {
+    throw new TypeError(`${fn}: ${name} must be an Interp dictionary ({ interp(t, a, b) }), got ${show(I)}`);
+  }
+}

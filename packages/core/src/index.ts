@@ -4,6 +4,7 @@
  * @packageDocumentation
  */
 export type { VectorSpace, Metric, AnyVectorSpace, AnyMetric } from './interp/structure.js';
+export { MAX_SIZE, MAX_BASE_VALUE, MAX_MAGNITUDE } from './errors.js';
 export type { Interp, FlatLayout, AnyInterp, InterpValue, Vec2, Vec3, Vec4, Color4, VecInterp, ProductInterp } from './interp/interp.js';
 export {
   interpF,

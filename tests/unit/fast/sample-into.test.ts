@@ -170,8 +170,8 @@ describe('quaternion slerp kernel', () => {
     }
   });
 
-  test('the zero quaternion is refused at construction, as quatSlerp.prepare does', () => {
-    expect(() => linear(quatSlerp, [0, 0, 0, 0], [1, 0, 0, 0])).toThrow(/qnormalize/);
+  test('the zero quaternion is refused at construction, naming linear and the argument', () => {
+    expect(() => linear(quatSlerp, [0, 0, 0, 0], [1, 0, 0, 0])).toThrow(/^linear: a must be a non-zero quaternion/);
   });
 });
 

@@ -6,7 +6,7 @@
  * Law: `sampleInto(x, typedBase(b), out)` writes exactly what `sampleInto(x, b, out)` writes.
  * @module
  */
-import { show } from '../errors.js';
+import { MAX_BASE_VALUE, checkSize, show } from '../errors.js';
 import type { Base } from '../stream/stream.js';
 
 const values = new WeakMap<object, Float64Array>();
@@ -24,8 +24,9 @@ export interface TypedBase {
 }
 
 /**
- * Validates a base once (every value a finite number) and copies it into a private
- * `Float64Array`; a `RangeError` names the first bad value.
+ * Validates a base once (at most `MAX_SIZE` values, each a finite number within
+ * `±MAX_BASE_VALUE`) and copies it into a private `Float64Array`; a `RangeError` names the
+ * first bad value.
  * @example
  * const b = typedBase(baseWith(1_000_000));
  * sampleInto(linear(numberInterp, 0, 1), b, new Float64Array(b.length)); // no check, no copy per call
@@ -35,10 +36,11 @@ export function typedBase(base: Base | Float64Array): TypedBase {
     throw new TypeError(`typedBase: the base must be an array of numbers or a Float64Array, got ${show(base)}`);
   }
   const n = base.length;
+  checkSize('typedBase', 'the number of base values', n);
   const v = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     const x: unknown = base[i];
-    if (typeof x !== 'number' || !Number.isFinite(x)) throw new RangeError(`typedBase: base value ${i} must be a finite number, got ${show(x)}`);
+    if (typeof x !== 'number' || !(Math.abs(x) <= MAX_BASE_VALUE)) throw new RangeError(`typedBase: base value ${i} must be a finite number within ±2^53, got ${show(x)}`);
     v[i] = x;
   }
   // Kernels branch on t < 0.5 (the two-sided lerp); on a base split there, they run two plain loops.

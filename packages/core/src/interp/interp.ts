@@ -10,7 +10,7 @@
  *   `out`, also when `out` is `a` or `b`.
  * @module
  */
-import { show } from '../errors.js';
+import { checkDict, checkMagnitude, checkSize, show } from '../errors.js';
 import type { Fill } from '../stream/stream.js';
 import { byteColorFill } from './bytes.js';
 import type { AnyMetric, AnyVectorSpace, Metric, VectorSpace } from './structure.js';
@@ -52,6 +52,19 @@ export interface Interp<A> {
    * slerp angle) done once. `sampleInto` uses it; it must write exactly what `interp` gives.
    */
   readonly prepareFill?: (a: A, b: A) => { readonly width: number; readonly fill: Fill };
+  /**
+   * Optional validation of one value, run by the generators on each control point when the
+   * stream is built (never per frame): throws a `TypeError` or `RangeError` whose message starts
+   * with `fn` and names the argument `name` unless `value` is a valid `A`. `like`, when given, is
+   * an already checked value the new one must match in shape (the same array length for
+   * `arrayInterp`). Every core dictionary has one; combinator dictionaries derive theirs from
+   * their fields. A dictionary without it accepts any value (the caller's responsibility).
+   * @example
+   * let message = '';
+   * try { linear(numberInterp, NaN, 1); } catch (e) { message = (e as Error).message; }
+   * message; // "linear: a must be a finite number of magnitude at most 1e100, got NaN"
+   */
+  readonly check?: (fn: string, name: string, value: unknown, like?: A) => void;
 }
 
 /** A flat numeric layout of a vector-like type (see {@link Interp.flat}). */
@@ -118,6 +131,7 @@ const numberFlat: FlatLayout<number> = {
 export const numberInterp: Interp<number> & VectorSpace<number> & Metric<number> = {
   interp: lerp,
   flat: numberFlat,
+  check: checkMagnitude,
   zero: 0,
   add: (a, b) => a + b,
   sub: (a, b) => a - b,
@@ -133,6 +147,7 @@ export const numberInterp: Interp<number> & VectorSpace<number> & Metric<number>
  */
 export const integerInterp: Interp<number> = {
   interp: (t, x, y) => roundHalfEven(x + (y - x) * t),
+  check: checkMagnitude,
 };
 
 function mod256(n: number): number {
@@ -147,6 +162,7 @@ function mod256(n: number): number {
  */
 export const byteInterp: Interp<number> = {
   interp: (t, x, y) => mod256(roundHalfEven(x * (1 - t) + y * t)),
+  check: checkMagnitude,
 };
 
 /**
@@ -157,6 +173,7 @@ export const byteInterp: Interp<number> = {
  */
 export const bytePaperInterp: Interp<number> = {
   interp: (t, x, y) => mod256(roundHalfEven(x * t + y * (1 - t))),
+  check: checkMagnitude,
 };
 
 /** A 2-D vector `[x, y]`. */
@@ -199,6 +216,12 @@ function vecInterp<V extends readonly number[]>(size: number): VecInterp<V> {
     },
     read: (src, off) => Array.from({ length: size }, (_, k) => src[off + k] as number) as unknown as V,
   };
+  const check = (fn: string, name: string, v: unknown): void => {
+    if (!isNumberArray(v) || v.length !== size) {
+      throw new TypeError(`${fn}: ${name} must be an array of ${size} finite numbers, got ${show(v)}`);
+    }
+    for (let k = 0; k < size; k++) checkMagnitude(fn, `${name}[${k}]`, v[k]);
+  };
   const zero = new Array<number>(size).fill(0) as unknown as V;
   const n = (v: V, k: number) => v[k] as number;
   const map2 = (f: (x: number, y: number) => number) => (a: V, b: V): V => {
@@ -230,7 +253,22 @@ function vecInterp<V extends readonly number[]>(size: number): VecInterp<V> {
   };
   const distance = (a: V, b: V): number => euclidean(a, b, size);
   const prepareInto = (a: V, b: V) => (out: V, t: number): V => interpInto(out, t, a, b);
-  return { interp, interpInto, prepareInto, flat, zero, add, sub, scale, addInto, subInto, scaleInto, distance };
+  return { interp, interpInto, prepareInto, flat, zero, add, sub, scale, addInto, subInto, scaleInto, distance, check };
+}
+
+/** An array or a typed array of numbers (not a `DataView`, not a BigInt array). */
+function isNumberArray(v: unknown): v is ArrayLike<unknown> {
+  if (Array.isArray(v)) return true;
+  return ArrayBuffer.isView(v) && !(v instanceof DataView) && !(v instanceof BigInt64Array) && !(v instanceof BigUint64Array);
+}
+
+/** Throws a `TypeError` unless `v` is an array of exactly `n` values (then checks each with `check`, when given). */
+function checkArrayOf(fn: string, name: string, v: unknown, n: number, what: string, check: ((fn: string, name: string, value: unknown, like?: never) => void) | undefined, like?: unknown): asserts v is readonly unknown[] {
+  if (!isNumberArray(v) || v.length !== n) throw new TypeError(`${fn}: ${name} must be ${what}, got ${show(v)}`);
+  if (check) {
+    const l = like as ArrayLike<never> | undefined;
+    for (let k = 0; k < n; k++) check(fn, `${name}[${k}]`, v[k], l?.[k]);
+  }
 }
 
 /**
@@ -301,9 +339,12 @@ export type Color4<C> = readonly [C, C, C, C];
 export function color4Interp<C>(inner: Interp<C> & VectorSpace<C> & Metric<C>): Interp<Color4<C>> & VectorSpace<Color4<C>> & Metric<Color4<C>>;
 export function color4Interp<C>(inner: Interp<C>): Interp<Color4<C>>;
 export function color4Interp<C>(inner: Interp<C>): Interp<Color4<C>> {
+  checkDict('color4Interp', 'inner', inner);
   const f = inner.interp;
+  const ic = inner.check;
   const dict: Record<string, unknown> & { interp: Interp<Color4<C>>['interp']; flat?: FlatLayout<Color4<C>>; prepareFill?: NonNullable<Interp<Color4<C>>['prepareFill']> } = {
     interp: (t, a, b) => [f(t, a[0], b[0]), f(t, a[1], b[1]), f(t, a[2], b[2]), f(t, a[3], b[3])],
+    check: (fn: string, name: string, v: unknown, like?: Color4<C>) => checkArrayOf(fn, name, v, 4, 'an RGBA array of 4 components', ic, like),
   };
   // Componentwise structure, as a tuple of four `inner`s (the colour's own space).
   Object.assign(dict, productMembers(productParts<Color4<C>>([0, 1, 2, 3], [inner, inner, inner, inner], () => [] as unknown as Record<number, unknown>)));
@@ -337,11 +378,18 @@ export function tupleInterp<const D extends readonly AnyInterp[]>(
   ...dicts: D
 ): ProductInterp<{ readonly [K in keyof D]: InterpValue<D[K]> }, D[number]> {
   type T = { readonly [K in keyof D]: InterpValue<D[K]> };
+  dicts.forEach((d, k) => checkDict('tupleInterp', `dictionary ${k}`, d));
   const fs = dicts.map((d) => d.interp as unknown as (t: number, a: unknown, b: unknown) => unknown);
+  const checks = dicts.map((d) => (d as { check?: (fn: string, name: string, value: unknown, like?: unknown) => void }).check);
   const n = fs.length;
   const parts = productParts<T>(fs.map((_, k) => k), dicts, () => new Array<unknown>(n) as unknown as Record<number, unknown>);
   return {
     ...productMembers(parts),
+    check: (fn: string, name: string, v: unknown, like?: T): void => {
+      if (!Array.isArray(v) || v.length !== n) throw new TypeError(`${fn}: ${name} must be a tuple (array) of ${n} values, got ${show(v)}`);
+      const l = like as readonly unknown[] | undefined;
+      for (let k = 0; k < n; k++) checks[k]?.(fn, `${name}[${k}]`, v[k], l?.[k]);
+    },
     interp: (t: number, a: T, b: T): T => {
       const aa = a as unknown as readonly unknown[];
       const bb = b as unknown as readonly unknown[];
@@ -366,11 +414,29 @@ export function structInterp<const D extends { readonly [key: string]: AnyInterp
   dicts: D,
 ): ProductInterp<{ -readonly [K in keyof D]: InterpValue<D[K]> }, D[keyof D]> {
   type T = { -readonly [K in keyof D]: InterpValue<D[K]> };
+  if (typeof dicts !== 'object' || dicts === null || Array.isArray(dicts)) {
+    throw new TypeError(`structInterp: the argument must be an object of Interp dictionaries, got ${show(dicts)}`);
+  }
   const keys = Object.keys(dicts);
+  for (const key of keys) {
+    if (key === '__proto__') throw new TypeError('structInterp: "__proto__" cannot be a field (it would set the prototype)');
+    checkDict('structInterp', `field ${JSON.stringify(key)}`, dicts[key]);
+  }
   const fs = keys.map((k) => (dicts[k] as AnyInterp).interp as unknown as (t: number, a: unknown, b: unknown) => unknown);
+  const checks = keys.map((k) => (dicts[k] as { check?: (fn: string, name: string, value: unknown, like?: unknown) => void }).check);
   const parts = productParts<T>(keys, keys.map((k) => dicts[k]), () => ({}));
   return {
     ...productMembers(parts),
+    check: (fn: string, name: string, v: unknown, like?: T): void => {
+      if (typeof v !== 'object' || v === null) throw new TypeError(`${fn}: ${name} must be an object with fields ${show(keys)}, got ${show(v)}`);
+      const r = v as Record<string, unknown>;
+      const l = like as Record<string, unknown> | undefined;
+      for (let k = 0; k < keys.length; k++) {
+        const key = keys[k] as string;
+        if (!(key in r)) throw new TypeError(`${fn}: ${name} has no field ${JSON.stringify(key)}, got ${show(v)}`);
+        checks[k]?.(fn, `${name}.${key}`, r[key], l?.[key]);
+      }
+    },
     interp: (t: number, a: T, b: T): T => {
       const out: Record<string, unknown> = {};
       const ar = a as Record<string, unknown>;
@@ -393,9 +459,19 @@ export function structInterp<const D extends { readonly [key: string]: AnyInterp
  */
 export function arrayInterp<D extends AnyInterp>(dict: D): ProductInterp<readonly InterpValue<D>[], D>;
 export function arrayInterp<A>(dict: Interp<A>): Interp<readonly A[]> {
+  checkDict('arrayInterp', 'dict', dict);
   const f = dict.interp;
+  const c = dict.check;
   return {
     ...productMembers(arrayParts(dict)),
+    check: (fn, name, v, like) => {
+      if (!Array.isArray(v)) throw new TypeError(`${fn}: ${name} must be an array, got ${show(v)}`);
+      checkSize(fn, `the length of ${name},`, v.length);
+      if (like !== undefined && v.length !== like.length) {
+        throw new RangeError(`${fn}: ${name} must have the length of the first value (${like.length}), got ${v.length} elements`);
+      }
+      if (c) for (let k = 0; k < v.length; k++) c(fn, `${name}[${k}]`, v[k], like?.[k]);
+    },
     interp: (t, a, b) => {
       if (a.length !== b.length) {
         throw new RangeError(`arrayInterp: arrays must have the same length, got ${a.length} and ${b.length}`);
@@ -417,8 +493,19 @@ export function arrayInterp<A>(dict: Interp<A>): Interp<readonly A[]> {
 export function mapInterp<A, B>(dict: Interp<A>, to: (b: B) => A, from: (a: A) => B): Interp<B> {
   if (typeof to !== 'function') throw new TypeError(`mapInterp: to must be a function, got ${show(to)}`);
   if (typeof from !== 'function') throw new TypeError(`mapInterp: from must be a function, got ${show(from)}`);
+  checkDict('mapInterp', 'dict', dict);
   const f = dict.interp;
-  return { interp: (t, x, y) => from(f(t, to(x), to(y))) };
+  const c = dict.check;
+  const convert = (fn: string, name: string, v: B): A => {
+    try {
+      return to(v);
+    } catch (e) {
+      throw new TypeError(`${fn}: ${name} cannot be converted by mapInterp's to (${e instanceof Error ? e.message : show(e)}), got ${show(v)}`, { cause: e });
+    }
+  };
+  const dictOut: Interp<B> = { interp: (t, x, y) => from(f(t, to(x), to(y))) };
+  if (!c) return dictOut;
+  return { ...dictOut, check: (fn, name, v, like) => c(fn, name, convert(fn, name, v as B), like === undefined ? undefined : convert(fn, name, like)) };
 }
 
 /**
@@ -428,4 +515,5 @@ export function mapInterp<A, B>(dict: Interp<A>, to: (b: B) => A, from: (a: A) =
  */
 export const smoothInterp: Interp<number> = {
   interp: (t, a, b) => lerp(t * t * (3 - 2 * t), a, b),
+  check: checkMagnitude,
 };

@@ -5,8 +5,23 @@
  * sRGB ↔ OKLab round trip agrees to 1e-9; alpha is interpolated linearly.
  * @module
  */
+import { show } from '../errors.js';
 import { lerp, type Interp } from './interp.js';
 import type { Metric, VectorSpace } from './structure.js';
+
+/**
+ * The largest magnitude of an `oklabInterp` component: OKLab raises linear light to the power
+ * 2.4 and back, so larger components could overflow in a curve's pyramid.
+ */
+const OKLAB_MAX = 1e6;
+
+function checkRgba(fn: string, name: string, v: unknown): void {
+  const ok =
+    Array.isArray(v) &&
+    v.length === 4 &&
+    v.every((c: unknown) => typeof c === 'number' && Math.abs(c) <= OKLAB_MAX);
+  if (!ok) throw new TypeError(`${fn}: ${name} must be an sRGB colour [r, g, b, a] of 4 finite numbers within ±1e6, got ${show(v)}`);
+}
 
 /** An sRGB colour with alpha, each component in 0..1: `[r, g, b, a]`. */
 export type Rgba = readonly [number, number, number, number];
@@ -99,6 +114,8 @@ function oklabAt(t: number, a: Rgba, b: Rgba, la: readonly number[], lb: readonl
  * a bijection of ℝ³, so the axioms hold to the conversions' rounding, 1e-9) and a metric: the
  * Euclidean distance of `[L, a, b, alpha]` (ΔE_OK with alpha as a fourth coordinate, so colours
  * differing only in alpha are apart).
+ *
+ * Generators accept colours of 4 finite components within ±1e6 (a `TypeError` otherwise).
  * @example
  * oklabInterp.distance([1, 1, 1, 1], [0, 0, 0, 1]); // ≈ 1
  * oklabInterp.interp(0.5, [1, 0, 0, 1], [0, 0, 1, 1]); // ≈ [0.550, 0.326, 0.637, 1] (not the sRGB [0.5, 0, 0.5, 1])
@@ -152,6 +169,7 @@ export const oklabInterp: Interp<Rgba> & VectorSpace<Rgba> & Metric<Rgba> = {
     const dAlpha = a[3] - b[3];
     return Math.sqrt(dL * dL + dA * dA + dB * dB + dAlpha * dAlpha);
   },
+  check: checkRgba,
 };
 
 // Module scratch for the allocation-free paths (JavaScript is single-threaded, no re-entrancy).

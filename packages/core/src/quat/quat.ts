@@ -7,7 +7,7 @@
  * more than 180° (the dot of its endpoints is made non-negative).
  * @module
  */
-import { show } from '../errors.js';
+import { checkMagnitude, show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
 import type { Metric, VectorSpace } from '../interp/structure.js';
 import { slerpFill } from './slerp.js';
@@ -166,6 +166,14 @@ export function qexp(p: Quat): Quat {
   if (r === 0) return [e, 0, 0, 0];
   const k = (e * Math.sin(r)) / r;
   return [e * Math.cos(r), k * x, k * y, k * z];
+}
+
+/** The `check` of the quaternion dictionaries: 4 finite components within `MAX_MAGNITUDE`, not all zero. */
+function checkQuat(fn: string, name: string, q: unknown): void {
+  if (!Array.isArray(q) || q.length !== 4) throw new TypeError(`${fn}: ${name} must be a quaternion [w, x, y, z] of 4 finite numbers, got ${show(q)}`);
+  for (let k = 0; k < 4; k++) checkMagnitude(fn, `${name}[${k}]`, q[k]);
+  const n = Math.sqrt(qdot(q as unknown as Quat, q as unknown as Quat));
+  if (!(n > 0)) throw new RangeError(`${fn}: ${name} must be a non-zero quaternion (its length is ${n}), got ${show(q)}`);
 }
 
 /** Precomputes the slerp between two quaternions: the angle is computed once per pair. */
@@ -355,6 +363,7 @@ export const quatSlerp: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
   interpInto: slerpInto(false, 'quatSlerp'),
   prepareInto: slerpPrepareInto(false, 'quatSlerp'),
   prepareFill: (a, b) => slerpFill(a, b, false),
+  check: checkQuat,
 };
 
 /**
@@ -370,4 +379,5 @@ export const quatSlerpShortest: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> 
   interpInto: slerpInto(true, 'quatSlerpShortest'),
   prepareInto: slerpPrepareInto(true, 'quatSlerpShortest'),
   prepareFill: (a, b) => slerpFill(a, b, true),
+  check: checkQuat,
 };

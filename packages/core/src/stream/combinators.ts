@@ -84,7 +84,8 @@ export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A> {
 }
 
 /**
- * Repeats `x` `n` times (the paper's `n *** x`); `n = 0` gives no frames.
+ * Repeats `x` `n` times (the paper's `n *** x`); `n = 0` gives no frames. Lazy: a huge `n`
+ * (`1e16`) costs nothing until frames are read.
  * @example
  * sample(repeat(linear(numberInterp, 0, 4), 2), baseWith(4)); // [0, 1, 2, 3, 4, 0, 1, 2, 3, 4]
  */
@@ -130,8 +131,9 @@ export function loopDropped<A>(x: FiniteStream<A>): InfiniteStream<A> {
   return asInfinite(new Node<A>(Kind.LoopDropped, true, x, undefined, undefined, 0, false));
 }
 
-/** Splits a base riffle-wise: even positions, then odd positions (`unriffle`). */
+/** Splits a base riffle-wise: even positions, then odd positions (`unriffle`). The base is checked as `frames` checks it. */
 export function unriffle(base: Base): [Base, Base] {
+  checkBase('unriffle', base);
   const n = base.length;
   const even = new Array<number>((n + 1) >> 1);
   const odd = new Array<number>(n >> 1);

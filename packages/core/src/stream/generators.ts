@@ -10,9 +10,15 @@
  * Laws: `linear(I, a, b)` at t = 0 is `a` and at t = 1 is `b`; `bezier` passes through `c1` and
  * `c4`; `catmullRom` passes through `p1` (t = 0) and `p2` (t = 1); adjacent sliding-window
  * B-spline segments meet.
+ *
+ * Errors: each generator checks its control points when it is called, with the dictionary's
+ * `check` (shape and finite components for every core dictionary), and its point count: a
+ * `TypeError`/`RangeError` naming the generator and the argument, never a NaN frame later. With
+ * the core dictionaries, control values within `MAX_MAGNITUDE` on bases within `MAX_BASE_VALUE`
+ * give finite frames.
  * @module
  */
-import { show } from '../errors.js';
+import { checkDict as checkDictionary, checkSize, show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
 import { asInfinite, makeStream, pointwise, type InfiniteStream, type Stream } from './stream.js';
 import { curveFill, linearFill } from './fill.js';
@@ -47,6 +53,7 @@ export function constantValue<A>(x: Stream<A>): { readonly value: A } | undefine
  */
 export function linear<A>(I: Interp<A>, a: NoInfer<A>, b: NoInfer<A>): Stream<A> {
   checkDict('linear', I);
+  checkPoints('linear', I, arguments.length - 1, ['a', 'b'], [a, b]);
   const f = I.prepare ? I.prepare(a, b) : (t: number) => I.interp(t, a, b);
   return pointwise(f, linearFill(I, a, b));
 }
@@ -68,6 +75,7 @@ export function bezierAt<A>(I: Interp<A>, t: number, c1: A, c2: A, c3: A, c4: A)
  */
 export function bezier<A>(I: Interp<A>, c1: NoInfer<A>, c2: NoInfer<A>, c3: NoInfer<A>, c4: NoInfer<A>): Stream<A> {
   checkDict('bezier', I);
+  checkPoints('bezier', I, arguments.length - 1, ['c1', 'c2', 'c3', 'c4'], [c1, c2, c3, c4]);
   return registerSpline(pointwise((t) => bezierAt(I, t, c1, c2, c3, c4), curveFill('bezier', I, [c1, c2, c3, c4])), I, {
     quads: [[c1, c2, c3, c4]],
     knots: new Float64Array([1, 1, 1]),
@@ -88,6 +96,7 @@ export function bezier<A>(I: Interp<A>, c1: NoInfer<A>, c2: NoInfer<A>, c3: NoIn
  */
 export function catmullRom<A>(I: Interp<A>, p0: NoInfer<A>, p1: NoInfer<A>, p2: NoInfer<A>, p3: NoInfer<A>, options: CatmullRomOptions = {}): Stream<A> {
   checkDict('catmullRom', I);
+  checkPoints('catmullRom', I, arguments.length - 1, ['p0', 'p1', 'p2', 'p3'], [p0, p1, p2, p3]);
   const alpha = checkAlpha('catmullRom', I, (options as CatmullRomOptions | undefined)?.alpha);
   if (alpha === 0) {
     const s = pointwise((t) => catmullRomAt(I, t, p0, p1, p2, p3), curveFill('catmullRom', I, [p0, p1, p2, p3]));
@@ -108,6 +117,7 @@ export function catmullRom<A>(I: Interp<A>, p0: NoInfer<A>, p1: NoInfer<A>, p2: 
  */
 export function bSpline<A>(I: Interp<A>, p0: NoInfer<A>, p1: NoInfer<A>, p2: NoInfer<A>, p3: NoInfer<A>): Stream<A> {
   checkDict('bSpline', I);
+  checkPoints('bSpline', I, arguments.length - 1, ['p0', 'p1', 'p2', 'p3'], [p0, p1, p2, p3]);
   return registerSpline(pointwise((t) => bSplineAt(I, t, p0, p1, p2, p3), curveFill('bSpline', I, [p0, p1, p2, p3])), I, {
     quads: [[p0, p1, p2, p3]],
     knots: new Float64Array([1, 1, 1]),
@@ -153,6 +163,8 @@ export function slidingWindow<A>(I: Interp<A>, points: readonly NoInfer<A>[], se
   if (!Array.isArray(points) || points.length < min) {
     throw new RangeError(`slidingWindow: needs at least ${min} points, got ${Array.isArray(points) ? points.length : show(points)}`);
   }
+  checkSize('slidingWindow', 'the number of points', points.length);
+  if (I.check) for (let j = 0; j < points.length; j++) I.check('slidingWindow', `points[${j}]`, points[j], j > 0 ? points[0] : undefined);
   if (alpha !== 0 || closed || throughEnds) {
     const w = windowSpline(I, points.slice() as A[], segment, alpha, closed, throughEnds);
     const s = pointwise(w.at, w.fill);
@@ -196,8 +208,18 @@ export function splineInfo<A>(x: Stream<A>): SplineInfo<A> | undefined {
 }
 
 function checkDict(fn: string, I: unknown): void {
-  if (typeof I !== 'object' || I === null || typeof (I as { interp?: unknown }).interp !== 'function') {
-    throw new TypeError(`${fn}: the first argument must be an Interp dictionary ({ interp(t, a, b) }), got ${show(I)}`);
+  checkDictionary(fn, 'the first argument', I);
+}
+
+/**
+ * The checks of a generator's control points: all `names.length` of them given (`given` counts
+ * the arguments after the dictionary), each valid for the dictionary and shaped like the first.
+ */
+function checkPoints<A>(fn: string, I: Interp<A>, given: number, names: readonly string[], points: readonly A[]): void {
+  if (given < names.length) {
+    throw new TypeError(`${fn}: needs ${names.length} control points (${names.join(', ')}) after the dictionary, got ${Math.max(0, given)}`);
   }
+  const check = I.check;
+  if (check) for (let j = 0; j < points.length; j++) check(fn, names[j] as string, points[j], j > 0 ? points[0] : undefined);
 }
 

@@ -539,6 +539,9 @@ function push(op: K, obj: unknown, num: number): void {
 }
 
 function tie(a: () => void, b: () => void): () => void {
+  // par of streams that are not actions: a clear error when the frame is read, not "a is not a function" when it runs.
+  if (typeof a !== 'function') throw new TypeError(`par: a frame of s1 is ${show(a)}, not an action (a function)`);
+  if (typeof b !== 'function') throw new TypeError(`par: a frame of s2 is ${show(b)}, not an action (a function)`);
   return () => {
     a();
     b();

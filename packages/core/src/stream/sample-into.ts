@@ -11,22 +11,28 @@
  * or numeric tuples takes the generic path (`frames(x, b).at(i)`, copied).
  * @module
  */
-import { checkInteger, show } from '../errors.js';
+import { MAX_BASE_VALUE, checkInteger, checkSize, show } from '../errors.js';
 import { typedBaseValues, type TypedBase } from '../fast/typed-base.js';
 import { kernelOf } from './fill.js';
-import { checkStream, type Base, type NumericArray, type Stream } from './stream.js';
+import { checkFrames, checkStream, type Base, type NumericArray, type Stream } from './stream.js';
 
 /** Streams whose frames are numbers or fixed-size numeric tuples. */
 export type NumericStream = Stream<number> | Stream<ArrayLike<number>>;
 
-/** Index of the first base value that is not a finite number, or -1 (one cheap pass). */
+/** Index of the first base value that is not a finite number within `±MAX_BASE_VALUE`, or -1 (one cheap pass). */
 function firstBad(base: Base | Float64Array): number {
   const n = base.length;
   for (let i = 0; i < n; i++) {
     const v = base[i];
-    if (typeof v !== 'number' || v - v !== 0) return i;
+    if (typeof v !== 'number' || !(v <= MAX_BASE_VALUE && v >= -MAX_BASE_VALUE)) return i;
   }
   return -1;
+}
+
+/** An array or a typed array of numbers (not a `DataView`, not a BigInt array): what `sampleInto` writes into. */
+function isNumericArray(out: unknown): out is NumericArray {
+  if (Array.isArray(out)) return true;
+  return ArrayBuffer.isView(out) && !(out instanceof DataView) && !(out instanceof BigInt64Array) && !(out instanceof BigUint64Array);
 }
 
 /**
@@ -35,7 +41,10 @@ function firstBad(base: Base | Float64Array): number {
  *
  * `base` may be an array of numbers, a `Float64Array` of them, or a {@link TypedBase} (validated
  * once, so it is not checked again). Sampling through a kernel allocates nothing. A base value
- * that is not a finite number throws a `RangeError` naming its index, before anything is written.
+ * that is not a finite number within `±MAX_BASE_VALUE` throws a `RangeError` naming its index,
+ * before anything is written; so do a base or a stream of more than `MAX_SIZE` values or frames,
+ * an `out` that is not an array or typed array of numbers (`TypeError`), and, on the generic
+ * path, a frame that is neither a number nor an array of numbers (`TypeError`).
  * @example
  * sampleInto(linear(vec3Interp, [0, 0, 0], [1, 2, 3]), baseWith(2), new Float32Array(9)); // [0,0,0, .5,1,1.5, 1,2,3]
  */
@@ -46,10 +55,12 @@ export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base 
   if (!(raw instanceof Float64Array) && !Array.isArray(raw)) {
     throw new TypeError(`sampleInto: the base must be an array of numbers, a Float64Array or a typedBase, got ${show(base)}`);
   }
+  if (!isNumericArray(out)) throw new TypeError(`sampleInto: out must be an array or a typed array of numbers, got ${show(out)}`);
   checkInteger('sampleInto', 'offset', offset, 0);
   if (!trusted) {
+    checkSize('sampleInto', 'the number of base values', raw.length);
     const bad = firstBad(raw);
-    if (bad >= 0) throw new RangeError(`sampleInto: base value ${bad} must be a finite number, got ${show(raw[bad])}`);
+    if (bad >= 0) throw new RangeError(`sampleInto: base value ${bad} must be a finite number within ±2^53, got ${show(raw[bad])}`);
   }
   const s = x as Stream<number | ArrayLike<number>>;
   const n = raw.length;
@@ -64,16 +75,18 @@ export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base 
   }
   const b = raw instanceof Float64Array ? Array.from(raw) : raw;
   const f = s.frames(b);
+  checkFrames('sampleInto', f);
   if (f.length === Infinity) throw new RangeError('sampleInto: the stream is infinite on this base');
   const m = f.length;
+  checkSize('sampleInto', 'the number of frames', m);
   if (m === 0) return out;
-  const first = f.at(0);
+  const first = numericFrame(f.at(0), 0);
   const width = typeof first === 'number' ? 1 : first.length;
   const st = stride ?? width;
   checkInteger('sampleInto', 'stride', st, width);
   need(out, m, st, width, offset);
   for (let i = 0, o = offset; i < m; i++, o += st) {
-    const v = i === 0 ? first : f.at(i);
+    const v = i === 0 ? first : numericFrame(f.at(i), i);
     if (typeof v === 'number') out[o] = v;
     else {
       if (v.length !== width) throw new RangeError(`sampleInto: frame ${i} has ${v.length} components, frame 0 has ${width}`);
@@ -81,6 +94,19 @@ export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base 
     }
   }
   return out;
+}
+
+/** `v` when it is a number or an array-like of numbers, else a `TypeError` naming frame `i`. */
+function numericFrame(v: unknown, i: number): number | ArrayLike<number> {
+  if (typeof v === 'number') return v;
+  if (typeof v === 'object' && v !== null && typeof (v as { length?: unknown }).length === 'number') {
+    const a = v as ArrayLike<unknown>;
+    for (let k = 0; k < a.length; k++) {
+      if (typeof a[k] !== 'number') throw new TypeError(`sampleInto: frame ${i} must be a number or an array of numbers, got ${show(v)}`);
+    }
+    return a as ArrayLike<number>;
+  }
+  throw new TypeError(`sampleInto: frame ${i} must be a number or an array of numbers, got ${show(v)}`);
 }
 
 function need(out: NumericArray, frames: number, stride: number, width: number, offset: number): void {

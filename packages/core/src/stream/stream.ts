@@ -17,7 +17,7 @@
  *   applied once per sub-base, and works at any nesting depth (see `stream/node.ts`).
  * @module
  */
-import { checkInteger, show } from '../errors.js';
+import { MAX_BASE_VALUE, checkFunction, checkInteger, checkOptions, checkSize, show } from '../errors.js';
 
 /** The parameter values a stream is sampled on (the paper's `type Base = [Double]`). */
 export type Base = readonly number[];
@@ -119,6 +119,8 @@ export interface StreamExtras<A> {
  * sample(squares, baseWith(2)); // [0, 0.25, 1]
  */
 export function makeStream<A>(framesOf: (base: Base) => Frames<A>, extras: StreamExtras<A> = {}): Stream<A> {
+  checkFunction('makeStream', 'framesOf', framesOf);
+  checkOptions('makeStream', extras);
   const s: {
     frames: (base: Base) => Frames<A>;
     infinite: boolean;
@@ -139,6 +141,8 @@ export function makeStream<A>(framesOf: (base: Base) => Frames<A>, extras: Strea
  * sample(pointwise((t) => 2 * t), baseWith(2)); // [0, 1, 2]
  */
 export function pointwise<A>(f: (t: number) => A, extras: Omit<StreamExtras<A>, 'point' | 'infinite'> = {}): Stream<A> {
+  checkFunction('pointwise', 'f', f);
+  checkOptions('pointwise', extras);
   return makeStream((base) => new PointFrames(f, base), { ...extras, point: f });
 }
 
@@ -156,15 +160,33 @@ class PointFrames<A> implements Frames<A> {
   }
 }
 
-/** Throws a `RangeError` naming `fn` when a base is not an array of finite numbers. */
+/**
+ * Throws a `TypeError` naming `fn` when a base is not an array, a `RangeError` when it has more
+ * than `MAX_SIZE` values or a value that is not a finite number within `±MAX_BASE_VALUE`.
+ */
 export function checkBase(fn: string, base: unknown): asserts base is Base {
   if (!Array.isArray(base)) throw new TypeError(`${fn}: the base must be an array of numbers, got ${show(base)}`);
+  checkSize(fn, 'the number of base values', base.length);
   for (let i = 0; i < base.length; i++) {
     const v: unknown = base[i];
-    if (typeof v !== 'number' || !Number.isFinite(v)) {
-      throw new RangeError(`${fn}: base value ${i} must be a finite number, got ${show(v)}`);
+    if (typeof v !== 'number' || !(Math.abs(v) <= MAX_BASE_VALUE)) {
+      throw new RangeError(`${fn}: base value ${i} must be a finite number within ±2^53, got ${show(v)}`);
     }
   }
+}
+
+/**
+ * Throws a `TypeError` naming `fn` unless `f` is a `Frames` object: an `at` function and a
+ * `length` that is a non-negative integer or `Infinity` (what a user's `makeStream` must return).
+ */
+export function checkFrames(fn: string, f: unknown): asserts f is Frames<unknown> {
+  const ok =
+    typeof f === 'object' &&
+    f !== null &&
+    typeof (f as { at?: unknown }).at === 'function' &&
+    typeof (f as { length?: unknown }).length === 'number' &&
+    ((f as { length: number }).length === Infinity || (Number.isInteger((f as { length: number }).length) && (f as { length: number }).length >= 0));
+  if (!ok) throw new TypeError(`${fn}: the stream's frames must be { length, at(i) } with an integer length >= 0 or Infinity, got ${show(f)}`);
 }
 
 /** Throws a `TypeError` naming `fn` unless `x` is a stream. */
@@ -200,11 +222,14 @@ class CheckedFrames<A> implements Frames<A> {
 export function frames<A>(x: Stream<A>, base: Base): Frames<A> {
   checkStream('frames', 'x', x);
   checkBase('frames', base);
-  return new CheckedFrames('frames', x.frames(base));
+  const f = x.frames(base);
+  checkFrames('frames', f);
+  return new CheckedFrames('frames', f);
 }
 
 /**
- * All frames of `x` on `base`, as an array. A `RangeError` if the stream is infinite on it.
+ * All frames of `x` on `base`, as an array. A `RangeError` if the stream is infinite on it, or
+ * has more than `MAX_SIZE` frames on it.
  * @example
  * sample(linear(numberInterp, 0, 5), baseWith(10)); // [0, 0.5, 1, …, 5]
  */
@@ -212,16 +237,19 @@ export function sample<A>(x: FiniteStream<A>, base: Base): A[] {
   checkStream('sample', 'x', x);
   checkBase('sample', base);
   const f = x.frames(base);
+  checkFrames('sample', f);
   if (f.length === Infinity) {
     throw new RangeError('sample: the stream is infinite on this base; use take(x, base, n) or frames(x, base).at(i)');
   }
+  checkSize('sample', 'the number of frames', f.length);
   const out = new Array<A>(f.length);
   for (let i = 0; i < f.length; i++) out[i] = f.at(i);
   return out;
 }
 
 /**
- * The first `n` frames of `x` on `base` (fewer if the stream is shorter). Works on infinite streams.
+ * The first `n` frames of `x` on `base` (fewer if the stream is shorter). Works on infinite
+ * streams. A `RangeError` when that is more than `MAX_SIZE` frames.
  * @example
  * take(loop(linear(numberInterp, 0, 4)), baseWith(4), 7); // [0, 1, 2, 3, 4, 0, 1]
  */
@@ -230,7 +258,9 @@ export function take<A>(x: Stream<A>, base: Base, n: number): A[] {
   checkBase('take', base);
   checkInteger('take', 'n', n, 0);
   const f = x.frames(base);
+  checkFrames('take', f);
   const m = Math.min(n, f.length);
+  checkSize('take', 'the number of frames', m);
   const out = new Array<A>(m);
   for (let i = 0; i < m; i++) out[i] = f.at(i);
   return out;

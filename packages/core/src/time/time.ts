@@ -9,10 +9,10 @@
  * State lives in each time instance: there is no module-level global.
  * @module
  */
-import { checkFinite, checkFunction, show } from '../errors.js';
+import { checkFinite, checkFunction, checkOptions, show } from '../errors.js';
 import { constantValue } from '../stream/generators.js';
 import { par, zip, map } from '../stream/combinators.js';
-import { checkBase, checkStream, type Base, type Frames, type Stream } from '../stream/stream.js';
+import { checkBase, checkFrames, checkStream, type Base, type Frames, type Stream } from '../stream/stream.js';
 import type { Action, ActionStream, RunHandle, Sequence, Time } from './types.js';
 
 function isTime(x: unknown): x is Time<RunHandle> {
@@ -37,26 +37,53 @@ export function withTime<H extends RunHandle>(actions: ActionStream, time: Time<
 
 function resolve<H extends RunHandle>(fn: string, seq: Sequence<H>, base: Base): { time: Time<H>; frames: Frames<Action> } {
   const t = seq.time;
-  if (isTime(t)) return { time: t, frames: seq.actions.frames(base) };
+  if (isTime(t)) return { time: t, frames: actionFrames(fn, seq.actions, base) };
   const c = constantValue(t);
-  if (c) return { time: c.value, frames: seq.actions.frames(base) };
+  if (c) {
+    if (!isTime(c.value)) throw new TypeError(`${fn}: the time must be a Time or a stream of Times, got constant(${show(c.value)})`);
+    return { time: c.value, frames: actionFrames(fn, seq.actions, base) };
+  }
   const zipped = zip(seq.actions, t).frames(base);
   if (zipped.length === 0) throw new RangeError(`${fn}: the time stream has no frames on this base, so there is no time to run on`);
   const time = zipped.at(0)[1];
   if (!isTime(time)) throw new TypeError(`${fn}: the time stream must yield Times, got ${show(time)}`);
-  return { time, frames: map(zip(seq.actions, t), (p) => p[0]).frames(base) };
+  return { time, frames: actionFrames(fn, map(zip(seq.actions, t), (p) => p[0]), base) };
+}
+
+/** The frames of an action stream, each checked to be a function when it is read. */
+function actionFrames(fn: string, actions: ActionStream, base: Base): Frames<Action> {
+  const f = actions.frames(base);
+  checkFrames(fn, f);
+  return new ActionFrames(fn, f);
+}
+
+/** Frames whose `at` throws a `TypeError` naming `run` for a frame that is not an action. */
+class ActionFrames implements Frames<Action> {
+  readonly length: number;
+  constructor(
+    private readonly fn: string,
+    private readonly inner: Frames<Action>,
+  ) {
+    this.length = inner.length;
+  }
+  at(i: number): Action {
+    const a: unknown = this.inner.at(i);
+    if (typeof a !== 'function') {
+      throw new TypeError(`${this.fn}: frame ${i} of the action stream is ${show(a)}, not an action (a function); map values to actions first, e.g. map(x, (v) => () => use(v))`);
+    }
+    return a as Action;
+  }
 }
 
 /**
  * Finalises a sequence with a base and runs it (the paper's `b =>>>= s`). Data first: the
- * sequence, then the base. Returns the time's handle.
+ * sequence, then the base. Returns the time's handle. Every frame of the stream must be an
+ * action (a function): reading one that is not throws a `TypeError` naming `run` and the value.
  * @example
  * run(withTime(map(linear(numberInterp, 0, 5), (v) => () => console.log(v)), instantaneous), baseWith(10)); // prints 0, 0.5, …, 5
  */
 export function run<H extends RunHandle>(sequence: Sequence<H>, base: Base): H {
-  if (typeof sequence !== 'object' || sequence === null || !('actions' in sequence) || !('time' in sequence)) {
-    throw new TypeError(`run: the first argument must be a Sequence (from withTime), got ${show(sequence)}`);
-  }
+  checkSequence('run', 'the first argument', sequence);
   checkBase('run', base);
   const { time, frames } = resolve('run', sequence, base);
   return time.start(frames);
@@ -69,11 +96,22 @@ export function run<H extends RunHandle>(sequence: Sequence<H>, base: Base): H {
  * run(parSequences(withTime(a, instantaneous), withTime(b, instantaneous)), baseWith(4));
  */
 export function parSequences<H extends RunHandle>(q1: Sequence<H>, q2: Sequence<H>): Sequence<H> {
+  checkSequence('parSequences', 'q1', q1);
+  checkSequence('parSequences', 'q2', q2);
   const timeOf = (q: Sequence<H>): unknown => (isTime(q.time) ? q.time : (constantValue(q.time)?.value ?? q.time));
   if (timeOf(q1) !== timeOf(q2)) {
     throw new TypeError('parSequences: both sequences must be tied to the same time');
   }
   return { actions: par(q1.actions, q2.actions), time: q1.time };
+}
+
+/** Throws a `TypeError` naming `fn` unless `q` is a Sequence: an action stream and a time (or a stream of them). */
+function checkSequence(fn: string, name: string, q: unknown): asserts q is Sequence<RunHandle> {
+  const ok = typeof q === 'object' && q !== null && 'actions' in q && 'time' in q;
+  if (!ok) throw new TypeError(`${fn}: ${name} must be a Sequence (from withTime), got ${show(q)}`);
+  checkStream(fn, `${name}.actions`, (q as Sequence).actions);
+  const t = (q as Sequence).time;
+  if (!isTime(t)) checkStream(fn, `${name}.time`, t);
 }
 
 function settledHandle(): RunHandle {
@@ -133,19 +171,31 @@ export interface TimerHandle extends RunHandle {
   readonly frame: number;
 }
 
+/** The longest delay `setTimeout` honours (2^31 - 1 ms, about 24.8 days); hosts fire longer ones at once. */
+const MAX_TIMER_DELAY = 2 ** 31 - 1;
+
 /**
  * Frames on a timer: the first runs at once, the next every `period` ms (the paper's FakeTime:
  * `act, flush, wait`, with no flush after the last frame). Infinite streams run until stopped.
+ * `options` must be an object; `period` a finite number in [0, 2^31 - 1] ms; `scheduler` an
+ * object with `setTimeout` and `clearTimeout`; `onFlush` and `onFrame` functions: otherwise a
+ * `TypeError`/`RangeError` naming `timerTime`.
  * @example
  * run(withTime(points, timerTime({ period: 200 })), baseWith(20)); // 21 frames at 0, 200, …, 4000 ms
  */
 export function timerTime(options: TimerTimeOptions = {}): Time<TimerHandle> {
+  checkOptions('timerTime', options);
   const period = options.period ?? 200;
   checkFinite('timerTime', 'period', period);
   if (period < 0) throw new RangeError(`timerTime: period must be >= 0, got ${show(period)}`);
+  if (period > MAX_TIMER_DELAY) throw new RangeError(`timerTime: period must be at most ${MAX_TIMER_DELAY} ms (what setTimeout can wait), got ${show(period)}`);
   const scheduler = options.scheduler ?? systemScheduler;
+  if (typeof scheduler !== 'object' || scheduler === null || typeof scheduler.setTimeout !== 'function' || typeof scheduler.clearTimeout !== 'function') {
+    throw new TypeError(`timerTime: scheduler must be an object with setTimeout and clearTimeout functions, got ${show(scheduler)}`);
+  }
   const { onFlush, onFrame } = options;
   if (onFlush !== undefined) checkFunction('timerTime', 'onFlush', onFlush);
+  if (onFrame !== undefined) checkFunction('timerTime', 'onFrame', onFrame);
   return {
     start(actions) {
       let frame = -1;

@@ -23,7 +23,7 @@
  * same loop with keyed stores is used. Other bindings go through their kernel or `point`.
  * @module
  */
-import { checkFinite, checkFunction, show } from '../errors.js';
+import { MAX_SIZE, checkFinite, checkFunction, checkOptions, show } from '../errors.js';
 import type { Easing } from '../stream/ease.js';
 import { kernelOf, linearCoefficientsOf, type Kernel } from '../stream/fill.js';
 import { checkStream, type Fill, type Stream } from '../stream/stream.js';
@@ -33,7 +33,7 @@ import { isClip, normalized } from '../motion/clips.js';
 export interface BindingOptions {
   /** Time in seconds at which the binding starts (default 0). Stagger with `start: i * each`. */
   readonly start?: number;
-  /** Seconds from base value 0 to base value 1 (default 1, or a clip's duration; must be > 0). */
+  /** Seconds from base value 0 to base value 1 (default 1, or a clip's duration; must be > 0, with `1 / duration` and `start + duration` finite). */
   readonly duration?: number;
   /** Optional easing of the base value (`easings.cubicOut`, `cubicBezierEasing(…)`, …). */
   readonly ease?: Easing;
@@ -58,7 +58,9 @@ export interface Timeline {
   /**
    * Binds a pointwise stream to `target[key]` (a number stream), or to `target[keys[k]]` for each
    * component `k` of a numeric tuple stream (`['x', 'y', 'z']` for a `Vec3` stream). Throws when
-   * the stream is not pointwise or its value does not fit the keys.
+   * the stream is not pointwise or its value does not fit the keys, when `options` is not an
+   * object, `start` is not finite, `duration` is not a finite number > 0 with a finite inverse
+   * and a finite end, a key is `"__proto__"`, or the timeline already holds `MAX_SIZE` bindings.
    */
   add(stream: Stream<number>, target: object, key: string, options?: BindingOptions): Binding;
   add(stream: Stream<ArrayLike<number>>, target: object, keys: readonly string[], options?: BindingOptions): Binding;
@@ -212,6 +214,8 @@ export function createTimeline(): Timeline {
 
   function add(stream: Stream<number> | Stream<ArrayLike<number>>, target: object, keyOrKeys: string | readonly string[], options: BindingOptions = {}): Binding {
     checkStream('Timeline.add', 'stream', stream);
+    checkOptions('Timeline.add', options);
+    if (slots.length >= MAX_SIZE) throw new RangeError(`Timeline.add: a timeline holds at most MAX_SIZE (${MAX_SIZE}) bindings`);
     // A clip (seconds) binds as its normalized stream, lasting its duration unless told otherwise.
     const asClip = isClip(stream) ? stream : null;
     const s = (asClip ? normalized(asClip) : stream) as Stream<number | ArrayLike<number>>;
@@ -227,6 +231,10 @@ export function createTimeline(): Timeline {
     checkFinite('Timeline.add', 'options.start', start);
     checkFinite('Timeline.add', 'options.duration', duration);
     if (!(duration > 0)) throw new RangeError(`Timeline.add: options.duration must be > 0, got ${show(duration)}`);
+    if (!Number.isFinite(1 / duration)) throw new RangeError(`Timeline.add: options.duration ${show(duration)} is too small (1 / duration overflows)`);
+    if (!Number.isFinite(start + duration)) {
+      throw new RangeError(`Timeline.add: options.start + options.duration must be finite, got ${show(start)} + ${show(duration)}`);
+    }
     const ease = options.ease ?? null;
     if (ease !== null) checkFunction('Timeline.add', 'options.ease', ease);
     const probe = point(0);
@@ -250,6 +258,7 @@ export function createTimeline(): Timeline {
       if (s.fill && s.width === width) fill = s.fill;
       if (width > scratch.length) scratch = new Float64Array(width);
     }
+    if (keys.includes('__proto__')) throw new TypeError('Timeline.add: the key "__proto__" cannot be written (it would set the prototype)');
     const kernel = fill !== null ? (kernelOf(fill) ?? null) : null;
     const C = s.fill ? linearCoefficientsOf(s.fill) : undefined;
     const linear = C !== undefined && C.length === 3 * keys.length ? C : null;
