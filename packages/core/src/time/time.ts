@@ -57,7 +57,13 @@ function actionFrames(fn: string, actions: ActionStream, base: Base): Frames<Act
   return new ActionFrames(fn, f);
 }
 
-/** Frames whose `at` throws a `TypeError` naming `run` for a frame that is not an action. */
+/** The tag under which `onReducedMotion` frames carry their reduced form (see `stream/reduce-motion.ts`). */
+const REDUCED = Symbol.for('kinema.reducedMotion');
+
+/**
+ * Frames whose `at` throws a `TypeError` naming `run` for a frame that is not an action. A
+ * reduced-motion form carried by the inner frames is carried on, checked the same way.
+ */
 class ActionFrames implements Frames<Action> {
   readonly length: number;
   constructor(
@@ -65,6 +71,10 @@ class ActionFrames implements Frames<Action> {
     private readonly inner: Frames<Action>,
   ) {
     this.length = inner.length;
+    const reduced = (inner as { [REDUCED]?: unknown })[REDUCED];
+    if (typeof reduced === 'function') {
+      (this as { [REDUCED]?: () => Frames<Action> })[REDUCED] = () => new ActionFrames(fn, (reduced as () => Frames<Action>)());
+    }
   }
   at(i: number): Action {
     const a: unknown = this.inner.at(i);
