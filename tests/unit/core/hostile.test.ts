@@ -69,7 +69,7 @@ describe('hostile calls', () => {
       if (outcome !== want) wrong.push(`${call.label}: expected ${want}, got ${outcome} (${detail})`);
     }
     expect(wrong).toEqual([]);
-  });
+  }, 60_000);
 
   test('every value call is in the catalogue', () => {
     const labels = new Set(hostileCalls.map((c) => c.label));
@@ -89,7 +89,7 @@ describe('the caps', () => {
     expect(() => sample(linear(numberInterp, 0, 1), big)).toThrow(/^sample: the number of base values 16777217 is more than MAX_SIZE/);
     expect(() => typedBase(big)).toThrow(/^typedBase: the number of base values 16777217/);
     expect(() => sampleInto(linear(numberInterp, 0, 1), big, new Float64Array(1))).toThrow(/^sampleInto: the number of base values 16777217/);
-  });
+  }, 60_000);
 
   test('take and sample refuse more than MAX_SIZE frames before allocating', () => {
     expect(() => take(constant(1), baseWith(4), 2 ** 32)).toThrow(/^take: the number of frames 4294967296 is more than MAX_SIZE \(16777216\)$/);

@@ -9,7 +9,7 @@
  * State lives in each time instance: there is no module-level global.
  * @module
  */
-import { checkFinite, checkFunction, checkOptions, show } from '../errors.js';
+import { checkFinite, checkFunction, checkOptions, checkSize, show } from '../errors.js';
 import { constantValue } from '../stream/generators.js';
 import { par, zip, map } from '../stream/combinators.js';
 import { checkBase, checkFrames, checkStream, type Base, type Frames, type Stream } from '../stream/stream.js';
@@ -130,7 +130,8 @@ function settledHandle(): RunHandle {
 
 /**
  * Runs every action at once, in order, before `run` returns (the paper's `instantaneous`).
- * A `RangeError` for an infinite stream, before any action runs.
+ * A `RangeError` for an infinite stream or one of more than `MAX_SIZE` frames, before any
+ * action runs.
  * @example
  * run(withTime(map(linear(integerInterp, 0, 10), (v) => () => console.log(v * v)), instantaneous), baseWith(10));
  */
@@ -139,6 +140,7 @@ export const instantaneous: Time<RunHandle> = {
     if (actions.length === Infinity) {
       throw new RangeError('instantaneous: the stream is infinite, so running it at once would never return');
     }
+    checkSize('instantaneous', 'the number of frames', actions.length);
     for (let i = 0; i < actions.length; i++) actions.at(i)();
     return settledHandle();
   },
