@@ -39,7 +39,7 @@
 import { checkFunction, checkInteger } from '../errors.js';
 import type { Action } from '../time/types.js';
 import { Kind, Node } from './node.js';
-import { asInfinite, checkStream, type Base, type FiniteStream, type InfiniteStream, type Stream } from './stream.js';
+import { asInfinite, checkBase, checkStream, type Base, type FiniteStream, type InfiniteStream, type Stream } from './stream.js';
 
 /**
  * Pairs the frames of two streams, truncating to the shorter (the paper's pairing combinator).
