@@ -161,6 +161,8 @@ interface Node {
 const node = (label: string, build: () => unknown, len: (n: number) => number, tainted: boolean): Node =>
   ({ label, build, len, tainted, [fc.toStringMethod]: () => label }) as Node;
 const pointLen = (n: number) => n;
+/** A hostile argument as a number for the expected-length formulas (they are only used once the call succeeded). */
+const asNum = (v: unknown): number => (typeof v === 'number' ? v : NaN);
 
 const leaf: fc.Arbitrary<Node> = fc.nat({ max: dicts.length - 1 }).chain((k) => {
   const d = dicts[k] as Dict;
@@ -195,7 +197,7 @@ const mapFns: readonly (readonly [string, (v: unknown) => unknown])[] = [
 /** Base transformations given to `withBase`: a label, the function, the length it makes of `n` values. */
 const baseFns: fc.Arbitrary<readonly [string, (b: Base) => Base, (n: number) => number]> = fc.oneof(
   num.map((s) => [`b => baseRotate(b, ${str(s)})`, (b: Base) => U.baseRotate(b, s), (n: number) => n] as const),
-  num.map((s) => [`b => baseDownSample(b, ${str(s)})`, (b: Base) => U.baseDownSample(b, s), (n: number) => Math.ceil(n / (s as number))] as const),
+  num.map((s) => [`b => baseDownSample(b, ${str(s)})`, (b: Base) => U.baseDownSample(b, s), (n: number) => Math.ceil(n / asNum(s))] as const),
   num.map((s) => [`b => baseScale(b, ${str(s)})`, (b: Base) => U.baseScale(b, s), (n: number) => n] as const),
   num.map((s) => [`b => baseTranslate(b, ${str(s)})`, (b: Base) => U.baseTranslate(b, s), (n: number) => n] as const),
   fc.constantFrom<unknown>([NaN], 'abc', null, [1e308], [0, undefined]).map((r) => [`() => ${str(r)}`, (() => r) as (b: Base) => Base, () => 0] as const),
@@ -233,14 +235,14 @@ const composition: fc.Arbitrary<Node> = fc.letrec<{ s: Node }>((tie) => ({
     tie('s').map((x) => node(`reverse(${x.label})`, () => U.reverse(x.build()), x.len, x.tainted)),
     fc.tuple(tie('s'), count).map(([x, k]) =>
       node(`repeat(${x.label}, ${str(k)})`, () => U.repeat(x.build(), k), (n) => {
-        const c = k as number;
+        const c = asNum(k);
         if (c === 0) return 0;
         const L = x.len(n);
         return L === Infinity ? Infinity : c * L;
       }, x.tainted),
     ),
     fc.tuple(tie('s'), count).map(([x, k]) =>
-      node(`repeatDropped(${x.label}, ${str(k)})`, () => U.repeatDropped(x.build(), k), (n) => (k as number) * Math.max(0, x.len(n) - 1), x.tainted),
+      node(`repeatDropped(${x.label}, ${str(k)})`, () => U.repeatDropped(x.build(), k), (n) => asNum(k) * Math.max(0, x.len(n) - 1), x.tainted),
     ),
     tie('s').map((x) => node(`loop(${x.label})`, () => U.loop(x.build()), () => Infinity, x.tainted)),
     tie('s').map((x) => node(`loopDropped(${x.label})`, () => U.loopDropped(x.build()), () => Infinity, x.tainted)),
@@ -340,7 +342,7 @@ describe('fuzz: random hostile compositions', () => {
           } else if (o === 'take') {
             const xs = U.take(s, b, k) as unknown[];
             const L = x.len(b.length);
-            law(xs.length === Math.min(k as number, L), `take length ${xs.length}, expected min(${str(k)}, ${L})`);
+            law(xs.length === Math.min(asNum(k), L), `take length ${xs.length}, expected min(${str(k)}, ${L})`);
             xs.forEach((v, i) => checkFinite(x, `frame ${i}`, v));
           } else {
             const xs = isStream(s) && Array.isArray(b) && x.len(b.length) < 1000 ? (U.sample(s, b) as unknown[]) : null;
