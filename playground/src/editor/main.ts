@@ -241,16 +241,18 @@ function scheduleRender(part: keyof typeof dirty): void {
   dirty[part] = true;
   if (renderScheduled) return;
   renderScheduled = true;
-  requestAnimationFrame(() => {
-    renderScheduled = false;
-    if (dirty.output) renderOutputNow();
-    if (dirty.plots) {
-      plotPanel.set(plots);
-      plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
-    }
-    if (dirty.transport) renderTransport();
-    dirty.output = dirty.plots = dirty.transport = false;
-  });
+  requestAnimationFrame(flushRender);
+}
+/** Draws the panels that changed (at once when the page must be up to date, e.g. before `data-ready`). */
+function flushRender(): void {
+  renderScheduled = false;
+  if (dirty.output) renderOutputNow();
+  if (dirty.plots) {
+    plotPanel.set(plots);
+    plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
+  }
+  if (dirty.transport) renderTransport();
+  dirty.output = dirty.plots = dirty.transport = false;
 }
 
 function renderOutputNow(): void {
@@ -398,6 +400,7 @@ function onRunnerMessage(msg: FromRunner): void {
     case 'drawn':
       // Ready means: the latest program asked for is on screen (not an earlier one).
       if (msg.id !== host.latestLoadId) break;
+      flushRender();
       document.documentElement.dataset['ready'] = 'true';
       document.documentElement.dataset['frame'] = String(msg.frame);
       break;
