@@ -196,7 +196,9 @@ describe('a share link from a stranger', () => {
     expect(await errorPanel(page)).toBe('');
     // The editor asks for an export itself: that one arrives, as a real PNG made by the editor.
     await page.click('[data-testid="export-png"]');
-    await page.waitForSelector('[data-testid="last-export"][data-done]', { timeout: EVENT_TIMEOUT });
+    await page.waitForSelector('[data-testid="last-export"][data-done]', { timeout: EVENT_TIMEOUT }).catch(async (e: unknown) => {
+      throw new Error(`no export: ${String(e)}; editor state ${JSON.stringify(await state(page))}`);
+    });
     const exported = await page.$eval('[data-testid="last-export"]', (el) => [el.getAttribute('data-width'), el.getAttribute('data-height'), Number(el.getAttribute('data-bytes'))]);
     expect(exported.slice(0, 2)).toEqual(['640', '400']);
     expect(exported[2]).toBeGreaterThan(1000);

@@ -235,7 +235,7 @@ function setError(e: ProgramError | null, extra: readonly string[] = [], action?
  * Panel updates are drawn at most once per animation frame, however many reports arrive: the
  * editor's own responsiveness does not depend on how fast the runner talks.
  */
-const dirty = { output: false, transport: false, plots: false };
+const dirty = { output: false, plots: false };
 let renderScheduled = false;
 function scheduleRender(part: keyof typeof dirty): void {
   dirty[part] = true;
@@ -251,8 +251,7 @@ function flushRender(): void {
     plotPanel.set(plots);
     plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
   }
-  if (dirty.transport) renderTransport();
-  dirty.output = dirty.plots = dirty.transport = false;
+  dirty.output = dirty.plots = false;
 }
 
 function renderOutputNow(): void {
@@ -372,8 +371,9 @@ function downloadPng(pixels: ArrayBuffer, width: number, height: number, name: s
 function onRunnerMessage(msg: FromRunner): void {
   switch (msg.type) {
     case 'state':
+      // Drawn at once (a few text nodes; reports are rate-limited): readouts never lag the state.
       transport = msg.state;
-      scheduleRender('transport');
+      renderTransport();
       break;
     case 'loaded':
       lastLoadOk = msg.ok;
