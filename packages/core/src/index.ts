@@ -24,7 +24,7 @@ export {
   mapInterp,
   smoothInterp,
 } from './interp/interp.js';
-export { type Rgba, oklabInterp, srgbToOklab, oklabToSrgb, srgbToOklabInto, oklabToSrgbInto } from './interp/oklab.js';
+export { type Rgba, oklabInterp, srgbToOklab, oklabToSrgb, srgbToOklabInto, oklabToSrgbInto, srgbToLinear, linearToSrgb } from './interp/oklab.js';
 export {
   type HueInterpolation,
   type GamutMapping,

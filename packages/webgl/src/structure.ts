@@ -15,7 +15,7 @@
  * an argument. `zero` values are frozen.
  * @module
  */
-import { oklabToSrgbInto, qexp, qlog, quatAngle, srgbToOklabInto, type Metric, type Quat, type VectorSpace } from '@kinema/core';
+import { linearToSrgb, oklabToSrgbInto, qexp, qlog, quatAngle, srgbToLinear, srgbToOklabInto, type Metric, type Quat, type VectorSpace } from '@kinema/core';
 import { Color, Quaternion, Vector2, Vector3, Vector4 } from 'three';
 
 type Structure<A> = VectorSpace<A> & Metric<A> & Required<Pick<VectorSpace<A>, 'addInto' | 'subInto' | 'scaleInto'>>;
@@ -75,26 +75,16 @@ export const colorStructure: Structure<Color> = {
   distance: (a, b) => Math.hypot(a.r - b.r, a.g - b.g, a.b - b.b),
 };
 
-// Core's sRGB transfer functions (odd-symmetric, exact inverses to rounding), so the chart is a
-// bijection of ℝ³: three.js's own (Color.getRGB/setRGB) are linear below zero and round-trip to
-// only about 1e-5, which would break the axioms for out-of-gamut sums.
-function toLinear(c: number): number {
-  const a = Math.abs(c);
-  const v = a <= 0.04045 ? a / 12.92 : ((a + 0.055) / 1.055) ** 2.4;
-  return c < 0 ? -v : v;
-}
-function fromLinear(c: number): number {
-  const a = Math.abs(c);
-  const v = a <= 0.0031308 ? a * 12.92 : 1.055 * a ** (1 / 2.4) - 0.055;
-  return c < 0 ? -v : v;
-}
+// Core's sRGB transfer functions (srgbToLinear/linearToSrgb: odd-symmetric, exact inverses to
+// rounding), so the chart is a bijection of ℝ³: three.js's own (Color.getRGB/setRGB) are linear
+// below zero and round-trip to only about 1e-5, which would break the axioms for out-of-gamut sums.
 
 const la = new Float64Array(3);
 const lb = new Float64Array(3);
 const rgb = new Float64Array(3);
 
 function lab(out: Float64Array, c: Color): void {
-  srgbToOklabInto(out, fromLinear(c.r), fromLinear(c.g), fromLinear(c.b));
+  srgbToOklabInto(out, linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b));
 }
 
 /** `out` = the colour of `s·OKLab(a) + r·OKLab(b)`; `out` may be `a` or `b`. */
@@ -102,7 +92,7 @@ function labCombine(out: Color, a: Color, b: Color, s: number, r: number): Color
   lab(la, a);
   lab(lb, b);
   oklabToSrgbInto(rgb, s * (la[0] as number) + r * (lb[0] as number), s * (la[1] as number) + r * (lb[1] as number), s * (la[2] as number) + r * (lb[2] as number));
-  return linearColor(toLinear(rgb[0] as number), toLinear(rgb[1] as number), toLinear(rgb[2] as number), out);
+  return linearColor(srgbToLinear(rgb[0] as number), srgbToLinear(rgb[1] as number), srgbToLinear(rgb[2] as number), out);
 }
 
 /** `Color` as a vector space in OKLab (of its sRGB values), ΔE_OK distance. */

@@ -26,13 +26,32 @@ function checkRgba(fn: string, name: string, v: unknown): void {
 /** An sRGB colour with alpha, each component in 0..1: `[r, g, b, a]`. */
 export type Rgba = readonly [number, number, number, number];
 
-function toLinear(c: number): number {
+/**
+ * The sRGB transfer function's inverse (electro-optical): an sRGB component to linear light.
+ * Odd-symmetric (`srgbToLinear(-c) === -srgbToLinear(c)`), so it is a bijection of ℝ and
+ * out-of-gamut values round-trip; {@link linearToSrgb} is its inverse to rounding.
+ * Unlike three.js's `SRGBToLinear`, which is linear below zero, negative inputs mirror the curve.
+ * @example
+ * srgbToLinear(0); // 0
+ * srgbToLinear(1); // 1
+ * srgbToLinear(0.5); // ≈ 0.214041
+ * srgbToLinear(-0.5); // ≈ -0.214041
+ */
+export function srgbToLinear(c: number): number {
   const a = Math.abs(c);
   const v = a <= 0.04045 ? a / 12.92 : ((a + 0.055) / 1.055) ** 2.4;
   return c < 0 ? -v : v;
 }
 
-function fromLinear(c: number): number {
+/**
+ * The sRGB transfer function (opto-electronic): linear light to an sRGB component. Odd-symmetric,
+ * the inverse of {@link srgbToLinear} to rounding.
+ * @example
+ * linearToSrgb(0); // 0
+ * linearToSrgb(1); // 1
+ * linearToSrgb(0.214041); // ≈ 0.5
+ */
+export function linearToSrgb(c: number): number {
   const a = Math.abs(c);
   const v = a <= 0.0031308 ? a * 12.92 : 1.055 * a ** (1 / 2.4) - 0.055;
   return c < 0 ? -v : v;
@@ -46,9 +65,9 @@ function fromLinear(c: number): number {
  * srgbToOklabInto(lab, 1, 1, 1); // lab ≈ [1, 0, 0]
  */
 export function srgbToOklabInto(out: Float64Array | number[], r0: number, g0: number, b0: number): void {
-  const r = toLinear(r0);
-  const g = toLinear(g0);
-  const b = toLinear(b0);
+  const r = srgbToLinear(r0);
+  const g = srgbToLinear(g0);
+  const b = srgbToLinear(b0);
   const l = Math.cbrt(0.4122214708 * r + 0.5363325363 * g + 0.0514459929 * b);
   const m = Math.cbrt(0.2119034982 * r + 0.6806995451 * g + 0.1073969566 * b);
   const s = Math.cbrt(0.0883024619 * r + 0.2817188376 * g + 0.6299787005 * b);
@@ -70,9 +89,9 @@ export function oklabToSrgbInto(out: Float64Array | number[], L: number, A: numb
   const l = (0.9999999984505199 * L + 0.39633779217376786 * A + 0.2158037580607588 * B) ** 3;
   const m = (1.0000000088817607 * L - 0.10556134232365634 * A - 0.0638541747717059 * B) ** 3;
   const s = (1.000000054672411 * L - 0.08948418209496577 * A - 1.291485537864092 * B) ** 3;
-  out[0] = fromLinear(4.076741661347994 * l - 3.3077115904081933 * m + 0.23096992872942784 * s);
-  out[1] = fromLinear(-1.268438004092176 * l + 2.6097574006633715 * m - 0.34131939631021946 * s);
-  out[2] = fromLinear(-0.004196086541837046 * l - 0.7034186144594494 * m + 1.7076147009309446 * s);
+  out[0] = linearToSrgb(4.076741661347994 * l - 3.3077115904081933 * m + 0.23096992872942784 * s);
+  out[1] = linearToSrgb(-1.268438004092176 * l + 2.6097574006633715 * m - 0.34131939631021946 * s);
+  out[2] = linearToSrgb(-0.004196086541837046 * l - 0.7034186144594494 * m + 1.7076147009309446 * s);
 }
 
 /**
