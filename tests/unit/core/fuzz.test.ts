@@ -41,12 +41,17 @@ function law(ok: boolean, what: string): void {
   if (!ok) throw new LawBroken(what);
 }
 
+/** Outcomes so far: cases that returned (their laws checked) and cases that threw a clear error. */
+const outcomes = { returned: 0, clearError: 0 };
+
 /** Runs one case under the oracle's error rule and the time budget. */
 function oracle(label: string, body: () => void): void {
   const t0 = performance.now();
   try {
     body();
+    outcomes.returned++;
   } catch (e) {
+    outcomes.clearError++;
     if (e instanceof LawBroken) throw new Error(`${label}: ${e.message}`);
     if (!isClearError(e)) throw new Error(`${label}: not a clear error: ${e instanceof Error ? `${e.name}: ${e.message}` : String(e)}`);
   }
@@ -439,5 +444,9 @@ describe('fuzz: random hostile compositions', () => {
 
   test(`at least ${TOTAL} cases ran`, () => {
     expect(cases).toBeGreaterThanOrEqual(TOTAL * 0.99);
+    // Both outcomes must be common, or the fuzzer tests only one side of the oracle.
+    expect(outcomes.returned).toBeGreaterThan(cases * 0.1);
+    expect(outcomes.clearError).toBeGreaterThan(cases * 0.1);
+    console.log(`fuzz: ${cases} cases, ${outcomes.returned} returned values that kept the laws, ${outcomes.clearError} threw a clear error`);
   });
 });
