@@ -31,7 +31,7 @@
  * @module
  */
 import { show } from '../errors.js';
-import { markKernel, type BaseLike } from '../stream/fill.js';
+import { markKernel, type BaseLike } from '../stream/kernel.js';
 import type { Fill, NumericArray } from '../stream/stream.js';
 import { color4Interp, numberInterp, type Interp } from './interp.js';
 import { oklabInterp, oklabToSrgbInto, srgbToOklabInto, type Rgba } from './oklab.js';

@@ -38,7 +38,8 @@
  */
 import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
 import type { Easing } from '../stream/ease.js';
-import { kernelOf, linearCoefficientsOf, markKernel, type BaseLike, type Kernel } from '../stream/fill.js';
+import { linearCoefficientsOf } from '../stream/fill.js';
+import { kernelOf, markKernel, type BaseLike, type Kernel } from '../stream/kernel.js';
 import { checkStream, pointwise, type Fill, type NumericArray, type Stream } from '../stream/stream.js';
 
 /**

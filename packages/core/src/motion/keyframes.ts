@@ -39,7 +39,7 @@
 import { checkFunction, show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
 import type { Easing } from '../stream/ease.js';
-import { markKernel, type BaseLike } from '../stream/fill.js';
+import { markKernel, type BaseLike } from '../stream/kernel.js';
 import { pointwise, type NumericArray, type Stream } from '../stream/stream.js';
 
 /** One keyframe: a value, its offset in [0, 1] (computed when missing), the easing to the next. */

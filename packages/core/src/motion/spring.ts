@@ -49,7 +49,7 @@ import { show } from '../errors.js';
 import { numberInterp, vec2Interp, vec3Interp, vec4Interp, type FlatLayout } from '../interp/interp.js';
 import type { Metric, VectorSpace } from '../interp/structure.js';
 import type { Easing } from '../stream/ease.js';
-import { markKernel } from '../stream/fill.js';
+import { markKernel } from '../stream/kernel.js';
 import { pointwise, type Fill, type Stream } from '../stream/stream.js';
 import { Oscillator, type SpringRegime } from './oscillator.js';
 

@@ -34,7 +34,7 @@
  * @module
  */
 import { show } from '../errors.js';
-import { markKernel, type BaseLike } from '../stream/fill.js';
+import { markKernel, type BaseLike } from '../stream/kernel.js';
 import { pointwise, type NumericArray, type Stream } from '../stream/stream.js';
 import { qexp, qlog, qmul, quatSlerp, type Quat } from './quat.js';
 

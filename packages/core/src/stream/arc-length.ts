@@ -35,7 +35,7 @@
  */
 import { checkFinite, show } from '../errors.js';
 import type { Metric } from '../interp/structure.js';
-import { kernelOf } from './fill.js';
+import { kernelOf } from './kernel.js';
 import { splineInfo } from './generators.js';
 import { checkStream, pointwise, type Base, type NumericArray, type Stream } from './stream.js';
 

@@ -21,9 +21,6 @@ import type { Interp } from '../interp/interp.js';
 import { markKernel, type BaseLike } from './kernel.js';
 import type { Base, Fill, NumericArray } from './stream.js';
 
-// The shared kernel helpers live in `kernel.ts` (a module that imports no dictionary); re-exported here.
-export { markKernel, kernelOf, type BaseLike, type Kernel } from './kernel.js';
-
 /** Fill extras for a stream (spread into `pointwise`). */
 export type FillExtras = { fill?: Fill; width?: number };
 

@@ -30,7 +30,7 @@
  */
 import { checkFinite, checkInteger, show } from '../errors.js';
 import type { Vec2, Vec3, Vec4 } from '../interp/interp.js';
-import { markKernel } from './fill.js';
+import { markKernel } from './kernel.js';
 import { pointwise, type Stream } from './stream.js';
 
 /** Options of {@link noise} and {@link noiseVec}. */

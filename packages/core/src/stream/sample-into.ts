@@ -13,7 +13,7 @@
  */
 import { MAX_BASE_VALUE, checkInteger, checkSize, show } from '../errors.js';
 import { typedBaseValues, type TypedBase } from '../fast/typed-base.js';
-import { kernelOf } from './fill.js';
+import { kernelOf } from './kernel.js';
 import { checkFrames, checkStream, type Base, type NumericArray, type Stream } from './stream.js';
 
 /** Streams whose frames are numbers or fixed-size numeric tuples. */

@@ -25,7 +25,8 @@
  */
 import { MAX_SIZE, checkFinite, checkFunction, checkOptions, show } from '../errors.js';
 import type { Easing } from '../stream/ease.js';
-import { kernelOf, linearCoefficientsOf, type Kernel } from '../stream/fill.js';
+import { linearCoefficientsOf } from '../stream/fill.js';
+import { kernelOf, type Kernel } from '../stream/kernel.js';
 import { checkStream, type Fill, type Stream } from '../stream/stream.js';
 import { isClip, normalized } from '../motion/clips.js';
 
