@@ -17,6 +17,9 @@ export default defineConfig({
           environment: 'node',
           include: ['tests/unit/**/*.test.ts'],
           typecheck: { enabled: true, include: ['tests/unit/**/*.test-d.ts'], tsconfig: 'tests/tsconfig.json' },
+          // Property tests are CPU-bound: on a saturated machine they are slow, not wrong. The
+          // limit only catches a test that never ends.
+          testTimeout: 120_000,
         },
       },
       {
@@ -25,6 +28,7 @@ export default defineConfig({
           name: 'playground',
           environment: 'node',
           include: ['playground/src/**/*.test.ts'],
+          testTimeout: 120_000,
         },
       },
       {
