@@ -197,6 +197,18 @@ function entryAt(S: Float64Array, t: number): number {
   return lo;
 }
 
+/**
+ * The entry of `t` for a kernel walking its bases, from the previous entry `k` (`n` = `S.length`):
+ * entry k covers S[k] <= t < S[k + 1] (entry 0 also takes t < S[0]). Ascending bases cost O(1)
+ * per value (same entry or the next); any other jump searches with `entryAt`.
+ */
+function walkEntry(S: Float64Array, n: number, k: number, t: number): number {
+  const inK = (k === 0 || t >= (S[k] as number)) && (k + 1 >= n || t < (S[k + 1] as number));
+  if (inK) return k;
+  if (k + 1 < n && t >= (S[k + 1] as number) && (k + 2 >= n || t < (S[k + 2] as number))) return k + 1;
+  return entryAt(S, t);
+}
+
 function mergeLabels(parts: readonly { readonly labels: Readonly<Record<string, number>>; readonly shift: number }[]): Readonly<Record<string, number>> {
   let any = false;
   const out: Record<string, number> = {};
@@ -286,11 +298,7 @@ export function track<A>(entries: readonly Placed<A>[]): Clip<A> {
       let k = 0;
       for (let i = 0, o = offset; i < m; i++, o += stride) {
         const t = base[i] as number;
-        const inK = (k === 0 || t >= (S[k] as number)) && (k + 1 >= n || t < (S[k + 1] as number));
-        if (!inK) {
-          if (k + 1 < n && t >= (S[k + 1] as number) && (k + 2 >= n || t < (S[k + 2] as number))) k += 1;
-          else k = entryAt(S, t);
-        }
+        k = walkEntry(S, n, k, t);
         const u = leafU(D[k] as number, LE[k] as Easing | null, t - (S[k] as number));
         if (u < 0.5) for (let j = 0, c = 3 * w * k; j < w; j++, c += 3) out[o + j] = (LC[c] as number) + (LC[c + 2] as number) * u;
         else for (let j = 0, c = 3 * w * k; j < w; j++, c += 3) out[o + j] = (LC[c + 1] as number) - (LC[c + 2] as number) * (1 - u);
@@ -311,13 +319,7 @@ export function track<A>(entries: readonly Placed<A>[]): Clip<A> {
         let k = 0;
         for (let i = 0, o = offset; i < m; i++, o += stride) {
           const t = base[i] as number;
-          // Entry k covers S[k] <= t < S[k + 1] (entry 0 also takes t < S[0]). Walk from the
-          // previous entry (ascending bases: O(1) per value), else search.
-          const inK = (k === 0 || t >= (S[k] as number)) && (k + 1 >= n || t < (S[k + 1] as number));
-          if (!inK) {
-            if (k + 1 < n && t >= (S[k + 1] as number) && (k + 2 >= n || t < (S[k + 2] as number))) k += 1;
-            else k = entryAt(S, t);
-          }
+          k = walkEntry(S, n, k, t);
           one[0] = t - (S[k] as number);
           (K[k] as Kernel)(one, out, o, stride);
         }
