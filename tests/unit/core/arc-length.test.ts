@@ -26,7 +26,7 @@ import {
   vec3Interp,
   type Vec3,
 } from '@kinema/core';
-import { expectRangeError } from './helpers.js';
+import { expectRangeError, loopPoints } from './helpers.js';
 
 /** A quarter circle of radius r, traversed unevenly (angle π/2 · t²). */
 const arc = (r: number) => pointwise((t): readonly [number, number] => [r * Math.cos((Math.PI / 2) * t * t), r * Math.sin((Math.PI / 2) * t * t)]);
@@ -107,13 +107,7 @@ describe('constantSpeed', () => {
     );
   });
   test('the kernel path equals the point path; a closed spline wraps with period 1', () => {
-    const ps: Vec3[] = [
-      [0, 0, 0],
-      [4, 1, 0],
-      [4, 1, 4],
-      [0, 3, 4],
-      [-3, 0, 1],
-    ];
+    const ps = loopPoints;
     const loop = slidingWindow(vec3Interp, ps, 'catmullRom', { alpha: 0.5, closed: true });
     const x = constantSpeed(loop, vec3Interp);
     const base = [0, 0.1, 0.25, 0.5, 0.99, 1, 1.25, -0.75];

@@ -18,7 +18,7 @@ import {
   vec3Interp,
   type Vec3,
 } from '@kinema/core';
-import { expectRangeError } from './helpers.js';
+import { expectRangeError, loopPoints } from './helpers.js';
 
 const coord = fc.double({ min: -10, max: 10, noNaN: true });
 const point: fc.Arbitrary<Vec3> = fc.tuple(coord, coord, coord);
@@ -62,13 +62,7 @@ describe('against three.js CatmullRomCurve3', () => {
     }
   }
   test('a fixed path, by hand: the centripetal loop of the gallery', () => {
-    const ps: Vec3[] = [
-      [0, 0, 0],
-      [4, 1, 0],
-      [4, 1, 4],
-      [0, 3, 4],
-      [-3, 0, 1],
-    ];
+    const ps = loopPoints;
     const curve = new CatmullRomCurve3(ps.map((p) => new Vector3(...p)), true, 'centripetal');
     const x = slidingWindow(vec3Interp, ps, 'catmullRom', { alpha: 0.5, closed: true });
     for (let i = 0; i <= 100; i++) {

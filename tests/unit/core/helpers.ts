@@ -3,6 +3,19 @@
  * compare exactly, every other number with relative tolerance 1e-9 (semantics.md, section 1).
  */
 import { expect } from 'vitest';
+import type { Vec3 } from '@kinema/core';
+
+/**
+ * Five control points of a closed path that leaves its first plane (the centripetal loop the
+ * spline and arc-length tests share): [0,0,0] → [4,1,0] → [4,1,4] → [0,3,4] → [-3,0,1].
+ */
+export const loopPoints: readonly Vec3[] = Object.freeze([
+  [0, 0, 0],
+  [4, 1, 0],
+  [4, 1, 4],
+  [0, 3, 4],
+  [-3, 0, 1],
+] as const);
 
 /** True when `x` is a short binary fraction (at most 20 bits after the point), so exact in doubles. */
 export function isDyadic(x: number): boolean {
