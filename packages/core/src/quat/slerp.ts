@@ -71,6 +71,19 @@ function slerpSine(base: BaseLike, out: NumericArray, offset: number, stride: nu
   }
 }
 
+/**
+ * Writes `r / |r|` to `out[o .. o + 3]`, with `qnormalize`'s check and message; no allocation
+ * unless it throws (a leaf the per-value loops below share).
+ */
+function storeNormalised(out: NumericArray, o: number, r0: number, r1: number, r2: number, r3: number): void {
+  const len = Math.sqrt(r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3);
+  if (!(len > 0) || !Number.isFinite(len)) throw new RangeError(`qnormalize: cannot normalise ${show([r0, r1, r2, r3])} (length ${len})`);
+  out[o] = r0 / len;
+  out[o + 1] = r1 / len;
+  out[o + 2] = r2 / len;
+  out[o + 3] = r3 / len;
+}
+
 function slerpSineRenormalised(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): void {
   const p0 = P[0]!, p1 = P[1]!, p2 = P[2]!, p3 = P[3]!;
   const q0 = P[4]!, q1 = P[5]!, q2 = P[6]!, q3 = P[7]!;
@@ -88,12 +101,7 @@ function slerpSineRenormalised(base: BaseLike, out: NumericArray, offset: number
       out[o + 3] = r3;
       continue;
     }
-    const len = Math.sqrt(r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3);
-    if (!(len > 0) || !Number.isFinite(len)) throw new RangeError(`qnormalize: cannot normalise ${show([r0, r1, r2, r3])} (length ${len})`);
-    out[o] = r0 / len;
-    out[o + 1] = r1 / len;
-    out[o + 2] = r2 / len;
-    out[o + 3] = r3 / len;
+    storeNormalised(out, o, r0, r1, r2, r3);
   }
 }
 
@@ -111,12 +119,7 @@ function slerpNlerp(base: BaseLike, out: NumericArray, offset: number, stride: n
       continue;
     }
     const r0 = p0 + (q0 - p0) * u, r1 = p1 + (q1 - p1) * u, r2 = p2 + (q2 - p2) * u, r3 = p3 + (q3 - p3) * u;
-    const len = Math.sqrt(r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3);
-    if (!(len > 0) || !Number.isFinite(len)) throw new RangeError(`qnormalize: cannot normalise ${show([r0, r1, r2, r3])} (length ${len})`);
-    out[o] = r0 / len;
-    out[o + 1] = r1 / len;
-    out[o + 2] = r2 / len;
-    out[o + 3] = r3 / len;
+    storeNormalised(out, o, r0, r1, r2, r3);
   }
 }
 
