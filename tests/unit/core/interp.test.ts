@@ -222,11 +222,19 @@ describe('Color4 and vectors (sections 4.5, 4.6)', () => {
 // ---------------------------------------------------------------------------------------------
 // OKLab reference, straight from Björn Ottosson's post "A perceptual color space for image
 // processing" (2020): sRGB transfer function, M1 to LMS, cube root, M2.
+// The transfer functions are CSS Color 4's sample code (lin_sRGB / gam_sRGB): odd-symmetric, so
+// negative values mirror the curve. That matters: an OKLab mix of two in-gamut colours can leave
+// the gamut (e.g. [0, 0.2585, 0, 0] -> [0, 0, 1, 0] at t = 0.0565 has linear red just below
+// -0.0031308), and a reference that is linear below zero (three.js-style) then differs from the
+// mirrored curve by the sRGB curve's jump at the knee (12.92 * 0.0031308 - (1.055 * 0.0031308 **
+// (1 / 2.4) - 0.055) = 2.85e-8) plus a term growing with the square of the distance past it.
 function refToLinear(c: number): number {
-  return c >= 0.04045 ? ((c + 0.055) / 1.055) ** 2.4 : c / 12.92;
+  const a = Math.abs(c);
+  return a <= 0.04045 ? c / 12.92 : Math.sign(c) * ((a + 0.055) / 1.055) ** 2.4;
 }
 function refFromLinear(c: number): number {
-  return c >= 0.0031308 ? 1.055 * c ** (1 / 2.4) - 0.055 : 12.92 * c;
+  const a = Math.abs(c);
+  return a > 0.0031308 ? Math.sign(c) * (1.055 * a ** (1 / 2.4) - 0.055) : 12.92 * c;
 }
 function refLinearSrgbToOklab(r: number, g: number, b: number): [number, number, number] {
   const l = 0.4122214708 * r + 0.5363325363 * g + 0.0514459929 * b;
