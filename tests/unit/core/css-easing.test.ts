@@ -255,10 +255,22 @@ describe('linear() per css-easing-2', () => {
   test('the text form and the typed form agree', () => {
     const css = (s: LinearStop): string =>
       typeof s === 'number' ? String(s) : `${s.value}${s.at === undefined ? '' : typeof s.at === 'number' ? ` ${s.at * 100}%` : ` ${s.at[0] * 100}% ${s.at[1] * 100}%`}`;
+    // The text holds each input as a percentage: x * 100, printed exactly (String round-trips),
+    // read back and divided by 100, which can move x by an ulp. Near two almost equal inputs the
+    // slope between them has a relative error of about 2 ulp / (their gap), unbounded as the gap
+    // shrinks (seen: inputs 3.6e-12 apart, 1.2e-9 apart in value at t = 0), so no tolerance
+    // against `linearEasing(stops)` is right. The parser's claim is exact instead: the text form
+    // is `linearEasing` of the inputs as the text holds them (equal as numbers: "-0" prints "0").
+    const asText = (s: LinearStop): LinearStop =>
+      typeof s === 'number' || s.at === undefined
+        ? s
+        : { value: s.value, at: typeof s.at === 'number' ? (s.at * 100) / 100 : [(s.at[0] * 100) / 100, (s.at[1] * 100) / 100] };
     fc.assert(
-      fc.property(stopsArb, t, (stops, x) => close(cssEasing(`linear(${stops.map(css).join(', ')})`)(x), linearEasing(stops)(x), 1e-9)),
+      fc.property(stopsArb, t, (stops, x) => cssEasing(`linear(${stops.map(css).join(', ')})`)(x) === linearEasing(stops.map(asText))(x)),
       { numRuns: 500 },
     );
+    // Away from near-coincident inputs the ulp does not show.
+    expect(close(cssEasing('linear(0, 0.3 30%, 1 70%)')(0.5), linearEasing([0, { value: 0.3, at: 0.3 }, { value: 1, at: 0.7 }])(0.5), 1e-15)).toBe(true);
   });
   test('finite for every finite input, saturating at ±MAX_VALUE', () => {
     fc.assert(
