@@ -48,18 +48,22 @@ describe('exact hodographs', () => {
   test('slidingWindow: open, through the ends, closed; B-spline and Catmull-Rom windows', () => {
     fc.assert(
       fc.property(fc.array(point, { minLength: 4, maxLength: 8 }), param, (ps, t) => {
-        const xs = [
-          slidingWindow(vec3Interp, ps),
-          slidingWindow(vec3Interp, ps, 'catmullRom'),
-          slidingWindow(vec3Interp, ps, 'catmullRom', { alpha: 0.5, throughEnds: true }),
-          slidingWindow(vec3Interp, ps, 'catmullRom', { alpha: 1, closed: true }),
-          slidingWindow(vec3Interp, ps, 'bSpline', { closed: true }),
+        const n = ps.length;
+        // Each curve with its number of segments (a window of 4 points per segment).
+        const xs: [Stream<Vec3>, number][] = [
+          [slidingWindow(vec3Interp, ps), n - 3],
+          [slidingWindow(vec3Interp, ps, 'catmullRom'), n - 3],
+          [slidingWindow(vec3Interp, ps, 'catmullRom', { alpha: 0.5, throughEnds: true }), n - 1],
+          [slidingWindow(vec3Interp, ps, 'catmullRom', { alpha: 1, closed: true }), n],
+          [slidingWindow(vec3Interp, ps, 'bSpline', { closed: true }), n],
         ];
-        for (const x of xs) {
-          // Away from window joins the finite difference is smooth (the curves are C¹, not C²).
-          const k = 20;
-          const s = Math.round(t * k) / k + 0.5 / k;
-          if (s >= 1) continue;
+        for (const [x, m] of xs) {
+          // At the middle of a segment, 1/(2m) >= 1/16 from the joins, so the difference's
+          // stencil (±2e-4) stays inside one polynomial piece. At a join it need not agree:
+          // non-uniform (alpha > 0) Catmull-Rom windows give every segment the same share of t,
+          // so they are only G¹ there (the speed jumps by the ratio of the knot intervals). A
+          // fixed grid of probes hit the joins j/8 of closed 8-point windows.
+          const s = (Math.min(m - 1, Math.floor(t * m)) + 0.5) / m;
           expect(close(sample(derivative(x), [s])[0] as Vec3, fd(x, s), 1e-5)).toBe(true);
         }
       }),
