@@ -7,7 +7,10 @@
  *   `color4Interp(numberInterp)`, the three.js vectors): such a curve is a cubic polynomial per
  *   component and window, and its derivative is the quadratic `c1 + 2 c2 u + 3 c3 u²` of its
  *   power-basis coefficients times the windows per unit of `t` (`k` for `k` windows). At a window
- *   boundary the window the value came from is used (the curves are C¹ there, so both agree).
+ *   boundary the window the value came from is used. Uniform Catmull-Rom and B-spline windows are
+ *   C¹ there, so both sides agree; a non-uniform Catmull-Rom window (`alpha > 0`) is only G¹
+ *   there: every window gets the same share of `t`, so the tangent keeps its direction but its
+ *   length jumps by the ratio of the neighbouring knot intervals.
  *   These streams carry a `sampleInto` kernel.
  * - Any other pointwise stream over a vector space: the central difference
  *   `(x(t + h) − x(t − h)) / 2h` with `h = 2⁻¹⁷` (about 7.6e-6, near the cube root of the double
