@@ -135,6 +135,9 @@ describe('squad', () => {
     expect(maxDiff(squadControlPoint(p, q, n), q)).toBeLessThan(1e-15);
     fc.assert(
       fc.property(unitQuat, unitQuat, unitQuat, (p, q, n) => {
+        // A neighbour exactly 180° of rotation away (q·p = 0) has two equally short paths: its
+        // hemisphere, and so the control point, is not defined there; everywhere else it is.
+        fc.pre(Math.abs(qdot(q, p)) > 1e-9 && Math.abs(qdot(q, n)) > 1e-9);
         const pp = qdot(q, p) < 0 ? neg(p) : p;
         const nn = qdot(q, n) < 0 ? neg(n) : n;
         const lp = qlog(qmul(conj(q), pp));
