@@ -5,7 +5,6 @@
  */
 import {
   arcLengthTable,
-  baseWith,
   constantSpeed,
   oklabInterp,
   oklabToSrgbInto,
@@ -15,7 +14,6 @@ import {
   slidingWindow,
   srgbToOklabInto,
   structInterp,
-  typedBase,
   vec3Interp,
   type Quat,
   type Rgba,
@@ -23,12 +21,8 @@ import {
 } from '@kinema/core';
 import { CatmullRomCurve3, Vector3 } from 'three';
 import type { Variant, Workload } from './harness.js';
+import { N, base, baseF64, tb } from './bases.js';
 
-const STEPS = 999_999;
-const base = baseWith(STEPS);
-const baseF64 = Float64Array.from(base);
-const tb = typedBase(base);
-const N = base.length;
 
 const KEYS: Vec3[] = [
   [-5, 1, 2],

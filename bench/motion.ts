@@ -11,16 +11,12 @@
  *   `sampleInto` over the random times (the track's kernel), and a `createTimeline` binding of
  *   the whole sequence (one `seek(t)` per time).
  */
-import { baseWith, clip, createTimeline, easings, keyframes, linear, numberInterp, sample, sampleInto, sequence, typedBase, type Keyframe } from '@kinema/core';
+import { clip, createTimeline, easings, keyframes, linear, numberInterp, sample, sampleInto, sequence, typedBase, type Keyframe } from '@kinema/core';
 import type { Variant, Workload } from './harness.js';
+import { N, base, baseF64, tb } from './bases.js';
 
 // ------------------------------------------------------------------------------------- W9
 
-const STEPS = 999_999;
-const base = baseWith(STEPS);
-const baseF64 = Float64Array.from(base);
-const tb = typedBase(base);
-const N = base.length;
 
 const FRAMES: readonly Keyframe<number>[] = [
   { value: 0 },

@@ -20,7 +20,6 @@
  * an `info` row: the floor of the generic path, against which its own overhead can be read.
  */
 import {
-  baseWith,
   bezier,
   byteInterp,
   catmullRom,
@@ -32,7 +31,6 @@ import {
   sample,
   sampleInto,
   slidingWindow,
-  typedBase,
   vec3Interp,
   type Quat,
   type Vec3,
@@ -45,12 +43,8 @@ import { quat as glquat } from 'gl-matrix';
 import { Interpolation } from '@tweenjs/tween.js';
 import { CatmullRomCurve3, CubicBezierCurve3, MathUtils, Quaternion, Vector3 } from 'three';
 import type { Variant, Workload } from './harness.js';
+import { N, base, baseF64, tb } from './bases.js';
 
-const STEPS = 999_999;
-const base = baseWith(STEPS);
-const baseF64 = Float64Array.from(base);
-const tb = typedBase(base);
-const N = base.length;
 
 type Out = Float32Array | Float64Array | Uint8ClampedArray;
 
