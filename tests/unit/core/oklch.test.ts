@@ -127,8 +127,10 @@ describe('fixHues (CSS Color 4 §12.4)', () => {
         expect(Math.abs(d('shorter'))).toBeLessThanOrEqual(180);
         const l = d('longer');
         // The spec's pseudo-code sends equal hues to a difference of 360 (its range says [180, 360)).
-        expect((l > -360 && l <= -180) || (l >= 180 && l <= 360)).toBe(true);
-        if (l === 360) expect(a).toBe(b);
+        // b + 360 − a rounds: 359.989 + 360 − 359.989 is 360 + 6e-14, so allow one ulp of 720.
+        const eps = 1.2e-13;
+        expect((l > -360 && l <= -180) || (l >= 180 && l <= 360 + eps)).toBe(true);
+        if (Math.abs(l - 360) <= eps) expect(a).toBe(b);
         expect(d('increasing') >= 0 && d('increasing') < 360).toBe(true);
         expect(d('decreasing') > -360 && d('decreasing') <= 0).toBe(true);
       }),
