@@ -1,7 +1,7 @@
 import { defineConfig } from 'vitest/config';
 
 /**
- * Three projects: `unit` (node: unit, property and type tests of core and webgl, demo values),
+ * Four projects: `unit` (node: unit, property and type tests of core and webgl, demo values),
  * `playground` (node: the playground's pure parts: transpile/evaluate, plots, gallery metadata)
  * and `e2e` (node-side puppeteer against the built playground in Debian Chromium).
  */
@@ -29,6 +29,16 @@ export default defineConfig({
           environment: 'node',
           include: ['playground/src/**/*.test.ts'],
           testTimeout: 120_000,
+        },
+      },
+      {
+        extends: true,
+        test: {
+          name: 'packaging',
+          environment: 'node',
+          include: ['tests/packaging/**/*.test.ts'],
+          testTimeout: 300_000,
+          hookTimeout: 600_000,
         },
       },
       {
