@@ -158,3 +158,4 @@ export {
 } from './motion/clips.js';
 export { type Position, type Score, type ScoreBuilder, type ScoreEntry, score } from './motion/score.js';
 export { type StaggerOptions, stagger } from './motion/stagger.js';
+export { type Description, type DescribeOptions, type Describable, type SourceLocation, describe, annotate, descriptionLabel, formatDescription } from './stream/describe.js';

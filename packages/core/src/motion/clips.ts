@@ -37,6 +37,7 @@
  * @module
  */
 import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
+import { describeAs, describerOf, type DescribedSpec } from '../stream/described.js';
 import type { Easing } from '../stream/ease.js';
 import { linearCoefficientsOf } from '../stream/fill.js';
 import { kernelOf, markKernel, type BaseLike, type Kernel } from '../stream/kernel.js';
@@ -160,7 +161,31 @@ export function clip<A>(x: Stream<A>, duration: number, ease?: Easing): Clip<A> 
   const c = rawClip(point, d, NO_LABELS, k ? mappedFill(k.kernel, k.width, 0, d, e) : {});
   const C = k && x.fill ? linearCoefficientsOf(x.fill) : undefined;
   if (k && C && C.length === 3 * k.width) linearLeaves.set(c, { d, ease: e, C, w: k.width });
-  return c;
+  return describeAs(c, () => ({
+    kind: 'clip',
+    params: e === null ? { duration: d } : { duration: d, ease: e },
+    duration: d,
+    children: [{ of: x, base: (b) => b.map((t) => leafU(d, e, t)) }],
+  }));
+}
+
+/** Registers the description of a track: its entries in start order, each shown over its own time. */
+function describeTrack<A>(c: Clip<A>, S: Float64Array, C: readonly Clip<A>[]): Clip<A> {
+  return describeAs(c, () => ({
+    kind: 'track',
+    duration: c.duration,
+    children: C.map((e, k) => {
+      const s = S[k] as number;
+      return { of: e, base: (b: readonly number[]) => b.map((t) => t - s), window: [s, s + e.duration] as const };
+    }),
+  }));
+}
+
+/** Re-registers a composition made by `track` under its own kind and parameters. */
+function renamed<A>(c: Clip<A>, kind: string, params?: Readonly<Record<string, unknown>>): Clip<A> {
+  const inner = describerOf(c);
+  if (!inner) return c;
+  return describeAs(c, (): DescribedSpec => (params ? { ...inner(), kind, params } : { ...inner(), kind }));
 }
 
 /** A leaf `clip(linear(I, a, b), d, ease?)` over a flat dictionary: what a track inlines. */
@@ -304,7 +329,7 @@ export function track<A>(entries: readonly Placed<A>[]): Clip<A> {
         else for (let j = 0, c = 3 * w * k; j < w; j++, c += 3) out[o + j] = (LC[c + 1] as number) - (LC[c + 2] as number) * (1 - u);
       }
     });
-    return rawClip(point, duration, labels, { fill: fillFlat, width: w });
+    return describeTrack(rawClip(point, duration, labels, { fill: fillFlat, width: w }), S, C);
   }
   // A kernel when every entry has one of the same width.
   const ks = C.map((c) => kernelFillOf(c));
@@ -327,7 +352,7 @@ export function track<A>(entries: readonly Placed<A>[]): Clip<A> {
       width: w,
     };
   }
-  return rawClip(point, duration, labels, fill);
+  return describeTrack(rawClip(point, duration, labels, fill), S, C);
 }
 
 /**
@@ -342,13 +367,14 @@ export function sequence<A>(...parts: readonly Clip<A>[]): Clip<A> {
   if (parts.length === 0) throw new RangeError('sequence: needs at least one clip, got none');
   parts.forEach((c, i) => checkClip('sequence', `clip ${i}`, c));
   let start = 0;
-  return track(
+  const t = track(
     parts.map((c) => {
       const e = { clip: c, start };
       start += c.duration;
       return e;
     }),
   );
+  return renamed(t, 'sequence');
 }
 
 /**
@@ -365,7 +391,7 @@ export function overlap<A>(seconds: number, ...parts: readonly Clip<A>[]): Clip<
   if (parts.length === 0) throw new RangeError('overlap: needs at least one clip, got none');
   parts.forEach((c, i) => checkClip('overlap', `clip ${i}`, c));
   let start = 0;
-  return track(
+  const t = track(
     parts.map((c, i) => {
       if (i > 0) {
         start = start + (parts[i - 1] as Clip<A>).duration - seconds;
@@ -374,6 +400,7 @@ export function overlap<A>(seconds: number, ...parts: readonly Clip<A>[]): Clip<
       return { clip: c, start };
     }),
   );
+  return renamed(t, 'overlap', { seconds });
 }
 
 /**
@@ -384,7 +411,7 @@ export function overlap<A>(seconds: number, ...parts: readonly Clip<A>[]): Clip<
 export function offset<A>(c: Clip<A>, seconds: number): Clip<A> {
   checkClip('offset', 'c', c);
   checkSeconds('offset', 'seconds', seconds);
-  return track([{ clip: c, start: seconds }]);
+  return renamed(track([{ clip: c, start: seconds }]), 'offset', { seconds });
 }
 
 /**
@@ -400,7 +427,8 @@ export function label<A>(c: Clip<A>, name: string, time: number = c.duration): C
   if (typeof name !== 'string' || name.length === 0) throw new TypeError(`label: name must be a non-empty string, got ${show(name)}`);
   checkFinite('label', 'time', time);
   const labels = Object.freeze({ ...c.labels, [name]: time });
-  return rawClip(c.point, c.duration, labels, c.fill && c.width !== undefined ? { fill: c.fill, width: c.width } : {});
+  const l = rawClip(c.point, c.duration, labels, c.fill && c.width !== undefined ? { fill: c.fill, width: c.width } : {});
+  return describeAs(l, () => ({ kind: 'label', params: { name, time }, duration: l.duration, children: [{ of: c }] }));
 }
 
 /**
@@ -415,7 +443,8 @@ export function reverseClip<A>(c: Clip<A>): Clip<A> {
   const labels: Record<string, number> = {};
   for (const key of Object.keys(c.labels)) labels[key] = d - (c.labels[key] as number);
   const k = kernelFillOf(c);
-  return rawClip((t: number) => p(d - t), d, Object.keys(labels).length ? Object.freeze(labels) : NO_LABELS, k ? mappedFill(k.kernel, k.width, 1, d) : {});
+  const r = rawClip((t: number) => p(d - t), d, Object.keys(labels).length ? Object.freeze(labels) : NO_LABELS, k ? mappedFill(k.kernel, k.width, 1, d) : {});
+  return describeAs(r, () => ({ kind: 'reverseClip', duration: d, children: [{ of: c, base: (b) => b.map((t) => d - t) }] }));
 }
 
 /** Options of {@link repeatClip}. */
@@ -442,7 +471,7 @@ export function repeatClip<A>(c: Clip<A>, count: number, options: RepeatOptions 
   if (!(d > 0)) throw new RangeError(`repeatClip: the clip must last longer than 0 s, got ${show(d)}`);
   const p = c.point;
   const total = count * d;
-  return rawClip(
+  const r = rawClip(
     (t: number) => {
       if (t <= 0) return p(t);
       let k = Math.floor(t / d);
@@ -454,6 +483,17 @@ export function repeatClip<A>(c: Clip<A>, count: number, options: RepeatOptions 
     c.labels,
     {},
   );
+  return describeAs(r, () => ({
+    kind: 'repeatClip',
+    params: yoyo ? { count, yoyo } : { count },
+    duration: total,
+    // One part per repetition (the first 64), each over its own time.
+    children: Array.from({ length: Math.min(count, 64) }, (_, k) => ({
+      of: c,
+      base: (b: readonly number[]) => b.map((t) => (yoyo && (k & 1) === 1 ? d - (t - k * d) : t - k * d)),
+      window: [k * d, (k + 1) * d] as const,
+    })),
+  }));
 }
 
 /**
@@ -469,7 +509,8 @@ export function normalized<A>(c: Clip<A>): Stream<A> {
   const d = c.duration;
   const p = c.point;
   const k = kernelFillOf(c);
-  return pointwise((u: number) => p(u * d), k ? mappedFill(k.kernel, k.width, 2, d) : {});
+  const s = pointwise((u: number) => p(u * d), k ? mappedFill(k.kernel, k.width, 2, d) : {});
+  return describeAs(s, () => ({ kind: 'normalized', duration: d, children: [{ of: c, base: (b) => b.map((u) => u * d) }] }));
 }
 
 /**

@@ -38,6 +38,7 @@
  */
 import { checkFunction, show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
+import { describeAs } from '../stream/described.js';
 import type { Easing } from '../stream/ease.js';
 import { markKernel, type BaseLike } from '../stream/kernel.js';
 import { pointwise, type NumericArray, type Stream } from '../stream/stream.js';
@@ -202,7 +203,17 @@ export function keyframes<A>(I: Interp<A>, frames: readonly Keyframe<NoInfer<A>>
     if (e !== null) u = e(u);
     return (P[m] as (u: number) => A)(u);
   };
-  return pointwise(point, I.flat ? keyframesFill(I, values, seg) : {});
+  return describeAs(pointwise(point, I.flat ? keyframesFill(I, values, seg) : {}), () => ({
+    kind: 'keyframes',
+    params: { count: values.length, offsets },
+    children: Array.from({ length: M }, (_, m) => {
+      const i = from[m] as number;
+      const e = E[m] as Easing | null;
+      const params: Record<string, unknown> = { from: values[i], to: values[i + 1] };
+      if (e !== null) params.ease = e;
+      return { spec: { kind: 'segment', params }, window: [S[m] as number, (S[m] as number) + (W[m] as number)] as const };
+    }),
+  }));
 }
 
 /** The kernel over a flat dictionary: the same segment search and `lerp` as the generic path. */

@@ -36,6 +36,7 @@
  * @module
  */
 import { show } from '../errors.js';
+import { describeAs, setAnnotation } from '../stream/described.js';
 import { isClip, rawClip, track, type Clip, type Placed } from './clips.js';
 
 /** A GSAP position: seconds, or one of the strings of the module notes. */
@@ -197,7 +198,11 @@ function builder<T extends object>(s: State): ScoreBuilder<T> {
         list.push({ clip: e.clip, start: e.start });
       }
       const clipsOf = new Map<string, Clip<unknown>>();
-      for (const [name, list] of byTrack) clipsOf.set(name, track(list));
+      for (const [name, list] of byTrack) {
+        const c = track(list);
+        setAnnotation(c, { label: name });
+        clipsOf.set(name, c);
+      }
       const points = names.map((n) => (clipsOf.get(n) as Clip<unknown>).point);
       const value = (t: number): T => {
         const out: Record<string, unknown> = {};
@@ -212,6 +217,8 @@ function builder<T extends object>(s: State): ScoreBuilder<T> {
       };
       sc.tracks = Object.freeze(names.slice()) as readonly (keyof T & string)[];
       sc.entries = Object.freeze(s.entries.map((e) => Object.freeze({ track: e.track, start: e.start, end: e.start + e.clip.duration })));
+      // Described as its tracks, in the order they first appeared, each labelled with its name.
+      describeAs(sc, () => ({ kind: 'score', duration: sc.duration, children: names.map((n) => ({ of: clipsOf.get(n) })) }));
       return sc as Score<T>;
     },
   };

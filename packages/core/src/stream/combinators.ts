@@ -38,6 +38,7 @@
  */
 import { checkFunction, checkInteger } from '../errors.js';
 import type { Action } from '../time/types.js';
+import { describeAs } from './described.js';
 import { Kind, Node } from './node.js';
 import { asInfinite, checkBase, checkStream, type Base, type FiniteStream, type InfiniteStream, type Stream } from './stream.js';
 
@@ -180,8 +181,10 @@ export function reverse<A>(x: FiniteStream<A>): Stream<A> {
 export function rock<A>(x: FiniteStream<A>): Stream<A> {
   checkStream('rock', 'x', x);
   refuseInfinite('rock', x);
-  return seq(x, reverse(x));
+  return describeAs(seq(x, reverse(x)), ROCK);
 }
+
+const ROCK = () => ({ kind: 'rock', structural: true });
 
 /**
  * Parallel action streams (the paper's `s1 +=+ s2`): at each frame, `s1`'s action runs before

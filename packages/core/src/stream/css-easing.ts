@@ -33,6 +33,7 @@
  */
 import { show } from '../errors.js';
 import { cubicBezierEasing, easingInputError, easings, steps, type Easing, type StepPosition } from './ease.js';
+import { describeAs } from './described.js';
 
 // ---------------------------------------------------------------------------------------------
 // Tokens (css-syntax-3, the subset an <easing-function> can contain).
@@ -464,5 +465,5 @@ export function cssEasing(text: string): Easing {
   }
   const rest = c.next();
   if (rest.kind !== 'eof') c.fail(rest, 'unexpected text after the easing function');
-  return easing;
+  return easing === easings.linear ? easing : describeAs(easing, () => ({ kind: `cssEasing(${JSON.stringify(text.trim())})` }));
 }

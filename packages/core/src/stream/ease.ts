@@ -23,6 +23,7 @@
  * @module
  */
 import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
+import { describeAs } from './described.js';
 import { Kind, Node } from './node.js';
 import { checkStream, type InfiniteStream, type Stream } from './stream.js';
 
@@ -168,14 +169,14 @@ export function steps(n: number, position: StepPosition = 'jump-end'): Easing {
   const jumps = pos === 'jump-both' ? n + 1 : pos === 'jump-none' ? n - 1 : n;
   const startJump = pos === 'jump-start' || pos === 'jump-both';
   const name = `steps(${n}, ${position})`;
-  return (t) => {
+  return describeAs((t: number) => {
     if (!(t === t)) throw easingInputError(name, t);
     let step = Math.floor(t * n);
     if (startJump) step += 1;
     if (t >= 0 && step < 0) step = 0;
     if (t <= 1 && step > jumps) step = jumps;
     return toFinite(step / jumps);
-  };
+  }, () => ({ kind: name }));
 }
 
 /**
@@ -290,10 +291,10 @@ export function cubicBezierEasing(x1: number, y1: number, x2: number, y2: number
     }
     return (lo + hi) / 2;
   };
-  return (t) => {
+  return describeAs((t: number) => {
     if (t > 0 && t < 1) return Y(solve(t));
     if (t <= 0) return t === 0 ? 0 : below(g0, t);
     if (t >= 1) return t === 1 ? 1 : above(g1, t);
     throw easingInputError(name, t);
-  };
+  }, () => ({ kind: name }));
 }

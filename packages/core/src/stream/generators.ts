@@ -20,6 +20,7 @@
  */
 import { checkDict as checkDictionary, checkSize, show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
+import { describeAs } from './described.js';
 import { asInfinite, makeStream, pointwise, type InfiniteStream, type Stream } from './stream.js';
 import { curveFill, linearFill } from './fill.js';
 import { bSplineAt, catmullRomAt, checkAlpha, windowSpline, type CatmullRomOptions, type SlidingWindowOptions } from './splines.js';
@@ -38,6 +39,7 @@ export function constant<A>(a: A): InfiniteStream<A> {
   const at = (): A => a;
   const s = makeStream<A>(() => ({ length: Infinity, at }), { infinite: true, point: at });
   constants.set(s, { value: a });
+  describeAs(s, () => ({ kind: 'constant', params: { value: a } }));
   return asInfinite(s);
 }
 
@@ -55,7 +57,7 @@ export function linear<A>(I: Interp<A>, a: NoInfer<A>, b: NoInfer<A>): Stream<A>
   checkDict('linear', I);
   checkPoints('linear', I, arguments.length - 1, ['a', 'b'], [a, b]);
   const f = I.prepare ? I.prepare(a, b) : (t: number) => I.interp(t, a, b);
-  return pointwise(f, linearFill(I, a, b));
+  return describeAs(pointwise(f, linearFill(I, a, b)), () => ({ kind: 'linear', params: { from: a, to: b } }));
 }
 
 /** The de Casteljau evaluation of a cubic Bézier with `interp` at every level. */
@@ -76,12 +78,13 @@ export function bezierAt<A>(I: Interp<A>, t: number, c1: A, c2: A, c3: A, c4: A)
 export function bezier<A>(I: Interp<A>, c1: NoInfer<A>, c2: NoInfer<A>, c3: NoInfer<A>, c4: NoInfer<A>): Stream<A> {
   checkDict('bezier', I);
   checkPoints('bezier', I, arguments.length - 1, ['c1', 'c2', 'c3', 'c4'], [c1, c2, c3, c4]);
-  return registerSpline(pointwise((t) => bezierAt(I, t, c1, c2, c3, c4), curveFill('bezier', I, [c1, c2, c3, c4])), I, {
+  const s = registerSpline(pointwise((t) => bezierAt(I, t, c1, c2, c3, c4), curveFill('bezier', I, [c1, c2, c3, c4])), I, {
     quads: [[c1, c2, c3, c4]],
     knots: new Float64Array([1, 1, 1]),
     kind: 'bezier',
     periodic: false,
   });
+  return describeAs(s, () => ({ kind: 'bezier', params: { c1, c2, c3, c4 } }));
 }
 
 /**
@@ -101,12 +104,12 @@ export function catmullRom<A>(I: Interp<A>, p0: NoInfer<A>, p1: NoInfer<A>, p2: 
   if (alpha === 0) {
     const s = pointwise((t) => catmullRomAt(I, t, p0, p1, p2, p3), curveFill('catmullRom', I, [p0, p1, p2, p3]));
     registerSpline(s, I, { quads: [[p0, p1, p2, p3]], knots: new Float64Array([1, 1, 1]), kind: 'catmullRom', periodic: false });
-    return s;
+    return describeAs(s, () => ({ kind: 'catmullRom', params: { p0, p1, p2, p3 } }));
   }
   const w = windowSpline(I, [p0, p1, p2, p3], 'catmullRom', alpha, false, false);
   const s = pointwise(w.at, w.fill);
   registerSpline(s, I, w);
-  return s;
+  return describeAs(s, () => ({ kind: 'catmullRom', params: { p0, p1, p2, p3, alpha } }));
 }
 
 /**
@@ -118,12 +121,13 @@ export function catmullRom<A>(I: Interp<A>, p0: NoInfer<A>, p1: NoInfer<A>, p2: 
 export function bSpline<A>(I: Interp<A>, p0: NoInfer<A>, p1: NoInfer<A>, p2: NoInfer<A>, p3: NoInfer<A>): Stream<A> {
   checkDict('bSpline', I);
   checkPoints('bSpline', I, arguments.length - 1, ['p0', 'p1', 'p2', 'p3'], [p0, p1, p2, p3]);
-  return registerSpline(pointwise((t) => bSplineAt(I, t, p0, p1, p2, p3), curveFill('bSpline', I, [p0, p1, p2, p3])), I, {
+  const s = registerSpline(pointwise((t) => bSplineAt(I, t, p0, p1, p2, p3), curveFill('bSpline', I, [p0, p1, p2, p3])), I, {
     quads: [[p0, p1, p2, p3]],
     knots: new Float64Array([1, 1, 1]),
     kind: 'bSpline',
     periodic: false,
   });
+  return describeAs(s, () => ({ kind: 'bSpline', params: { p0, p1, p2, p3 } }));
 }
 
 /** Which spline a sliding window uses for each window of four points. */
@@ -165,25 +169,32 @@ export function slidingWindow<A>(I: Interp<A>, points: readonly NoInfer<A>[], se
   }
   checkSize('slidingWindow', 'the number of points', points.length);
   if (I.check) for (let j = 0; j < points.length; j++) I.check('slidingWindow', `points[${j}]`, points[j], j > 0 ? points[0] : undefined);
+  const describeWindow = () => {
+    const params: Record<string, unknown> = { points: points.length, segment };
+    if (alpha !== 0) params.alpha = alpha;
+    if (closed) params.closed = true;
+    if (throughEnds) params.throughEnds = true;
+    return { kind: 'slidingWindow', params };
+  };
   if (alpha !== 0 || closed || throughEnds) {
     const w = windowSpline(I, points.slice() as A[], segment, alpha, closed, throughEnds);
     const s = pointwise(w.at, w.fill);
     registerSpline(s, I, w);
-    return s;
+    return describeAs(s, describeWindow);
   }
   const P = points.slice() as A[];
   const k = P.length - 3;
   const at = segment === 'bSpline' ? bSplineAt : catmullRomAt;
   const quads: [A, A, A, A][] = [];
   for (let i = 0; i < k; i++) quads.push([P[i] as A, P[i + 1] as A, P[i + 2] as A, P[i + 3] as A]);
-  return registerSpline(pointwise(
+  return describeAs(registerSpline(pointwise(
     (t) => {
       const s = t * k;
       const i = Math.min(k - 1, Math.max(0, Math.floor(s)));
       return at(I, s - i, P[i] as A, P[i + 1] as A, P[i + 2] as A, P[i + 3] as A);
     },
     curveFill(segment === 'bSpline' ? 'windowBSpline' : 'windowCatmullRom', I, P),
-  ), I, { quads, knots: new Float64Array(3 * k).fill(1), kind: segment, periodic: false });
+  ), I, { quads, knots: new Float64Array(3 * k).fill(1), kind: segment, periodic: false }), describeWindow);
 }
 
 /** What `derivative` and `arcLength` know of a spline stream: its windows and knot intervals. */

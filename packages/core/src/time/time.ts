@@ -10,6 +10,7 @@
  * @module
  */
 import { checkFinite, checkFunction, checkOptions, checkSize, show } from '../errors.js';
+import { describeAs } from '../stream/described.js';
 import { constantValue } from '../stream/generators.js';
 import { par, zip, map } from '../stream/combinators.js';
 import { checkBase, checkFrames, checkStream, type Base, type Frames, type Stream } from '../stream/stream.js';
@@ -112,7 +113,7 @@ export function parSequences<H extends RunHandle>(q1: Sequence<H>, q2: Sequence<
   if (timeOf(q1) !== timeOf(q2)) {
     throw new TypeError('parSequences: both sequences must be tied to the same time');
   }
-  return { actions: par(q1.actions, q2.actions), time: q1.time };
+  return describeAs({ actions: par(q1.actions, q2.actions), time: q1.time }, () => ({ kind: 'parSequences', children: [{ of: q1 }, { of: q2 }] }));
 }
 
 /** Throws a `TypeError` naming `fn` unless `q` is a Sequence: an action stream and a time (or a stream of them). */
@@ -145,6 +146,7 @@ export const instantaneous: Time<RunHandle> = {
     return settledHandle();
   },
 };
+describeAs(instantaneous, () => ({ kind: 'instantaneous' }));
 
 /** A timer service (`setTimeout`/`clearTimeout`); inject a fake one in tests. */
 export interface Scheduler {
@@ -208,7 +210,7 @@ export function timerTime(options: TimerTimeOptions = {}): Time<TimerHandle> {
   const { onFlush, onFrame } = options;
   if (onFlush !== undefined) checkFunction('timerTime', 'onFlush', onFlush);
   if (onFrame !== undefined) checkFunction('timerTime', 'onFrame', onFrame);
-  return {
+  return describeAs<Time<TimerHandle>>({
     start(actions) {
       let frame = -1;
       let running = true;
@@ -248,7 +250,7 @@ export function timerTime(options: TimerTimeOptions = {}): Time<TimerHandle> {
       else step(0);
       return handle;
     },
-  };
+  }, () => ({ kind: 'timerTime', params: { period } }));
 }
 
 /** A directive to a callback time (the paper's `Execute` / `Advance`). */
@@ -331,5 +333,5 @@ export function callbackTime(): CallbackTime {
       };
     },
   };
-  return time;
+  return describeAs(time, () => ({ kind: 'callbackTime' }));
 }

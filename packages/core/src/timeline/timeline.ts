@@ -24,6 +24,7 @@
  * @module
  */
 import { MAX_SIZE, checkFinite, checkFunction, checkOptions, show } from '../errors.js';
+import { describeAs } from '../stream/described.js';
 import type { Easing } from '../stream/ease.js';
 import { linearCoefficientsOf } from '../stream/fill.js';
 import { kernelOf, type Kernel } from '../stream/kernel.js';
@@ -264,6 +265,7 @@ export function createTimeline(): Timeline {
     const C = s.fill ? linearCoefficientsOf(s.fill) : undefined;
     const linear = C !== undefined && C.length === 3 * keys.length ? C : null;
     const slot = new Slot(start, duration, ease, point, fill, kernel, width, linear, target as Target, key, keys, slots.length);
+    boundStreams.set(slot, s);
     slots.push(slot);
     if (runs !== null) place(runs, slot);
     return slot;
@@ -362,7 +364,7 @@ export function createTimeline(): Timeline {
     }
   }
 
-  return {
+  const tl: Timeline = {
     add: add as Timeline['add'],
     remove,
     clear,
@@ -379,4 +381,23 @@ export function createTimeline(): Timeline {
       return slots.length;
     },
   };
+  // Described over seconds: each binding shows its stream from its start to its end.
+  return describeAs(tl, () => ({
+    kind: 'timeline',
+    params: { bindings: slots.length },
+    duration: tl.duration,
+    children: slots.map((sl) => ({
+      of: boundStreams.get(sl),
+      base: (b: readonly number[]) =>
+        b.map((t) => {
+          let u = (t - sl.start) * sl.inv;
+          u = u <= 0 ? 0 : u >= 1 ? 1 : u;
+          return sl.ease !== null ? sl.ease(u) : u;
+        }),
+      window: [sl.start, sl.end] as const,
+    })),
+  }));
 }
+
+/** The stream each binding was added with (for `describe`). */
+const boundStreams = new WeakMap<Slot, Stream<unknown>>();
