@@ -438,8 +438,7 @@ export function descriptionLabel(d: Description): string {
  * Prints a description as indented text, one part per line: its label, then `· n frames`,
  * `· frames a–b`, `· period p`, `· d s` and `· line:column` where known.
  * @example
- * formatDescription(describe(seq(linear(numberInterp, 0, 1), linear(numberInterp, 1, 0)), baseWith(2)));
- * // 'seq · 3 frames · frames 0–3\n  linear(from: 0, to: 1) · 2 frames · frames 0–2\n  linear(from: 1, to: 0) · 1 frames · frames 2–3'
+ * formatDescription(describe(seq(linear(numberInterp, 0, 1), linear(numberInterp, 1, 0)), baseWith(2))); // 'seq · 3 frames · frames 0–3\n  linear(from: 0, to: 1) · 2 frames · frames 0–2\n  linear(from: 1, to: 0) · 1 frames · frames 2–3'
  */
 export function formatDescription(d: Description): string {
   const lines: string[] = [];
