@@ -111,7 +111,8 @@ function isQuaternion(v: unknown): v is Quaternion {
  * `[w, x, y, z]` (the paper's order) and is written as `quaternion.set(x, y, z, w)`; a
  * `THREE.Quaternion` is copied. three.js keeps `object.rotation` in sync.
  * @example
- * bindQuaternion(slidingWindow(quatSlerp, keyframes), mesh);
+ * const keys: Quat[] = [[1, 0, 0, 0], [0.7071, 0, 0.7071, 0], [0, 0, 1, 0], [0.7071, 0, -0.7071, 0], [1, 0, 0, 0]];
+ * bindQuaternion(slidingWindow(quatSlerp, keys), mesh);
  */
 export function bindQuaternion(stream: Stream<Quat | Quaternion>, object: Object3D): ActionStream {
   const target = (object as { quaternion?: unknown } | null)?.quaternion;
@@ -210,6 +211,7 @@ function isArrayLikeNumbers(v: unknown): v is ArrayLike<number> {
  * (`Vector3`, `Color`, `Matrix4`, …) are updated in place, with `copy` for a value of their type
  * and `fromArray` for a numeric array (three.js component order; a colour's are working-space).
  * @example
+ * const material = new ShaderMaterial({ uniforms: { uProgress: { value: 0 } } });
  * bindUniform(linear(numberInterp, 0, 1), material.uniforms.uProgress);
  */
 export function bindUniform(stream: Stream<number>, uniform: { value: number }): ActionStream;

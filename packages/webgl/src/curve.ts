@@ -49,7 +49,7 @@ function frameCount(fn: string, stream: Stream<unknown>, base: Base): number {
  * vertex per frame of `stream` on `base`, filled with core's `sampleInto` when the stream has a flat
  * kernel. The draw range covers every vertex.
  * @example
- * curveGeometry(bezier(vec3Interp, [-4, -4, 0], [-2, 4, 0], [2, -4, 0], [4, 4, 0]), baseBy(0.01)); // 101 vertices
+ * curveGeometry(bezier(vec3Interp, [-4, -4, 0], [-2, 4, 0], [2, -4, 0], [4, 4, 0]), baseBy(0.01)).getAttribute('position').count; // 101
  */
 export function curveGeometry(stream: Stream<Vec3 | Vector3>, base: Base): BufferGeometry {
   const n = frameCount('curveGeometry', stream, base);
@@ -66,7 +66,9 @@ export function curveGeometry(stream: Stream<Vec3 | Vector3>, base: Base): Buffe
  * only when the frame count grows beyond the attribute's. Sets the draw range to the frame count and
  * marks the attribute for upload. Returns `geometry`.
  * @example
- * updateCurveGeometry(points.geometry, bezier(vec3Interp, a, b, c, d), baseWith(50));
+ * const points = curvePoints(linear(vec3Interp, [0, 0, 0], [1, 1, 0]), baseWith(10));
+ * updateCurveGeometry(points.geometry, bezier(vec3Interp, [0, 0, 0], [1, 2, 0], [2, -1, 0], [3, 0, 0]), baseWith(50));
+ * points.geometry.drawRange.count; // 51
  */
 export function updateCurveGeometry(geometry: BufferGeometry, stream: Stream<Vec3 | Vector3>, base: Base): BufferGeometry {
   const fn = 'updateCurveGeometry';
@@ -95,7 +97,7 @@ export function updateCurveGeometry(geometry: BufferGeometry, stream: Stream<Vec
  * `THREE.Points`, one point per frame of `stream` on `base` (BezCurve's dotted curves). The default
  * material is white, 2 px, without size attenuation.
  * @example
- * scene.add(curvePoints(bSpline(vec3Interp, c1, c2, c3, c4), baseBy(0.01)));
+ * scene.add(curvePoints(bSpline(vec3Interp, [0, 0, 0], [1, 2, 0], [2, -1, 0], [3, 0, 0]), baseBy(0.01)));
  */
 export function curvePoints(stream: Stream<Vec3 | Vector3>, base: Base, material?: Material): Points {
   const geometry = curveGeometry(stream, base);
@@ -105,7 +107,7 @@ export function curvePoints(stream: Stream<Vec3 | Vector3>, base: Base, material
 /**
  * `THREE.Line` through the frames of `stream` on `base`, in order. Default material: white.
  * @example
- * scene.add(curveLine(catmullRom(vec3Interp, p0, p1, p2, p3), baseWith(100)));
+ * scene.add(curveLine(catmullRom(vec3Interp, [0, 0, 0], [1, 2, 0], [2, -1, 0], [3, 0, 0]), baseWith(100)));
  */
 export function curveLine(stream: Stream<Vec3 | Vector3>, base: Base, material?: Material): Line {
   const geometry = curveGeometry(stream, base);

@@ -64,7 +64,7 @@ const vector4Flat: FlatLayout<Vector4> = {
  * `THREE.Vector2` componentwise (core's `lerp`: exact at both ends). Its flat layout `[x, y]`
  * gives `linear`/`bezier` streams of it an allocation-free `sampleInto` kernel.
  * @example
- * vector2Interp.interp(0.5, new Vector2(0, 0), new Vector2(2, 4)); // Vector2(1, 2)
+ * vector2Interp.interp(0.5, new Vector2(0, 0), new Vector2(2, 4)).toArray(); // [1, 2]
  */
 export const vector2Interp: StructuredInterp<Vector2> = {
   ...vector2Structure,
@@ -78,7 +78,7 @@ export const vector2Interp: StructuredInterp<Vector2> = {
  * `THREE.Vector3` componentwise (the paper's `Vertex3` instance for three.js vectors), flat
  * layout `[x, y, z]`.
  * @example
- * vector3Interp.interp(0.5, new Vector3(0, 0, 0), new Vector3(2, 4, 6)); // Vector3(1, 2, 3)
+ * vector3Interp.interp(0.5, new Vector3(0, 0, 0), new Vector3(2, 4, 6)).toArray(); // [1, 2, 3]
  */
 export const vector3Interp: StructuredInterp<Vector3> = {
   ...vector3Structure,
@@ -90,7 +90,7 @@ export const vector3Interp: StructuredInterp<Vector3> = {
 /**
  * `THREE.Vector4` componentwise, flat layout `[x, y, z, w]`.
  * @example
- * vector4Interp.interp(0.5, new Vector4(0, 0, 0, 0), new Vector4(2, 2, 2, 2)); // Vector4(1, 1, 1, 1)
+ * vector4Interp.interp(0.5, new Vector4(0, 0, 0, 0), new Vector4(2, 2, 2, 2)).toArray(); // [1, 1, 1, 1]
  */
 export const vector4Interp: StructuredInterp<Vector4> = {
   ...vector4Structure,
@@ -258,7 +258,7 @@ function quaternionDict(fn: string, shortest: boolean): StructuredInterp<Quatern
  * antipodal ones, no hemisphere flip (it may turn the long way). A `RangeError` for a zero
  * quaternion. `prepare` computes the angle once per pair.
  * @example
- * quaternionInterp.interp(0.5, new Quaternion(0, 0, 0, 1), new Quaternion(1, 0, 0, 0)); // Quaternion(0.7071…, 0, 0, 0.7071…)
+ * quaternionInterp.interp(0.5, new Quaternion(0, 0, 0, 1), new Quaternion(1, 0, 0, 0)).toArray(); // ≈ [0.7071, 0, 0, 0.7071]
  */
 export const quaternionInterp: StructuredInterp<Quaternion> = quaternionDict('quaternionInterp', false);
 
@@ -266,7 +266,7 @@ export const quaternionInterp: StructuredInterp<Quaternion> = quaternionDict('qu
  * `THREE.Quaternion` by slerp along the shorter arc (`b` is negated when the dot is negative), like
  * core's `quatSlerpShortest`.
  * @example
- * quaternionShortestInterp.interp(1, new Quaternion(0, 0, 0, 1), new Quaternion(0, 0, 0, -1)); // Quaternion(-0, -0, -0, 1)
+ * quaternionShortestInterp.interp(1, new Quaternion(0, 0, 0, 1), new Quaternion(0, 0, 0, -1)).toArray(); // [-0, -0, -0, 1]
  */
 export const quaternionShortestInterp: StructuredInterp<Quaternion> = quaternionDict('quaternionShortestInterp', true);
 
@@ -296,7 +296,7 @@ const colorFlat: FlatLayout<Color> = {
  * `THREE.Color` componentwise in the linear working space (how `THREE.Color` stores r, g, b),
  * exact at both ends. Flat layout: working-space `[r, g, b]`.
  * @example
- * colorInterp.interp(0.5, new Color(1, 0, 0), new Color(0, 0, 1)); // Color(0.5, 0, 0.5) in linear sRGB
+ * colorInterp.interp(0.5, new Color(1, 0, 0), new Color(0, 0, 1)).toArray(); // [0.5, 0, 0.5] (linear sRGB)
  */
 export const colorInterp: StructuredInterp<Color> = {
   ...colorStructure,
@@ -335,7 +335,8 @@ function srgbOf(c: Color): [number, number, number] {
  * `setRGB(r, g, b, SRGBColorSpace)`. Even perceived lightness; endpoints are exact copies.
  * `prepare` converts the endpoints once.
  * @example
- * colorOklabInterp.interp(0.5, new Color(1, 0, 0), new Color(0, 0, 1)); // ≈ sRGB (0.55, 0.27, 0.62)
+ * const c = colorOklabInterp.interp(0.5, new Color(1, 0, 0), new Color(0, 0, 1));
+ * c.getRGB({ r: 0, g: 0, b: 0 }, SRGBColorSpace); // ≈ { r: 0.5504, g: 0.3256, b: 0.6365 } (core's oklabInterp of the same sRGB colours)
  */
 export const colorOklabInterp: StructuredInterp<Color> = {
   ...colorOklabStructure,
@@ -432,7 +433,7 @@ function eulerInto(out: Euler, t: number, a: Euler, b: Euler): Euler {
  * Euler angles in the order of `a`. Endpoints and identity hold as rotations (the angles come back
  * in three.js's canonical ranges).
  * @example
- * eulerInterp.interp(0.5, new Euler(0, 0, 0), new Euler(0, Math.PI / 2, 0)); // Euler(0, π/4, 0, 'XYZ')
+ * eulerInterp.interp(0.5, new Euler(0, 0, 0), new Euler(0, Math.PI / 2, 0)).toArray(); // ≈ [0, 0.7854, 0, 'XYZ']
  */
 export const eulerInterp: Interp<Euler> = {
   interp: (t, a, b) => eulerInto(new Euler(0, 0, 0, a.order), t, a, b),

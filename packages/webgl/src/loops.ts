@@ -101,6 +101,7 @@ export function rafLoop(win?: AnimationFrameHost): FrameLoop {
  * Several callbacks share it, as with {@link rafLoop}; the renderer's loop is cleared
  * (`setAnimationLoop(null)`) when the last one stops.
  * @example
+ * const renderer = stage.renderer;
  * const loop = rendererLoop(renderer); loop.start((t) => renderer.render(scene, camera));
  */
 export function rendererLoop(renderer: AnimationLoopHost): FrameLoop {

@@ -29,7 +29,9 @@ function positive(fn: string, name: string, v: number | undefined, fallback: num
  * @example
  * const stage = createStage(canvas);
  * stage.show(scene, camera);
- * run(withTime(spin, stage.time), baseWith(30)); // stage.player is this run's Player
+ * const spin = map(linear(numberInterp, 0, 2 * Math.PI), (a) => () => { mesh.rotation.y = a; });
+ * const player = run(withTime(spin, stage.time), baseWith(30));
+ * stage.player === player; // true
  */
 export function createStage(canvas: HTMLCanvasElement, options: StageOptions = {}): Stage {
   const fn = 'createStage';

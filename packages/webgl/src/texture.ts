@@ -45,7 +45,9 @@ function writeTexels(fn: string, stream: Stream<Color4<number>>, base: Base, cou
  * RGBA texels (4 bytes each); returns `out`. For a 2-D `w × h` texture, give a stream of `w·h`
  * frames in row-major order.
  * @example
- * fillTextureData(bezier(color4Interp(byteInterp), red, yellow, green, blue), baseWith(32), new Uint8Array(33 * 4)); // [255, 0, 0, 255, 254, 23, 0, 255, …]
+ * const [red, yellow, green, blue]: Color4[] = [[255, 0, 0, 255], [255, 255, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255]];
+ * const data = fillTextureData(bezier(color4Interp(byteInterp), red, yellow, green, blue), baseWith(32), new Uint8Array(33 * 4));
+ * Array.from(data.subarray(0, 8)); // [255, 0, 0, 255, 254, 23, 0, 255]
  */
 export function fillTextureData<T extends Uint8Array | Uint8ClampedArray>(stream: Stream<Color4<number>>, base: Base, out: T, width?: number): T {
   const fn = 'fillTextureData';
@@ -71,7 +73,9 @@ export interface DataTextureOptions {
  * stream (Texture.hs's stripe: 33 colours on `baseWith(32)`, `width: 32` takes the first 32, as
  * OpenGL does). A new texture is tagged sRGB (the bytes are display colours). Sets `needsUpdate`.
  * @example
+ * const [red, yellow, green, blue]: Color4[] = [[255, 0, 0, 255], [255, 255, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255]];
  * const stripe = fillDataTexture(bezier(color4Interp(byteInterp), red, yellow, green, blue), baseWith(32), { width: 32 });
+ * stripe.image.width; // 32
  */
 export function fillDataTexture(stream: Stream<Color4<number>>, base: Base, options: DataTextureOptions = {}): DataTexture {
   const fn = 'fillDataTexture';

@@ -11,7 +11,7 @@ import * as THREE from 'three';
 import * as core from '@kinema/core';
 import * as TeapotGeometry from 'three/addons/geometries/TeapotGeometry.js';
 import { allSnippets, difference, prepare, runSnippet, statedValue, type Snippet } from './snippets.js';
-import { sceneFixture } from './fixture.js';
+import { installPage, sceneFixture } from './fixture.js';
 
 const root = fileURLToPath(new URL('../../../', import.meta.url));
 const snippets = allSnippets(root);
@@ -26,9 +26,13 @@ async function execute(snippet: Snippet) {
     await (program as (stage: unknown) => unknown)(fx.stage);
     fx.loop.tick(1000 / 30); // one display frame: the program's first frame runs and renders
   };
-  const outcome = await runSnippet(snippet, modules, { ...packageScope, ...fx.scope }, callDefault);
-  fx.stage.dispose();
-  return outcome;
+  const restore = installPage();
+  try {
+    return await runSnippet(snippet, modules, { ...packageScope, ...fx.scope }, callDefault);
+  } finally {
+    fx.stage.dispose();
+    restore();
+  }
 }
 
 describe('executed documentation', () => {

@@ -8,7 +8,9 @@
  * `camera` (a `PerspectiveCamera` looking at the origin), `mesh` (a box in the scene), `material`
  * (its `MeshStandardMaterial`), `plot` (the playground's global: `stage.plot`) and `console`
  * (collected, not printed). `createStage` (also `@kinema/webgl`'s, for snippets that import it)
- * injects the stand-in renderer and loop unless the snippet passes its own.
+ * injects the stand-in renderer and loop unless the snippet passes its own. While a snippet runs,
+ * the global object has `requestAnimationFrame` / `cancelAnimationFrame` of a page whose frames
+ * never come (`installPage`), so `rafLoop()` works as on a page.
  */
 import * as THREE from 'three';
 import * as webgl from '@kinema/webgl';
@@ -78,5 +80,29 @@ export function sceneFixture(): { scope: Record<string, unknown>; webglModule: R
     stage,
     loop,
     printed,
+  };
+}
+
+/**
+ * Gives the global object a page's `requestAnimationFrame` and `cancelAnimationFrame` (frames
+ * are recorded, never delivered); returns a function that restores the global object and the
+ * number of requests still pending.
+ */
+export function installPage(): () => number {
+  const g = globalThis as unknown as Record<string, unknown>;
+  const saved = { raf: g['requestAnimationFrame'], caf: g['cancelAnimationFrame'] };
+  const pending = new Map<number, unknown>();
+  let next = 1;
+  g['requestAnimationFrame'] = (cb: unknown) => {
+    pending.set(next, cb);
+    return next++;
+  };
+  g['cancelAnimationFrame'] = (id: number) => void pending.delete(id);
+  return () => {
+    if (saved.raf === undefined) delete g['requestAnimationFrame'];
+    else g['requestAnimationFrame'] = saved.raf;
+    if (saved.caf === undefined) delete g['cancelAnimationFrame'];
+    else g['cancelAnimationFrame'] = saved.caf;
+    return pending.size;
   };
 }

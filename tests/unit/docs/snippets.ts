@@ -6,8 +6,8 @@
  * A snippet *states* a result with a trailing comment on a statement: `expr; // value` (exact,
  * deep equality; `-0` equals `0`, `NaN` equals `NaN`) or `expr; // ≈ value` (numbers to 1e-4,
  * relative beyond 1). `value` is a JavaScript literal (numbers, strings, booleans, `null`,
- * `undefined`, `NaN`, `Infinity`, arrays and objects of those); prose may follow it after `: `
- * (`// 7: random access`). For `const x = expr; // value` the value of `x` is checked. Any other
+ * `undefined`, `NaN`, `Infinity`, arrays and objects of those); prose may follow it after `: `, ` (` or ` — `
+ * (`// 7: random access`, `// true (no hue)`). For `const x = expr; // value` the value of `x` is checked. Any other
  * comment is prose. A comment starting with `≈` must hold a literal. Typed arrays compare as
  * arrays.
  *
@@ -183,10 +183,12 @@ export function statedValue(comment: string): { value: unknown; text: string; ap
   if (approx) c = c.slice(1).trim();
   const full = parseLiteral(c);
   if (full.ok) return { value: full.value, text: c, approx };
-  const colon = c.indexOf(': ');
-  if (colon > 0) {
-    const head = parseLiteral(c.slice(0, colon));
-    if (head.ok) return { value: head.value, text: c.slice(0, colon).trim(), approx };
+  // A literal followed by prose: `7: random access`, `true (white has no hue)`, `1 — the end`.
+  for (const sep of [/: /g, /\s\(/g, /\s[—–]\s/g]) {
+    for (const m of c.matchAll(sep)) {
+      const head = parseLiteral(c.slice(0, m.index));
+      if (head.ok) return { value: head.value, text: c.slice(0, m.index).trim(), approx };
+    }
   }
   return approx ? { error: `"≈ ${c}" is not a literal value` } : null;
 }

@@ -30,7 +30,9 @@ function byteOf(v: number): number {
  * The byte-colour line from `a` to `b` as a typed-array kernel (four numbers per texel).
  * @example
  * const k = byteColorFill([255, 0, 0, 255], [0, 0, 255, 255]);
- * k.fill([0, 0.5, 1], new Uint8ClampedArray(12), 0, 4); // [255,0,0,255, 128,0,128,255, 0,0,255,255]
+ * const out = new Uint8ClampedArray(12);
+ * k.fill([0, 0.5, 1], out, 0, 4);
+ * Array.from(out); // [255, 0, 0, 255, 128, 0, 128, 255, 0, 0, 255, 255]
  */
 export function byteColorFill(a: RgbaBytes, b: RgbaBytes): { readonly width: 4; readonly fill: Fill } {
   const C = Float64Array.of(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);

@@ -407,7 +407,7 @@ export function tupleInterp<const D extends readonly AnyInterp[]>(
  * nothing per `prepareInto` call, its slerp angle and OKLab endpoints computed once), and the
  * vector space and Euclidean product metric when every field has them (see {@link ProductInterp}).
  * @example
- * const I = structInterp({ pos: vec3Interp, alpha: numberInterp }); // Interp<{ pos: Vec3; alpha: number }>
+ * const I = structInterp({ pos: vec3Interp, alpha: numberInterp }); // an Interp<{ pos: Vec3; alpha: number }>
  * I.interp(0.5, { pos: [0, 0, 0], alpha: 0 }, { pos: [2, 2, 2], alpha: 1 }); // { pos: [1, 1, 1], alpha: 0.5 }
  */
 export function structInterp<const D extends { readonly [key: string]: AnyInterp }>(

@@ -48,7 +48,7 @@ export function srgbToLinear(c: number): number {
  * the inverse of {@link srgbToLinear} to rounding.
  * @example
  * linearToSrgb(0); // 0
- * linearToSrgb(1); // 1
+ * linearToSrgb(1); // ≈ 1
  * linearToSrgb(0.214041); // ≈ 0.5
  */
 export function linearToSrgb(c: number): number {
@@ -62,7 +62,8 @@ export function linearToSrgb(c: number): number {
  * (Björn Ottosson's matrices). The allocation-free form of {@link srgbToOklab}.
  * @example
  * const lab = new Float64Array(3);
- * srgbToOklabInto(lab, 1, 1, 1); // lab ≈ [1, 0, 0]
+ * srgbToOklabInto(lab, 1, 1, 1);
+ * Array.from(lab); // ≈ [1, 0, 0]
  */
 export function srgbToOklabInto(out: Float64Array | number[], r0: number, g0: number, b0: number): void {
   const r = srgbToLinear(r0);
@@ -81,7 +82,8 @@ export function srgbToOklabInto(out: Float64Array | number[], r0: number, g0: nu
  * nothing. The allocation-free form of {@link oklabToSrgb}.
  * @example
  * const rgb = new Float64Array(3);
- * oklabToSrgbInto(rgb, 1, 0, 0); // rgb ≈ [1, 1, 1]
+ * oklabToSrgbInto(rgb, 1, 0, 0);
+ * Array.from(rgb); // ≈ [1, 1, 1]
  */
 export function oklabToSrgbInto(out: Float64Array | number[], L: number, A: number, B: number): void {
   // The exact (double) inverses of the forward matrices above: Ottosson's published inverses are
@@ -137,7 +139,7 @@ function oklabAt(t: number, a: Rgba, b: Rgba, la: readonly number[], lb: readonl
  * Generators accept colours of 4 finite components within ±1e6 (a `TypeError` otherwise).
  * @example
  * oklabInterp.distance([1, 1, 1, 1], [0, 0, 0, 1]); // ≈ 1
- * oklabInterp.interp(0.5, [1, 0, 0, 1], [0, 0, 1, 1]); // ≈ [0.550, 0.326, 0.637, 1] (not the sRGB [0.5, 0, 0.5, 1])
+ * oklabInterp.interp(0.5, [1, 0, 0, 1], [0, 0, 1, 1]); // ≈ [0.5504, 0.3256, 0.6365, 1] (not the sRGB [0.5, 0, 0.5, 1])
  */
 export const oklabInterp: Interp<Rgba> & VectorSpace<Rgba> & Metric<Rgba> = {
   interp: (t, a, b) => oklabAt(t, a, b, srgbToOklab(a), srgbToOklab(b)),

@@ -239,7 +239,7 @@ export interface SpringEasing extends Easing {
  * second (1 = the whole way in one second, as in anime.js), `restDelta` (default 5e-4) and
  * `restSpeed` (default 5e-3 per second) are fractions of the distance.
  * @example
- * const e = springEasing({ stiffness: 100, damping: 20 }); // critically damped
+ * const e = springEasing({ stiffness: 100, damping: 20 }); // a critically damped spring
  * e(0); // 0
  * e(1); // 1
  * e.valueAt(0.1); // ≈ 0.2642

@@ -354,7 +354,7 @@ const quatStructure: VectorSpace<Quat> & Metric<Quat> = {
  * rotation about the same axis by `s` times the angle; the axioms hold while the logarithms stay
  * below π in length), with the rotation angle {@link quatAngle} as its metric.
  * @example
- * quatSlerp.interp(0.5, [1, 0, 0, 0], [0, 1, 0, 0]); // [0.7071…, 0.7071…, 0, 0]
+ * quatSlerp.interp(0.5, [1, 0, 0, 0], [0, 1, 0, 0]); // ≈ [0.7071, 0.7071, 0, 0]
  */
 export const quatSlerp: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
   ...quatStructure,
@@ -370,7 +370,7 @@ export const quatSlerp: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
  * Slerp along the shorter arc: the second quaternion is negated when the dot product is
  * negative (`q` and `-q` are the same rotation). The "newtype" variant of {@link quatSlerp}.
  * @example
- * quatSlerpShortest.interp(0.5, [1, 0, 0, 0], [-0.8, 0.6, 0, 0]); // [0.9487, -0.3162, 0, 0]
+ * quatSlerpShortest.interp(0.5, [1, 0, 0, 0], [-0.8, 0.6, 0, 0]); // ≈ [0.9487, -0.3162, 0, 0]
  */
 export const quatSlerpShortest: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
   ...quatStructure,

@@ -33,7 +33,9 @@ function normalizeInto(q: Quat, P: Float64Array, at: number): void {
  * `shortest` negates `b` when the dot product is negative, as `quatSlerpShortest` does.
  * @example
  * const k = slerpFill([1, 0, 0, 0], [0, 1, 0, 0], false);
- * k.fill([0, 0.5, 1], new Float64Array(12), 0, 4); // [1,0,0,0, 0.7071…,0.7071…,0,0, 0,1,0,0]
+ * const out = new Float64Array(12);
+ * k.fill([0, 0.5, 1], out, 0, 4);
+ * out; // ≈ [1, 0, 0, 0, 0.7071, 0.7071, 0, 0, 0, 1, 0, 0]
  */
 export function slerpFill(a: Quat, b: Quat, shortest: boolean): { readonly width: 4; readonly fill: Fill } {
   // P = [p0..p3, q0..q3, theta, sin(theta)]

@@ -45,7 +45,7 @@ import { asInfinite, checkBase, checkStream, type Base, type FiniteStream, type 
 /**
  * Pairs the frames of two streams, truncating to the shorter (the paper's pairing combinator).
  * @example
- * sample(zip(linear(numberInterp, 0, 4), linear(numberInterp, 10, 20)), baseWith(4)); // [[0, 10], [1, 12.5], …]
+ * sample(zip(linear(numberInterp, 0, 4), linear(numberInterp, 10, 20)), baseWith(4)); // [[0, 10], [1, 12.5], [2, 15], [3, 17.5], [4, 20]]
  */
 export function zip<A, B>(x: InfiniteStream<A>, y: InfiniteStream<B>): InfiniteStream<readonly [A, B]>;
 /** Pairs the frames of two streams, truncating to the shorter; infinite when both are. */
@@ -192,7 +192,8 @@ const ROCK = () => ({ kind: 'rock', structural: true });
  * @example
  * const log: string[] = [];
  * const s = par(map(linear(numberInterp, 0, 1), (v) => () => log.push(`a${v}`)), map(linear(numberInterp, 0, 1), (v) => () => log.push(`b${v}`)));
- * run(withTime(s, instantaneous), baseWith(1)); // log: a0 b0 a1 b1
+ * run(withTime(s, instantaneous), baseWith(1));
+ * log; // ['a0', 'b0', 'a1', 'b1']
  */
 export function par(s1: InfiniteStream<Action>, s2: InfiniteStream<Action>): InfiniteStream<Action>;
 /** Parallel action streams: `s1`'s action, then `s2`'s, at each frame; truncates to the shorter. */

@@ -51,7 +51,7 @@ export function constantValue<A>(x: Stream<A>): { readonly value: A } | undefine
 /**
  * Interpolates from `a` to `b` along the base (the paper's `linear`).
  * @example
- * sample(linear(numberInterp, 0, 5), baseWith(10)); // [0, 0.5, 1, …, 5]
+ * sample(linear(numberInterp, 0, 5), baseWith(10)); // [0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5]
  */
 export function linear<A>(I: Interp<A>, a: NoInfer<A>, b: NoInfer<A>): Stream<A> {
   checkDict('linear', I);
@@ -145,7 +145,7 @@ export type WindowSegment = 'bSpline' | 'catmullRom';
  * values equal three.js's `CatmullRomCurve3(points, closed, 'centripetal' | 'chordal')`.
  * Without options, today's curve.
  * @example
- * sample(slidingWindow(numberInterp, [0, 1, 2, 3, 4, 5, 6]), baseWith(8)); // [1, 1.5, 2, …, 5]
+ * sample(slidingWindow(numberInterp, [0, 1, 2, 3, 4, 5, 6]), baseWith(8)); // [1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5]
  * sample(slidingWindow(numberInterp, [0, 2, 4], 'catmullRom', { throughEnds: true, alpha: 0.5 }), baseWith(2)); // [0, 2, 4]
  */
 export function slidingWindow<A>(I: Interp<A>, points: readonly NoInfer<A>[], segment: WindowSegment = 'bSpline', options: SlidingWindowOptions = {}): Stream<A> {

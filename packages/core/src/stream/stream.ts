@@ -231,7 +231,7 @@ export function frames<A>(x: Stream<A>, base: Base): Frames<A> {
  * All frames of `x` on `base`, as an array. A `RangeError` if the stream is infinite on it, or
  * has more than `MAX_SIZE` frames on it.
  * @example
- * sample(linear(numberInterp, 0, 5), baseWith(10)); // [0, 0.5, 1, …, 5]
+ * sample(linear(numberInterp, 0, 5), baseWith(10)); // [0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5]
  */
 export function sample<A>(x: FiniteStream<A>, base: Base): A[] {
   checkStream('sample', 'x', x);

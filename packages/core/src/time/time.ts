@@ -91,7 +91,9 @@ class ActionFrames implements Frames<Action> {
  * sequence, then the base. Returns the time's handle. Every frame of the stream must be an
  * action (a function): reading one that is not throws a `TypeError` naming `run` and the value.
  * @example
- * run(withTime(map(linear(numberInterp, 0, 5), (v) => () => console.log(v)), instantaneous), baseWith(10)); // prints 0, 0.5, …, 5
+ * const printed: number[] = [];
+ * run(withTime(map(linear(numberInterp, 0, 5), (v) => () => printed.push(v)), instantaneous), baseWith(10));
+ * printed; // [0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5]
  */
 export function run<H extends RunHandle>(sequence: Sequence<H>, base: Base): H {
   checkSequence('run', 'the first argument', sequence);
@@ -104,7 +106,11 @@ export function run<H extends RunHandle>(sequence: Sequence<H>, base: Base): H {
  * Parallel sequences (the paper's `q1 ++=++ q2`): at each frame `q1`'s action, then `q2`'s;
  * truncates to the shorter. Both must use the same time.
  * @example
- * run(parSequences(withTime(a, instantaneous), withTime(b, instantaneous)), baseWith(4));
+ * const log: string[] = [];
+ * const a = map(linear(integerInterp, 0, 4), (v) => () => log.push(`a${v}`));
+ * const b = map(linear(integerInterp, 0, 4), (v) => () => log.push(`b${v}`));
+ * run(parSequences(withTime(a, instantaneous), withTime(b, instantaneous)), baseWith(2));
+ * log; // ['a0', 'b0', 'a2', 'b2', 'a4', 'b4']
  */
 export function parSequences<H extends RunHandle>(q1: Sequence<H>, q2: Sequence<H>): Sequence<H> {
   checkSequence('parSequences', 'q1', q1);
@@ -195,7 +201,9 @@ const MAX_TIMER_DELAY = 2 ** 31 - 1;
  * object with `setTimeout` and `clearTimeout`; `onFlush` and `onFrame` functions: otherwise a
  * `TypeError`/`RangeError` naming `timerTime`.
  * @example
- * run(withTime(points, timerTime({ period: 200 })), baseWith(20)); // 21 frames at 0, 200, …, 4000 ms
+ * const points = map(linear(numberInterp, 0, 1), (v) => () => console.log(v));
+ * const handle = run(withTime(points, timerTime({ period: 200 })), baseWith(20)); // 21 frames at 0, 200, …, 4000 ms
+ * handle.stop();
  */
 export function timerTime(options: TimerTimeOptions = {}): Time<TimerHandle> {
   checkOptions('timerTime', options);
@@ -282,9 +290,12 @@ export interface CallbackTime extends Time<CallbackHandle> {
  * Makes a callback time with its own state (decision 9): drive it from any host (a timer,
  * `requestAnimationFrame`, a test) with `dispatch`.
  * @example
+ * const seen: number[] = [];
+ * const actions = map(linear(integerInterp, 0, 3), (v) => () => seen.push(v));
  * const cb = callbackTime();
  * run(withTime(actions, cb), baseWith(3));
  * cb.dispatch('execute'); cb.dispatch('advance'); cb.dispatch('execute');
+ * seen; // [0, 1]
  */
 export function callbackTime(): CallbackTime {
   let current: { frames: Frames<Action>; index: number; stopped: boolean; resolve: () => void } | null = null;

@@ -201,7 +201,9 @@ class Slot implements Binding {
  * const tl = createTimeline();
  * const dots = Array.from({ length: 1000 }, () => ({ x: 0 }));
  * dots.forEach((d, i) => tl.add(linear(numberInterp, 0, 100), d, 'x', { start: i * 0.002, duration: 1 }));
- * tl.seek(0.5); // dots[0].x === 50, dots[500].x === 0 (it starts at 1 s)
+ * tl.seek(0.5);
+ * dots[0].x; // 50
+ * dots[500].x; // 0 (it starts at 1 s)
  */
 export function createTimeline(): Timeline {
   const slots: Slot[] = [];
