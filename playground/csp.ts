@@ -73,3 +73,22 @@ export function runnerCsp(options: CspOptions = {}): string {
     'object-src': ["'none'"],
   });
 }
+
+/**
+ * The docs site's policy (`docs/`, TypeDoc's pages, served by `docs-plugin.ts`): its own scripts
+ * and styles, the inline scripts whose `hashes` are given (TypeDoc's theme switch), images and
+ * fonts from itself or `data:`; no frames, no plugins, no forms, no `<base>`.
+ */
+export function docsCsp(hashes: readonly string[] = []): string {
+  return policy({
+    'default-src': ["'none'"],
+    'script-src': ["'self'", ...hashes],
+    'style-src': ["'self'", "'unsafe-inline'"],
+    'img-src': ["'self'", 'data:'],
+    'font-src': ["'self'", 'data:'],
+    'connect-src': ["'self'"],
+    'base-uri': ["'none'"],
+    'form-action': ["'none'"],
+    'object-src': ["'none'"],
+  });
+}

@@ -12,6 +12,7 @@ import { fileURLToPath } from 'node:url';
 import { resolve } from 'node:path';
 import { build, defaultClientConditions, defineConfig, type Connect, type Plugin } from 'vite';
 import { editorCsp, runnerCsp } from './csp.ts';
+import { docsSite } from './docs-plugin.ts';
 
 const root = fileURLToPath(new URL('.', import.meta.url));
 const conditions = ['kinema-source', ...defaultClientConditions];
@@ -134,5 +135,5 @@ export default defineConfig({
       },
     },
   },
-  plugins: [contentSecurityPolicy(), classicRunner()],
+  plugins: [contentSecurityPolicy(), classicRunner(), docsSite()],
 });
