@@ -12,6 +12,7 @@ import { autocompletion } from '@codemirror/autocomplete';
 import { indentWithTab } from '@codemirror/commands';
 import { forceLinting, linter, lintGutter, type Diagnostic } from '@codemirror/lint';
 import { tsFacetWorker, tsSyncWorker, tsAutocompleteWorker, tsHoverWorker, type HoverInfo } from '@valtown/codemirror-ts';
+import { appendHoverReference, withReferenceLinks } from './doc-links.js';
 import type { WorkerShape } from '@valtown/codemirror-ts/worker';
 import * as Comlink from 'comlink';
 import type { ProgramError } from '../shared/protocol.js';
@@ -104,6 +105,7 @@ function renderHover(info: HoverInfo): { dom: HTMLElement } {
       dom.append(p);
     }
   }
+  appendHoverReference(dom, info);
   return { dom };
 }
 
@@ -168,7 +170,7 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
         typeLint,
         runtimeLint,
         lintGutter(),
-        autocompletion({ override: [tsAutocompleteWorker()] }),
+        autocompletion({ override: [withReferenceLinks(tsAutocompleteWorker())] }),
         tsHoverWorker({ renderTooltip: renderHover }),
         EditorView.updateListener.of((u) => {
           if (u.docChanged) callbacks.changed(u.state.doc.toString());

@@ -104,6 +104,7 @@ const header = el(
   shareBtn,
   resetBtn,
   exportBtn,
+  el('a', { href: './docs/', target: '_blank', rel: 'noopener', class: 'docs-link', 'data-testid': 'docs-link', title: 'API reference, guide and recipes' }, 'Docs'),
   helpBtn,
   lastExport,
 );
