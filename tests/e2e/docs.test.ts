@@ -21,6 +21,7 @@ let errors: string[];
 beforeAll(async () => {
   browser = await launchBrowser();
   ({ page, errors } = await openPage(browser, 1400, 1000));
+  await page.setCacheEnabled(false); // every visit is a real request (no 304 from the cache)
 });
 afterAll(async () => {
   await browser?.close();

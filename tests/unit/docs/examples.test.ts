@@ -10,7 +10,7 @@ import { describe, expect, test } from 'vitest';
 import * as THREE from 'three';
 import * as core from '@kinema/core';
 import * as TeapotGeometry from 'three/addons/geometries/TeapotGeometry.js';
-import { allSnippets, difference, prepare, runSnippet, statedValue, type Snippet } from './snippets.js';
+import { allSnippets, difference, needsBrowser, prepare, runSnippet, statedValue, type Snippet } from './snippets.js';
 import { installPage, sceneFixture } from './fixture.js';
 
 const root = fileURLToPath(new URL('../../../', import.meta.url));
@@ -26,9 +26,10 @@ async function execute(snippet: Snippet) {
     await (program as (stage: unknown) => unknown)(fx.stage);
     fx.loop.tick(1000 / 30); // one display frame: the program's first frame runs and renders
   };
+  const siblings = snippets.filter((s) => s.file === snippet.file);
   const restore = installPage();
   try {
-    return await runSnippet(snippet, modules, { ...packageScope, ...fx.scope }, callDefault);
+    return await runSnippet(snippet, modules, { ...packageScope, ...fx.scope }, callDefault, siblings);
   } finally {
     fx.stage.dispose();
     restore();
@@ -45,6 +46,14 @@ describe('executed documentation', () => {
   });
 
   for (const snippet of snippets) {
+    if (needsBrowser(snippet, snippets)) {
+      // A page's snippet (document, customElements, <kinema-player>) runs in Chromium, in
+      // tests/e2e/docs.test.ts, with the same extraction and checks. Here: it must parse.
+      test(`${snippet.file}:${snippet.line} (runs in the browser test)`, () => {
+        expect(() => prepare(snippet)).not.toThrow();
+      });
+      continue;
+    }
     test(`${snippet.file}:${snippet.line}`, async () => {
       const { failures } = await execute(snippet);
       if (failures.length > 0) throw new Error(`${failures.length} failure(s) in the snippet at ${snippet.file}:${snippet.line}:\n${failures.join('\n')}\n--- snippet ---\n${snippet.code}`);
@@ -90,6 +99,32 @@ describe('the checker itself', () => {
   test('TSDoc snippets see their package; Markdown snippets only what they import', async () => {
     expect((await execute({ ...fake('numberInterp.interp(0.5, 0, 2); // 1', 'tsdoc'), pkg: '@kinema/core' })).failures).toEqual([]);
     expect((await execute(fake('numberInterp.interp(0.5, 0, 2); // 1'))).failures[0]).toMatch(/numberInterp is not defined/);
+  });
+
+  test('multi-file examples: a relative import runs the named sibling block and reads its exports', async () => {
+    const spin: Snippet = { file: 'multi.md', line: 3, code: 'export const fps = 24;\nexport default function (stage) { return stage.width; }', kind: 'markdown', name: 'app/spin.js' };
+    const main: Snippet = { file: 'multi.md', line: 9, code: "import spin, { fps } from './spin.js';\nfps; // 24\nspin({ width: 5 }); // 5", kind: 'markdown', name: 'app/main.js' };
+    const fx = sceneFixture();
+    const outcome = await runSnippet(main, {}, fx.scope, undefined, [spin, main]);
+    expect(outcome).toEqual({ failures: [], checked: 2 });
+    const lost: Snippet = { ...main, code: "import x from './missing.js';\nx;" };
+    expect((await runSnippet(lost, {}, {}, undefined, [spin, lost])).failures[0]).toMatch(/no block of multi\.md is that file/);
+  });
+
+  test('page snippets go to the browser test: page globals, the custom element, or a sibling that needs them', () => {
+    const md = (code: string, name?: string): Snippet => ({ file: 'p.md', line: 1, code, kind: 'markdown', ...(name ? { name } : {}) });
+    expect(needsBrowser(md("document.querySelector('canvas');"), [])).toBe(true);
+    expect(needsBrowser(md("import '@kinema/webgl/element';"), [])).toBe(true);
+    expect(needsBrowser(md('const o = { document: 1 }; o.document;'), [])).toBe(false);
+    expect(needsBrowser(md("import { linear } from '@kinema/core';\nlinear;"), [])).toBe(false);
+    const dom = md('export const c = document.body;', 'a.js');
+    const user = md("import { c } from './a.js';\nc;", 'b.js');
+    expect(needsBrowser(user, [dom, user])).toBe(true);
+  });
+
+  test('a stated value of a promise is what it resolves to', async () => {
+    const outcome = await execute(fake('Promise.resolve(3); // 3\nPromise.resolve(4); // 5'));
+    expect(outcome.failures).toEqual(['fake.md:11: `Promise.resolve(4)` states 5: expected 5, got 4']);
   });
 
   test('a program (a default-exported function) runs on the fixture stage and draws', async () => {

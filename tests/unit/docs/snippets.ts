@@ -35,6 +35,11 @@ export interface Snippet {
   readonly kind: 'tsdoc' | 'markdown';
   /** For TSDoc: the package the file belongs to. */
   readonly pkg?: '@kinema/core' | '@kinema/webgl';
+  /**
+   * For a Markdown block right after `<!-- file: path -->`: the file it is (a multi-file example);
+   * relative imports of the blocks of one Markdown file resolve to these.
+   */
+  readonly name?: string;
 }
 
 /** A stated result found in a snippet. */
@@ -104,19 +109,21 @@ export function tsdocExamples(root: string, file: string, pkg: '@kinema/core' | 
 export function markdownSnippets(root: string, file: string): Snippet[] {
   const lines = readFileSync(join(root, file), 'utf8').split('\n');
   const out: Snippet[] = [];
-  let current: { line: number; code: string[] } | null = null;
+  let current: { line: number; code: string[]; name: string | undefined } | null = null;
   let other = false;
   lines.forEach((raw, i) => {
     const fence = /^\s*```\s*([\w-]*)/.exec(raw);
     if (current) {
       if (fence && fence[1] === '') {
-        out.push({ file, line: current.line, code: current.code.join('\n'), kind: 'markdown' });
+        const { name } = current;
+        out.push({ file, line: current.line, code: current.code.join('\n'), kind: 'markdown', ...(name === undefined ? {} : { name }) });
         current = null;
       } else current.code.push(raw);
     } else if (other) {
       if (fence) other = false;
     } else if (fence) {
-      if (/^(ts|js|typescript|javascript|mjs|mts)$/.test(fence[1] ?? '')) current = { line: i + 2, code: [] };
+      const named = /^\s*<!--\s*file:\s*(\S+)\s*-->\s*$/.exec(lines[i - 1] ?? '');
+      if (/^(ts|js|typescript|javascript|mjs|mts)$/.test(fence[1] ?? '')) current = { line: i + 2, code: [], name: named?.[1] };
       else other = true;
     }
   });
@@ -198,7 +205,10 @@ export interface Prepared {
   readonly statements: readonly Statement[];
   /** Statements whose `≈` comment holds no literal (failures of the snippet itself). */
   readonly problems: readonly string[];
-  /** JavaScript: the body of an async function of `__check`, `__import` and the scope. */
+  /**
+   * JavaScript: the body of an async function of `__check`, `__import` (async: specifier →
+   * module) and the scope, returning the snippet's exports.
+   */
   readonly body: string;
   /** Whether the snippet default-exports a function (a program: called with the stage). */
   readonly hasDefault: boolean;
@@ -259,7 +269,7 @@ export function prepare(snippet: Snippet): Prepared {
   for (const st of out.statements) {
     if (ts.isImportDeclaration(st)) {
       const spec = (st.moduleSpecifier as ts.StringLiteral).text;
-      const m = `__import(${JSON.stringify(spec)})`;
+      const m = `(await __import(${JSON.stringify(spec)}))`;
       const parts: string[] = [];
       const clause = st.importClause;
       if (clause?.name) parts.push(`const ${clause.name.text} = ${m}.default;`);
@@ -272,7 +282,7 @@ export function prepare(snippet: Snippet): Prepared {
       jsEdits.push({ at: st.getStart(out), end: st.end, text: parts.join(' ') });
     } else if (ts.isExportAssignment(st)) {
       hasDefault = true;
-      jsEdits.push({ at: st.getStart(out), end: st.end, text: `__default = (${st.expression.getText(out)});` });
+      jsEdits.push({ at: st.getStart(out), end: st.end, text: `__exports.default = (${st.expression.getText(out)});` });
     } else if (ts.isExportDeclaration(st)) {
       jsEdits.push({ at: st.getStart(out), end: st.end, text: '' });
     } else {
@@ -285,15 +295,21 @@ export function prepare(snippet: Snippet): Prepared {
           const name = ts.isFunctionDeclaration(st) || ts.isClassDeclaration(st) ? st.name?.text : undefined;
           if (name) {
             jsEdits.push({ at: exp.getStart(out), end: def.end, text: '' });
-            jsEdits.push({ at: st.end, end: st.end, text: ` __default = ${name};` });
-          } else jsEdits.push({ at: exp.getStart(out), end: def.end, text: '__default = ' });
-        } else jsEdits.push({ at: exp.getStart(out), end: exp.end, text: '' });
+            jsEdits.push({ at: st.end, end: st.end, text: ` __exports.default = ${name};` });
+          } else jsEdits.push({ at: exp.getStart(out), end: def.end, text: '__exports.default = ' });
+        } else {
+          jsEdits.push({ at: exp.getStart(out), end: exp.end, text: '' });
+          const names: string[] = [];
+          if (ts.isVariableStatement(st)) for (const d of st.declarationList.declarations) if (ts.isIdentifier(d.name)) names.push(d.name.text);
+          if ((ts.isFunctionDeclaration(st) || ts.isClassDeclaration(st)) && st.name) names.push(st.name.text);
+          if (names.length > 0) jsEdits.push({ at: st.end, end: st.end, text: ` ${names.map((n) => `__exports.${n} = ${n};`).join(' ')}` });
+        }
       }
     }
   }
   let body = js.outputText;
   for (const e of jsEdits.sort((a, b) => b.at - a.at)) body = body.slice(0, e.at) + e.text + body.slice(e.end);
-  return { statements, problems, body: `let __default;\n${body}\nreturn __default;`, hasDefault };
+  return { statements, problems, body: `const __exports = {};\n${body}\nreturn __exports;`, hasDefault };
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -371,51 +387,125 @@ export interface Outcome {
   readonly checked: number;
 }
 
+/** The path a relative import of the block named `from` means (`./spin.js` from `app/main.js` → `app/spin.js`). */
+export function resolveSibling(from: string | undefined, spec: string): string {
+  const parts = (from ?? '').split('/').slice(0, -1);
+  for (const seg of spec.split('/')) {
+    if (seg === '..') parts.pop();
+    else if (seg !== '.' && seg !== '') parts.push(seg);
+  }
+  return parts.join('/');
+}
+
+/** The named block of the same Markdown file a relative import resolves to, or `undefined`. */
+export function siblingOf(snippet: Snippet, spec: string, all: readonly Snippet[]): Snippet | undefined {
+  const path = resolveSibling(snippet.name, spec);
+  return all.find((s) => s.file === snippet.file && s.name !== undefined && s.name === path);
+}
+
+/** Globals of a page that Node does not have. */
+const BROWSER_GLOBALS = new Set(['document', 'window', 'customElements', 'HTMLElement', 'HTMLCanvasElement', 'navigator', 'location', 'localStorage', 'matchMedia']);
+
 /**
- * Runs a prepared snippet with `modules` (specifier → namespace) and `scope` (free names), and
- * returns its failures, each starting with `file:line`.
+ * Whether a snippet needs a browser page to run: it uses a page global (`document`,
+ * `customElements`, …), imports `@kinema/webgl/element` (the custom element), or imports a
+ * sibling block that does. Those run in Chromium (`tests/e2e/docs.test.ts`, same extraction and
+ * checks); every other snippet runs in Node.
+ */
+export function needsBrowser(snippet: Snippet, all: readonly Snippet[], seen = new Set<Snippet>()): boolean {
+  if (seen.has(snippet)) return false;
+  seen.add(snippet);
+  const sf = ts.createSourceFile('s.ts', snippet.code, ts.ScriptTarget.ES2022, true, ts.ScriptKind.TS);
+  let found = false;
+  const visit = (n: ts.Node): void => {
+    if (found) return;
+    if (ts.isImportDeclaration(n) && ts.isStringLiteral(n.moduleSpecifier)) {
+      const spec = n.moduleSpecifier.text;
+      if (spec === '@kinema/webgl/element') found = true;
+      else if (spec.startsWith('.')) {
+        const sib = siblingOf(snippet, spec, all);
+        if (sib && needsBrowser(sib, all, seen)) found = true;
+      }
+    }
+    if (ts.isIdentifier(n) && BROWSER_GLOBALS.has(n.text)) {
+      const p = n.parent;
+      const isName = (ts.isPropertyAccessExpression(p) && p.name === n) || (ts.isPropertyAssignment(p) && p.name === n) || ts.isPropertySignature(p) || (ts.isVariableDeclaration(p) && p.name === n) || ts.isParameter(p);
+      if (!isName) found = true;
+    }
+    ts.forEachChild(n, visit);
+  };
+  visit(sf);
+  return found;
+}
+
+/** Resolves and awaits thenables: the stated value of a promise is what it resolves to. */
+function settle(v: unknown): Promise<unknown> | null {
+  return typeof v === 'object' && v !== null && typeof (v as { then?: unknown }).then === 'function' ? Promise.resolve(v) : null;
+}
+
+/**
+ * Runs a snippet with `modules` (specifier → namespace) and `scope` (free names), and returns its
+ * failures, each starting with `file:line`. A relative import runs the named sibling block of
+ * `all` (once per run) and reads its exports; a default-exported function (a program) is passed
+ * to `callDefault`.
  */
 export async function runSnippet(
   snippet: Snippet,
   modules: Readonly<Record<string, unknown>>,
   scope: Readonly<Record<string, unknown>>,
   callDefault?: (fn: unknown) => unknown,
+  all: readonly Snippet[] = [],
 ): Promise<Outcome> {
   const failures: string[] = [];
-  let prepared: Prepared;
-  try {
-    prepared = prepare(snippet);
-  } catch (err) {
-    return { failures: [String((err as Error).message)], checked: 0 };
-  }
-  failures.push(...prepared.problems);
-  const seen = new Set<number>();
-  const check = (i: number, actual: unknown): unknown => {
-    const s = prepared.statements[i]!;
-    seen.add(i);
-    const d = difference(actual, s.expected, s.approx);
-    if (d) failures.push(`${snippet.file}:${s.line}: \`${s.source}\` states ${s.approx ? '≈ ' : ''}${s.expectedText}: ${d}`);
-    return actual;
-  };
-  const importModule = (spec: string): unknown => {
-    if (!(spec in modules)) throw new Error(`import of "${spec}": not one of the repo's modules (${Object.keys(modules).join(', ')})`);
-    return modules[spec];
-  };
+  const ran = new Map<Snippet, Promise<Record<string, unknown>>>();
+  let checked = 0;
   const names = Object.keys(scope).filter((n) => /^[A-Za-z_$][\w$]*$/.test(n) && !n.startsWith('__'));
-  try {
+  const execute = async (s: Snippet): Promise<Record<string, unknown>> => {
+    const prepared = prepare(s);
+    failures.push(...prepared.problems);
+    const seen = new Set<number>();
+    const pending: Promise<void>[] = [];
+    const check = (i: number, actual: unknown): unknown => {
+      const st = prepared.statements[i]!;
+      seen.add(i);
+      const report = (value: unknown): void => {
+        const d = difference(value, st.expected, st.approx);
+        if (d) failures.push(`${s.file}:${st.line}: \`${st.source}\` states ${st.approx ? '≈ ' : ''}${st.expectedText}: ${d}`);
+      };
+      const p = settle(actual);
+      if (p) pending.push(p.then(report, (e: unknown) => void failures.push(`${s.file}:${st.line}: \`${st.source}\` rejected: ${String(e)}`)));
+      else report(actual);
+      return actual;
+    };
+    const importModule = async (spec: string): Promise<unknown> => {
+      if (spec.startsWith('.')) {
+        const sib = siblingOf(s, spec, all);
+        if (!sib) throw new Error(`import of "${spec}": no block of ${s.file} is that file (mark one with <!-- file: ${resolveSibling(s.name, spec)} -->)`);
+        if (!ran.has(sib)) ran.set(sib, execute(sib));
+        return ran.get(sib);
+      }
+      if (!(spec in modules)) throw new Error(`import of "${spec}": not one of the repo's modules (${Object.keys(modules).join(', ')})`);
+      return modules[spec];
+    };
     const fn = new Function('__scope', '__check', '__import', `const { ${names.join(', ')} } = __scope;\nreturn (async () => {\n${prepared.body}\n})();`) as (
-      s: unknown,
+      sc: unknown,
       c: unknown,
       i: unknown,
-    ) => Promise<unknown>;
-    const result = await fn(scope, check, importModule);
-    if (prepared.hasDefault && callDefault) await callDefault(result);
+    ) => Promise<Record<string, unknown>>;
+    const exports = await fn(scope, check, importModule);
+    await Promise.all(pending);
+    checked += seen.size;
+    prepared.statements.forEach((st, i) => {
+      if (!seen.has(i)) failures.push(`${s.file}:${st.line}: \`${st.source}\` states ${st.expectedText} but never ran`);
+    });
+    return exports;
+  };
+  try {
+    const exports = await execute(snippet);
+    if (prepare(snippet).hasDefault && callDefault) await callDefault(exports['default']);
   } catch (err) {
     const e = err as Error;
     failures.push(`${snippet.file}:${snippet.line}: the snippet threw ${e?.name ?? 'an error'}: ${e?.message ?? String(err)}`);
   }
-  prepared.statements.forEach((s, i) => {
-    if (!seen.has(i) && failures.length === 0) failures.push(`${snippet.file}:${s.line}: \`${s.source}\` states ${s.expectedText} but never ran`);
-  });
-  return { failures, checked: seen.size };
+  return { failures: [...new Set(failures)], checked };
 }
