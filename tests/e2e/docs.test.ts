@@ -117,7 +117,7 @@ describe('the docs site in the built playground', () => {
 
     // Hover `linear` in `export const counts = linear(integerInterp, 0, 10);`.
     const box = await page.evaluate(() => {
-      for (const line of document.querySelectorAll('[data-testid="editor"] .cm-line')) {
+      for (const line of Array.from(document.querySelectorAll('[data-testid="editor"] .cm-line'))) {
         const text = line.textContent ?? '';
         const at = text.indexOf('= linear(');
         if (at < 0) continue;
