@@ -15,6 +15,7 @@ import type { Fill } from '../stream/stream.js';
 import { byteColorFill } from './bytes.js';
 import type { AnyMetric, AnyVectorSpace, Metric, VectorSpace } from './structure.js';
 import { arrayParts, productParts, type ProductParts } from './product.js';
+import { productFlat, productLinearFill, type FillField } from './product-fill.js';
 
 /**
  * A dictionary that says how to interpolate values of type `A` (Haskell: `class Interp a`).
@@ -360,6 +361,20 @@ function productMembers<T>(p: ProductParts<T>): Record<string, unknown> {
 }
 
 /**
+ * The kernels of a tuple or struct (`product-fill.ts`): the concatenated flat layout when every
+ * field has one (so every generator gets a kernel), else a bulk `linear` kernel when every field
+ * has a flat layout or a `prepareFill` (quaternions, OKLab, byte colours), else nothing.
+ */
+function productKernels(keys: readonly (string | number)[], fields: readonly FillField[], make: () => Record<string | number, unknown>): Record<string, unknown> {
+  const flat = productFlat(keys, fields, make);
+  if (flat) return { flat };
+  if (!fields.every((d) => d.flat !== undefined || d.prepareFill !== undefined)) return {};
+  const prepareFill = (a: Record<string | number, unknown>, b: Record<string | number, unknown>) =>
+    productLinearFill(fields, keys.map((k) => a[k]), keys.map((k) => b[k])) as { width: number; fill: Fill };
+  return { prepareFill };
+}
+
+/**
  * What a product dictionary carries: `Interp<T>`, plus `VectorSpace<T>` when every field
  * dictionary in `F` (a union) is one, plus `Metric<T>` when every one is.
  */
@@ -385,6 +400,7 @@ export function tupleInterp<const D extends readonly AnyInterp[]>(
   const parts = productParts<T>(fs.map((_, k) => k), dicts, () => new Array<unknown>(n) as unknown as Record<number, unknown>);
   return {
     ...productMembers(parts),
+    ...productKernels(fs.map((_, k) => k), dicts as unknown as readonly FillField[], () => new Array<unknown>(n) as unknown as Record<number, unknown>),
     check: (fn: string, name: string, v: unknown, like?: T): void => {
       if (!Array.isArray(v) || v.length !== n) throw new TypeError(`${fn}: ${name} must be a tuple (array) of ${n} values, got ${show(v)}`);
       const l = like as readonly unknown[] | undefined;
@@ -427,6 +443,7 @@ export function structInterp<const D extends { readonly [key: string]: AnyInterp
   const parts = productParts<T>(keys, keys.map((k) => dicts[k]), () => ({}));
   return {
     ...productMembers(parts),
+    ...productKernels(keys, keys.map((k) => dicts[k]) as unknown as readonly FillField[], () => ({})),
     check: (fn: string, name: string, v: unknown, like?: T): void => {
       if (typeof v !== 'object' || v === null) throw new TypeError(`${fn}: ${name} must be an object with fields ${show(keys)}, got ${show(v)}`);
       const r = v as Record<string, unknown>;
@@ -462,8 +479,18 @@ export function arrayInterp<A>(dict: Interp<A>): Interp<readonly A[]> {
   checkDict('arrayInterp', 'dict', dict);
   const f = dict.interp;
   const c = dict.check;
+  const field = dict as unknown as FillField;
+  const kernels: { prepareFill?: NonNullable<Interp<readonly A[]>['prepareFill']> } = {};
+  if (field.flat || field.prepareFill) {
+    // The elements' layouts concatenated (one block of components for flat elements).
+    kernels.prepareFill = (a, b) => {
+      if (a.length !== b.length) throw new RangeError(`arrayInterp: arrays must have the same length, got ${a.length} and ${b.length}`);
+      return productLinearFill(new Array<FillField>(a.length).fill(field), a, b) as { width: number; fill: Fill };
+    };
+  }
   return {
     ...productMembers(arrayParts(dict)),
+    ...kernels,
     check: (fn, name, v, like) => {
       if (!Array.isArray(v)) throw new TypeError(`${fn}: ${name} must be an array, got ${show(v)}`);
       checkSize(fn, `the length of ${name},`, v.length);

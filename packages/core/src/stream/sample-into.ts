@@ -39,6 +39,11 @@ function isNumericArray(out: unknown): out is NumericArray {
  * Writes every frame of a numeric stream on `base` into `out`: frame `i`, component `k` at
  * `offset + i * stride + k`. `stride` defaults to the number of components. Returns `out`.
  *
+ * A stream over a product dictionary with a kernel (`linear` over a `structInterp`, `tupleInterp`
+ * or `arrayInterp` of flat or kernel fields; any generator over a product of flat fields) writes
+ * its fields' components concatenated in field order (`{ pos: Vec3, scale: number }` as
+ * `[x, y, z, scale]`); on the generic path a frame must be a number or an array of numbers.
+ *
  * `base` may be an array of numbers, a `Float64Array` of them, or a {@link TypedBase} (validated
  * once, so it is not checked again). Sampling through a kernel allocates nothing. A base value
  * that is not a finite number within `±MAX_BASE_VALUE` throws a `RangeError` naming its index,
@@ -48,7 +53,7 @@ function isNumericArray(out: unknown): out is NumericArray {
  * @example
  * sampleInto(linear(vec3Interp, [0, 0, 0], [1, 2, 3]), baseWith(2), new Float32Array(9)); // [0,0,0, .5,1,1.5, 1,2,3]
  */
-export function sampleInto<T extends NumericArray>(x: NumericStream, base: Base | Float64Array | TypedBase, out: T, stride?: number, offset = 0): T {
+export function sampleInto<T extends NumericArray>(x: NumericStream | Stream<object>, base: Base | Float64Array | TypedBase, out: T, stride?: number, offset = 0): T {
   checkStream('sampleInto', 'x', x);
   const trusted = typedBaseValues(base);
   const raw = trusted ?? base;

@@ -66,6 +66,12 @@ export interface Timeline {
    */
   add(stream: Stream<number>, target: object, key: string, options?: BindingOptions): Binding;
   add(stream: Stream<ArrayLike<number>>, target: object, keys: readonly string[], options?: BindingOptions): Binding;
+  /**
+   * Binds a stream with a kernel over a product dictionary (`linear` over `structInterp({ pos:
+   * vec3Interp, scale: numberInterp })`, `bezier` over a `tupleInterp` of numbers, …) to one key
+   * per component of its flat layout (the fields' components concatenated in field order).
+   */
+  add(stream: Stream<object>, target: object, keys: readonly string[], options?: BindingOptions): Binding;
   /** Removes a binding (the others keep their order); returns `false` if it was not in this timeline. */
   remove(binding: Binding): boolean;
   /** Removes every binding. */
@@ -216,7 +222,7 @@ export function createTimeline(): Timeline {
   // Null after a removal until the next seek rebuilds it.
   let runs: (LinearRun | SlotRun)[] | null = [];
 
-  function add(stream: Stream<number> | Stream<ArrayLike<number>>, target: object, keyOrKeys: string | readonly string[], options: BindingOptions = {}): Binding {
+  function add(stream: Stream<number> | Stream<ArrayLike<number>> | Stream<object>, target: object, keyOrKeys: string | readonly string[], options: BindingOptions = {}): Binding {
     checkStream('Timeline.add', 'stream', stream);
     checkOptions('Timeline.add', options);
     if (slots.length >= MAX_SIZE) throw new RangeError(`Timeline.add: a timeline holds at most MAX_SIZE (${MAX_SIZE}) bindings`);
@@ -254,7 +260,9 @@ export function createTimeline(): Timeline {
       if (!Array.isArray(keyOrKeys) || keyOrKeys.length === 0 || keyOrKeys.some((k) => typeof k !== 'string')) {
         throw new TypeError(`Timeline.add: key must be a string or a non-empty array of strings, got ${show(keyOrKeys)}`);
       }
-      if (typeof probe === 'number' || probe === null || typeof probe !== 'object' || probe.length !== keyOrKeys.length) {
+      // A kernel of the keys' width binds whatever its frames are (a struct writes its flat layout).
+      const flatWidth = s.fill !== undefined && s.width === keyOrKeys.length;
+      if (!flatWidth && (typeof probe === 'number' || probe === null || typeof probe !== 'object' || probe.length !== keyOrKeys.length)) {
         throw new TypeError(`Timeline.add: keys ${show(keyOrKeys)} need frames of ${keyOrKeys.length} numbers, got ${show(probe)}`);
       }
       keys = keyOrKeys.slice();
