@@ -225,6 +225,12 @@ describe.each(dicts)('dictionary laws: $name', (c) => {
     );
   });
 
+  const flatValue = (v: unknown, out: number[] = []): number[] => {
+    if (typeof v === 'number') out.push(v);
+    else if (Array.isArray(v) || ArrayBuffer.isView(v)) for (const e of v as ArrayLike<unknown> & Iterable<unknown>) flatValue(e, out);
+    else for (const e of Object.values(v as object)) flatValue(e, out);
+    return out;
+  };
   test('prepareFill, where present, writes exactly what interp gives', () => {
     const prep = I.prepareFill;
     if (!prep) return;
@@ -235,7 +241,8 @@ describe.each(dicts)('dictionary laws: $name', (c) => {
         const out = new Float64Array(width * b.length);
         fill(b, out, 0, width);
         b.forEach((t, i) => {
-          const v = I.interp(t, x, y) as ArrayLike<number>;
+          // A product's kernel writes its fields' components concatenated (nested values flattened).
+          const v = flatValue(I.interp(t, x, y));
           for (let k = 0; k < width; k++) expect(out[i * width + k]).toBe(v[k]);
         });
       }),

@@ -82,23 +82,11 @@ function lin1(base: BaseLike, out: NumericArray, offset: number, stride: number,
     // Indexing both arrays by i lets the compiler drop work that a separate out index keeps.
     const h = splitAtHalf(base);
     if (h >= 0) {
-      // A typed base split at 0.5: each side of lerp in a loop of its own, no test per sample,
-      // unrolled by four (about a fifth faster than the plain loop in V8).
-      let i = 0;
-      for (const h4 = h - 3; i < h4; i += 4) {
-        out[i] = a + d * (base[i] as number);
-        out[i + 1] = a + d * (base[i + 1] as number);
-        out[i + 2] = a + d * (base[i + 2] as number);
-        out[i + 3] = a + d * (base[i + 3] as number);
-      }
-      for (; i < h; i++) out[i] = a + d * (base[i] as number);
-      for (const n4 = n - 3; i < n4; i += 4) {
-        out[i] = b - d * (1 - (base[i] as number));
-        out[i + 1] = b - d * (1 - (base[i + 1] as number));
-        out[i + 2] = b - d * (1 - (base[i + 2] as number));
-        out[i + 3] = b - d * (1 - (base[i + 3] as number));
-      }
-      for (; i < n; i++) out[i] = b - d * (1 - (base[i] as number));
+      // A typed base split at 0.5: each side of lerp in a loop of its own, no test per sample.
+      // Float64Array → Float64Array (the usual case) has a copy of its own, so its loads and
+      // stores stay monomorphic whatever other arrays the kernels see.
+      if (out instanceof Float64Array) splitLin64(base as Float64Array, out, a, b, d, h, n);
+      else splitLin(base, out, a, b, d, h, n);
       return;
     }
     // Both sides computed, then selected: a conditional move instead of a branch.
@@ -114,6 +102,49 @@ function lin1(base: BaseLike, out: NumericArray, offset: number, stride: number,
     const t = base[i] as number;
     out[o] = t < 0.5 ? a + d * t : b - d * (1 - t);
   }
+}
+
+/*
+ * The split loops, unrolled by eight with the eight loads before the eight stores, the highest
+ * index first: V8 then checks the bounds of a group once and does not reload the base after each
+ * store (about 1.6× faster than one sample per iteration; measured with `npm run bench -- W1`).
+ * Exactly `lerp`: `a + d t` below the split, `b - d (1 - t)` from it.
+ */
+function splitLin64(base: Float64Array, out: Float64Array, a: number, b: number, d: number, h: number, n: number): void {
+  let i = 0;
+  for (const h8 = h - 7; i < h8; i += 8) {
+    const t7 = base[i + 7] as number, t0 = base[i] as number, t1 = base[i + 1] as number, t2 = base[i + 2] as number;
+    const t3 = base[i + 3] as number, t4 = base[i + 4] as number, t5 = base[i + 5] as number, t6 = base[i + 6] as number;
+    out[i + 7] = a + d * t7; out[i] = a + d * t0; out[i + 1] = a + d * t1; out[i + 2] = a + d * t2;
+    out[i + 3] = a + d * t3; out[i + 4] = a + d * t4; out[i + 5] = a + d * t5; out[i + 6] = a + d * t6;
+  }
+  for (; i < h; i++) out[i] = a + d * (base[i] as number);
+  for (const n8 = n - 7; i < n8; i += 8) {
+    const t7 = base[i + 7] as number, t0 = base[i] as number, t1 = base[i + 1] as number, t2 = base[i + 2] as number;
+    const t3 = base[i + 3] as number, t4 = base[i + 4] as number, t5 = base[i + 5] as number, t6 = base[i + 6] as number;
+    out[i + 7] = b - d * (1 - t7); out[i] = b - d * (1 - t0); out[i + 1] = b - d * (1 - t1); out[i + 2] = b - d * (1 - t2);
+    out[i + 3] = b - d * (1 - t3); out[i + 4] = b - d * (1 - t4); out[i + 5] = b - d * (1 - t5); out[i + 6] = b - d * (1 - t6);
+  }
+  for (; i < n; i++) out[i] = b - d * (1 - (base[i] as number));
+}
+
+/** {@link splitLin64} for any other output array (a copy, so each keeps its own type feedback). */
+function splitLin(base: BaseLike, out: NumericArray, a: number, b: number, d: number, h: number, n: number): void {
+  let i = 0;
+  for (const h8 = h - 7; i < h8; i += 8) {
+    const t7 = base[i + 7] as number, t0 = base[i] as number, t1 = base[i + 1] as number, t2 = base[i + 2] as number;
+    const t3 = base[i + 3] as number, t4 = base[i + 4] as number, t5 = base[i + 5] as number, t6 = base[i + 6] as number;
+    out[i + 7] = a + d * t7; out[i] = a + d * t0; out[i + 1] = a + d * t1; out[i + 2] = a + d * t2;
+    out[i + 3] = a + d * t3; out[i + 4] = a + d * t4; out[i + 5] = a + d * t5; out[i + 6] = a + d * t6;
+  }
+  for (; i < h; i++) out[i] = a + d * (base[i] as number);
+  for (const n8 = n - 7; i < n8; i += 8) {
+    const t7 = base[i + 7] as number, t0 = base[i] as number, t1 = base[i + 1] as number, t2 = base[i + 2] as number;
+    const t3 = base[i + 3] as number, t4 = base[i + 4] as number, t5 = base[i + 5] as number, t6 = base[i + 6] as number;
+    out[i + 7] = b - d * (1 - t7); out[i] = b - d * (1 - t0); out[i + 1] = b - d * (1 - t1); out[i + 2] = b - d * (1 - t2);
+    out[i + 3] = b - d * (1 - t3); out[i + 4] = b - d * (1 - t4); out[i + 5] = b - d * (1 - t5); out[i + 6] = b - d * (1 - t6);
+  }
+  for (; i < n; i++) out[i] = b - d * (1 - (base[i] as number));
 }
 
 function lin2(base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array): void {

@@ -19,8 +19,18 @@ import { checkFrames, checkStream, type Base, type NumericArray, type Stream } f
 /** Streams whose frames are numbers or fixed-size numeric tuples. */
 export type NumericStream = Stream<number> | Stream<ArrayLike<number>>;
 
-/** Index of the first base value that is not a finite number within `±MAX_BASE_VALUE`, or -1 (one cheap pass). */
-function firstBad(base: Base | Float64Array): number {
+/** Index of the first value of a `Float64Array` base outside `±MAX_BASE_VALUE` (or NaN), or -1: one monomorphic pass. */
+function firstBadF64(base: Float64Array): number {
+  const n = base.length;
+  for (let i = 0; i < n; i++) {
+    const v = base[i] as number;
+    if (!(v <= MAX_BASE_VALUE && v >= -MAX_BASE_VALUE)) return i;
+  }
+  return -1;
+}
+
+/** Index of the first value of an array base that is not a finite number within `±MAX_BASE_VALUE`, or -1. */
+function firstBadArray(base: Base): number {
   const n = base.length;
   for (let i = 0; i < n; i++) {
     const v = base[i];
@@ -28,6 +38,13 @@ function firstBad(base: Base | Float64Array): number {
   }
   return -1;
 }
+
+/**
+ * Array bases validated by an earlier call, with their length then. An array is checked in full
+ * the first time `sampleInto` sees it and again whenever its length has changed; see
+ * {@link sampleInto} for what a value changed in place afterwards does.
+ */
+const validated = new WeakMap<Base, number>();
 
 /** An array or a typed array of numbers (not a `DataView`, not a BigInt array): what `sampleInto` writes into. */
 function isNumericArray(out: unknown): out is NumericArray {
@@ -47,7 +64,14 @@ function isNumericArray(out: unknown): out is NumericArray {
  * `base` may be an array of numbers, a `Float64Array` of them, or a {@link TypedBase} (validated
  * once, so it is not checked again). Sampling through a kernel allocates nothing. A base value
  * that is not a finite number within `±MAX_BASE_VALUE` throws a `RangeError` naming its index,
- * before anything is written; so do a base or a stream of more than `MAX_SIZE` values or frames,
+ * before anything is written. When bases are checked: a `Float64Array` on every call (one cheap
+ * pass); for a stream with a kernel, a plain array the first time `sampleInto` sees that array
+ * object, and again whenever its length differs from then, so sampling the same array every frame
+ * costs no re-validation (the generic path checks it on every call). A
+ * value written into an already checked array in place is trusted: if it is not a finite number
+ * the frames it feeds come out non-finite (NaN, or a clamped end segment for ±Infinity), never an
+ * exception from inside a kernel and never a write outside `out`'s checked range. To change a base
+ * in place between calls, use a `Float64Array` (checked every call) or a fresh array; so do a base or a stream of more than `MAX_SIZE` values or frames,
  * an `out` that is not an array or typed array of numbers (`TypeError`), and, on the generic
  * path, a frame that is neither a number nor an array of numbers (`TypeError`).
  * @example
@@ -64,8 +88,14 @@ export function sampleInto<T extends NumericArray>(x: NumericStream | Stream<obj
   checkInteger('sampleInto', 'offset', offset, 0);
   if (!trusted) {
     checkSize('sampleInto', 'the number of base values', raw.length);
-    const bad = firstBad(raw);
-    if (bad >= 0) throw new RangeError(`sampleInto: base value ${bad} must be a finite number within ±2^53, got ${show(raw[bad])}`);
+    if (raw instanceof Float64Array) {
+      const bad = firstBadF64(raw);
+      if (bad >= 0) throw new RangeError(`sampleInto: base value ${bad} must be a finite number within ±2^53, got ${show(raw[bad])}`);
+    } else if (!(x.fill && x.width !== undefined) || validated.get(raw) !== raw.length) {
+      const bad = firstBadArray(raw);
+      if (bad >= 0) throw new RangeError(`sampleInto: base value ${bad} must be a finite number within ±2^53, got ${show(raw[bad])}`);
+      validated.set(raw, raw.length);
+    }
   }
   const s = x as Stream<number | ArrayLike<number>>;
   const n = raw.length;
