@@ -40,6 +40,7 @@ import { checkFunction, checkInteger } from '../errors.js';
 import type { Action } from '../time/types.js';
 import { describeAs } from './described.js';
 import { Kind, Node } from './node.js';
+import { reverseFill, seqFill, withFill, zipFill } from './combinator-fill.js';
 import { asInfinite, checkBase, checkStream, type Base, type FiniteStream, type InfiniteStream, type Stream } from './stream.js';
 
 /**
@@ -53,7 +54,7 @@ export function zip<A, B>(x: Stream<A>, y: Stream<B>): Stream<readonly [A, B]>;
 export function zip<A, B>(x: Stream<A>, y: Stream<B>): Stream<readonly [A, B]> {
   checkStream('zip', 'x', x);
   checkStream('zip', 'y', y);
-  return new Node<readonly [A, B]>(Kind.Zip, x.infinite && y.infinite, x, y, undefined, 0, !!x.point && !!y.point);
+  return withFill(new Node<readonly [A, B]>(Kind.Zip, x.infinite && y.infinite, x, y, undefined, 0, !!x.point && !!y.point), zipFill(x, y));
 }
 
 /**
@@ -158,7 +159,7 @@ export function seq<A>(x: FiniteStream<A>, y: Stream<A>): Stream<A> {
   if (x.infinite) {
     throw new TypeError('seq: the first argument is infinite (constant, loop or built from one), so the second would never be reached');
   }
-  return new Node<A>(Kind.Seq, false, x, y, undefined, 0, false);
+  return withFill(new Node<A>(Kind.Seq, false, x, y, undefined, 0, false), seqFill(x, y));
 }
 
 /**
@@ -169,7 +170,7 @@ export function seq<A>(x: FiniteStream<A>, y: Stream<A>): Stream<A> {
 export function reverse<A>(x: FiniteStream<A>): Stream<A> {
   checkStream('reverse', 'x', x);
   refuseInfinite('reverse', x);
-  return new Node<A>(Kind.Reverse, false, x, undefined, undefined, 0, false);
+  return withFill(new Node<A>(Kind.Reverse, false, x, undefined, undefined, 0, false), reverseFill(x));
 }
 
 /**

@@ -25,6 +25,7 @@
 import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
 import { describeAs } from './described.js';
 import { Kind, Node } from './node.js';
+import { easeFill, withFill } from './combinator-fill.js';
 import { checkStream, type InfiniteStream, type Stream } from './stream.js';
 
 /** A map from a base value (usually in [0, 1]) to a base value. */
@@ -41,7 +42,7 @@ export function ease<A>(x: Stream<A>, easing: Easing): Stream<A>;
 export function ease<A>(x: Stream<A>, easing: Easing): Stream<A> {
   checkStream('ease', 'x', x);
   checkFunction('ease', 'easing', easing);
-  return new Node<A>(Kind.Ease, x.infinite, x, undefined, easing, 0, !!x.point);
+  return withFill(new Node<A>(Kind.Ease, x.infinite, x, undefined, easing, 0, !!x.point), easeFill(x, easing));
 }
 
 const MAX = Number.MAX_VALUE;

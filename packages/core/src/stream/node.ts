@@ -32,7 +32,7 @@
  * @module
  */
 import { show } from '../errors.js';
-import { checkBase, type Base, type Frames, type Stream } from './stream.js';
+import { checkBase, type Base, type Fill, type Frames, type Stream } from './stream.js';
 
 /** The kinds of {@link Node}, one per combinator. */
 export const Kind = {
@@ -95,6 +95,9 @@ function use(x: Stream<unknown>): Memo {
 export class Node<A> implements Stream<A>, Memo {
   readonly frames: (base: Base) => Frames<A>;
   declare readonly point?: (t: number) => A;
+  /** Set by `seq`, `reverse`, `ease` and `zip` over inputs with kernels (`combinator-fill.ts`). */
+  declare readonly fill?: Fill;
+  declare readonly width?: number;
   /** Number of combinators that take this stream as an input (each use counted). */
   uses = 0;
   mEpoch = 0;
