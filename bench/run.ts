@@ -22,8 +22,9 @@ import { stopPeerTickers, w6a, w6b } from './animations.js';
 import { w8 } from './access.js';
 import { w9, w10 } from './motion.js';
 import { w11, w12 } from './geometry.js';
+import { w13 } from './scenes.js';
 
-const all: Record<string, () => Workload> = { W1: w1, W2: w2, W3: w3, W4: w4, W5: w5, W6a: w6a, W6b: w6b, W7: w7, W7c: w7c, W8: w8, W9: w9, W10: w10, W11: w11, W12: w12, W1n: w1n, W2n: w2n };
+const all: Record<string, () => Workload> = { W1: w1, W2: w2, W3: w3, W4: w4, W5: w5, W6a: w6a, W6b: w6b, W7: w7, W7c: w7c, W8: w8, W9: w9, W10: w10, W11: w11, W12: w12, W13: w13, W1n: w1n, W2n: w2n };
 const rounds = Number(process.env['BENCH_ROUNDS'] ?? 7);
 const warmup = Number(process.env['BENCH_WARMUP'] ?? 2);
 const picked = process.argv.slice(2);

@@ -32,7 +32,7 @@
  * @module
  */
 import { show } from '../errors.js';
-import { checkBase, type Base, type Fill, type Frames, type Stream } from './stream.js';
+import { checkBase, isPlainPointwise, type Base, type Fill, type Frames, type Stream } from './stream.js';
 
 /** The kinds of {@link Node}, one per combinator. */
 export const Kind = {
@@ -111,6 +111,8 @@ export class Node<A> implements Stream<A>, Memo {
   readonly ym: Memo | undefined;
   /** Nesting of `point` closures below this node ({@link BUDGET} once `point` runs the machine). */
   readonly pointDepth: number = 0;
+  /** Every leaf below is a plain pointwise stream (`isPlainPointwise`): see {@link lazyApply}. */
+  readonly plain: boolean;
   constructor(
     readonly kind: Kind,
     readonly infinite: boolean,
@@ -122,6 +124,7 @@ export class Node<A> implements Stream<A>, Memo {
   ) {
     this.xm = use(x);
     this.ym = y ? use(y) : undefined;
+    this.plain = plainStream(x) && (y === undefined || plainStream(y));
     this.frames = (base) => applyRoot(this, base) as Frames<A>;
     if (pointwise) {
       const d = 1 + Math.max(pointDepth(x), y ? pointDepth(y) : 0);
@@ -130,6 +133,10 @@ export class Node<A> implements Stream<A>, Memo {
       self.point = (d < BUDGET ? shallowPoint(kind, x, y, fn) : (t: number) => pointAt(this, t)) as (t: number) => A;
     }
   }
+}
+
+function plainStream(x: Stream<unknown>): boolean {
+  return x instanceof Node ? x.plain : isPlainPointwise(x);
 }
 
 function pointDepth(x: Stream<unknown>): number {
@@ -342,9 +349,9 @@ function split(base: Base): void {
   half2 = odd;
 }
 
-function finite(fn: string, f: Frames<unknown>, base: Base): Frames<unknown> {
+function finite(fn: string, f: Frames<unknown>, values: number): Frames<unknown> {
   if (f.length === Infinity) {
-    throw new RangeError(`${fn}: the stream is infinite on this base (${base.length} values), so it has no last frame`);
+    throw new RangeError(`${fn}: the stream is infinite on this base (${values} values), so it has no last frame`);
   }
   return f;
 }
@@ -364,7 +371,7 @@ function inputBase(x: Node<unknown>, b: Base): Base {
 }
 
 /** The frames of a one-input node from its input's frames `r` (applied on {@link inputBase}). */
-function finish1(x: Node<unknown>, b: Base, r: Frames<unknown>): Frames<unknown> {
+function finish1(x: Node<unknown>, b: number, r: Frames<unknown>): Frames<unknown> {
   switch (x.kind) {
     case Kind.Map:
       return make(F.Map, r.length, r, undefined, 0, x.fn);
@@ -399,8 +406,74 @@ function twoInputs(x: Node<unknown>): boolean {
   return x.kind === Kind.Seq || x.kind === Kind.Zip || x.kind === Kind.Par;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Lazy application: over plain pointwise leaves, no sub-base is built at all.
+
+/** Frames of a pointwise stream on a view of a base: frame `i` is `point(base[start + i * step])`. */
+class ViewFrames implements Frames<unknown> {
+  constructor(
+    private readonly point: (t: number) => unknown,
+    private readonly base: Base,
+    private readonly start: number,
+    private readonly step: number,
+    readonly length: number,
+  ) {}
+  at(i: number): unknown {
+    return this.point(this.base[this.start + i * this.step] as number);
+  }
+}
+
+/** Nodes a lazy application may visit before it gives up (a DAG with much sharing, a deep one). */
+const LAZY_WORK = 64;
+let lazyWork = 0;
+
+/**
+ * The frames of `x` on the view `base[start + k * step]`, `k < len`, when every leaf below is a
+ * plain pointwise stream and no `withBase` or `ease` of a non-pointwise stream is on the way:
+ * a pointwise node or leaf reads `point` at the view's values, `seq` halves the view (even
+ * positions: twice the step; odd: one step further), the other combinators wrap their input's
+ * frames as the ordinary application does (`finish1`, `finish2`: the same frames, lengths and
+ * errors). No array proportional to the base is built, so applying an expression costs O(its
+ * size) whatever the base's length. `null` when that does not apply (the ordinary application
+ * then runs) or when more than {@link LAZY_WORK} nodes would be visited.
+ */
+function lazyApply(x: Stream<unknown>, base: Base, start: number, step: number, len: number): Frames<unknown> | null {
+  if (++lazyWork > LAZY_WORK) return null;
+  if (!(x instanceof Node)) return isPlainPointwise(x) ? new ViewFrames(x.point as (t: number) => unknown, base, start, step, len) : null;
+  if (!x.plain) return null;
+  if (x.point) return new ViewFrames(x.point, base, start, step, len);
+  switch (x.kind) {
+    case Kind.WithBase:
+    case Kind.Ease:
+      return null;
+    case Kind.Seq: {
+      const a = lazyApply(x.x, base, start, 2 * step, (len + 1) >> 1);
+      if (a === null || a.length === Infinity) return a;
+      const r = lazyApply(x.y as Stream<unknown>, base, start + step, 2 * step, len >> 1);
+      return r === null ? null : finish2(x, a, r);
+    }
+    case Kind.Zip:
+    case Kind.Par: {
+      const a = lazyApply(x.x, base, start, step, len);
+      if (a === null) return null;
+      const r = lazyApply(x.y as Stream<unknown>, base, start, step, len);
+      return r === null ? null : finish2(x, a, r);
+    }
+    default: {
+      if (x.kind === Kind.Repeat && x.n === 0) return throwing(0, emptyAt('repeat'));
+      const r = lazyApply(x.x, base, start, step, len);
+      return r === null ? null : finish1(x, len, r);
+    }
+  }
+}
+
 /** Applies a node to a base (its `frames`): the outermost call opens an application. */
 function applyRoot(x: Node<unknown>, base: Base): Frames<unknown> {
+  if (x.plain) {
+    lazyWork = 0;
+    const f = lazyApply(x, base, 0, 1, base.length);
+    if (f !== null) return f;
+  }
   if (applying++ === 0) epoch++;
   try {
     return applyTo(x, x, base, BUDGET);
@@ -433,7 +506,7 @@ function applyTo(x: Stream<unknown>, m: Memo, b: Base, d: number, fromUser = fal
   } else if (twoInputs(x)) {
     const a = applyTo(x.x, x.xm, b, d - 1);
     f = finish2(x, a, applyTo(x.y as Stream<unknown>, x.ym as Memo, b, d - 1));
-  } else f = finish1(x, b, applyTo(x.x, x.xm, inputBase(x, b), d - 1, x.kind === Kind.WithBase));
+  } else f = finish1(x, b.length, applyTo(x.x, x.xm, inputBase(x, b), d - 1, x.kind === Kind.WithBase));
   if (shared) remember(m, b, f);
   return f;
 }
@@ -486,7 +559,7 @@ function applyNode(root: Node<unknown>, base: Base): Frames<unknown> {
         } else if ((r = call(x.x, x.xm, twoInputs(x) ? b : inputBase(x, b), x.kind === Kind.WithBase)) === null) continue;
       }
       if (done === undefined && sState[i] === 1) {
-        if (!twoInputs(x)) done = finish1(x, b, r!);
+        if (!twoInputs(x)) done = finish1(x, b.length, r!);
         else if (x.kind === Kind.Seq && r!.length === Infinity) done = r!;
         else {
           sLeft[i] = r!;

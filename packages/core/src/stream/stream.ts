@@ -143,7 +143,20 @@ export function makeStream<A>(framesOf: (base: Base) => Frames<A>, extras: Strea
 export function pointwise<A>(f: (t: number) => A, extras: Omit<StreamExtras<A>, 'point' | 'infinite'> = {}): Stream<A> {
   checkFunction('pointwise', 'f', f);
   checkOptions('pointwise', extras);
-  return makeStream((base) => new PointFrames(f, base), { ...extras, point: f });
+  const s = makeStream((base) => new PointFrames(f, base), { ...extras, point: f });
+  plainPointwise.add(s);
+  return s;
+}
+
+/** Streams made by {@link pointwise}: their frames are exactly `point` at each base value. */
+const plainPointwise = new WeakSet<object>();
+
+/**
+ * `true` for a stream made by {@link pointwise} (every generator): its frames on any base are
+ * `point` at each value, so a combinator may read `point` instead of applying it.
+ */
+export function isPlainPointwise(x: Stream<unknown>): boolean {
+  return plainPointwise.has(x);
 }
 
 /** The frames of a pointwise stream: one object, no closure, per application. */
