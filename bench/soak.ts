@@ -13,6 +13,11 @@
  * - `player`: the webgl `Player` of a `frameTime` on a fake loop and clock, `repeat: true`, frame
  *   actions from `bindPosition`/`bindUniform`, with a seek, a pause/play and a speed change every
  *   997 display frames and a fresh run (disposing the previous player) every 10^5;
+ * - `structs`: each frame samples a `{ pos, scale, q }` struct kernel (flat fields and a slerp
+ *   field) into a buffer and seeks a timeline of 50 struct bindings (`bezier` over a flat struct);
+ * - `oneValue`: each frame applies `rock(seq(ease(…), bezier(…)))` and `ease(zip(…, reverse(…)))`
+ *   to a fresh one-value base and reads the frame (the generic path, lazily applied);
+ * - `scene`: each frame samples W13's `rock(ease(bezier))` through the combinator kernels;
  * - `leak` (control, not a Kinema path): the generic path that also keeps one empty object per
  *   frame. Its slope shows what the bound detects; it must exceed the bound.
  *
@@ -33,10 +38,13 @@ import {
   loopDropped,
   map,
   numberInterp,
+  quatSlerp,
+  reverse,
   rock,
   run,
   sampleInto,
   seq,
+  structInterp,
   typedBase,
   vec3Interp,
   withTime,
@@ -149,6 +157,71 @@ function timelinePath(): Path {
       for (let i = from; i < to; i++) {
         tl.seek(((i % 180) / 180) * 3);
         s += (targets[7] as { v: number }).v + (movers[3] as { x: number }).x;
+      }
+      return s;
+    },
+  };
+}
+
+/** Structs: a `{ pos, scale, q }` kernel (flat fields and a slerp field) sampled into a buffer, and struct bindings on a timeline. */
+function structsPath(): Path {
+  const I = structInterp({ pos: vec3Interp, scale: numberInterp, q: quatSlerp });
+  const x = linear(I, { pos: [0, 0, 0], scale: 1, q: [1, 0, 0, 0] }, { pos: [1, 2, 3], scale: 2, q: [0, 0, 1, 0] });
+  const F = structInterp({ pos: vec3Interp, scale: numberInterp });
+  const tl = createTimeline();
+  const targets = Array.from({ length: 50 }, () => ({ x: 0, y: 0, z: 0, s: 0 }));
+  targets.forEach((t, i) => tl.add(bezier(F, { pos: [0, 0, 0], scale: 0 }, { pos: [i, 1, 0], scale: 1 }, { pos: [0, i, 1], scale: 2 }, { pos: [1, 1, 1], scale: 3 }), t, ['x', 'y', 'z', 's'], { start: i * 0.01, duration: 1 }));
+  const values = new Float64Array(32);
+  const out = new Float32Array(32 * 8);
+  return {
+    name: 'structs',
+    step(from, to) {
+      let s = 0;
+      for (let i = from; i < to; i++) {
+        const shift = (i % 600) / 600;
+        for (let k = 0; k < 32; k++) values[k] = shift + (k / 31) * (1 - shift);
+        sampleInto(x, values, out);
+        tl.seek(((i % 120) / 120) * 1.5);
+        s += (out[8 * 31 + 3] as number) + (targets[9] as { s: number }).s;
+      }
+      return s;
+    },
+  };
+}
+
+/** Per-frame application of `seq`/`rock`/`ease` expressions to a fresh one-value base (the generic path). */
+function oneValuePath(): Path {
+  const x = rock(seq(ease(linear(vec3Interp, [0, 0, 0], [1, 2, 3]), easings.cubicInOut), bezier(vec3Interp, [1, 2, 3], [4, -1, 0], [2, 2, 2], [0, 0, 0])));
+  const y = ease(zip(linear(numberInterp, 0, 1), reverse(linear(numberInterp, 1, 0))), easings.quadIn);
+  return {
+    name: 'oneValue',
+    step(from, to) {
+      let s = 0;
+      for (let i = from; i < to; i++) {
+        const u = (i % 240) / 240;
+        const p = x.frames([u]).at(0);
+        const q = y.frames([u]);
+        s += p[0] + p[2] + (q.length > 0 ? q.at(0)[0] : 0);
+      }
+      return s;
+    },
+  };
+}
+
+/** W13's scene: `rock(ease(bezier))` sampled through the combinator kernels into a buffer every frame. */
+function scenePath(): Path {
+  const x = rock(ease(bezier(vec3Interp, [0, 0, 0], [1, 3, 0], [2, -1, 1], [3, 0, 0]), easings.cubicInOut));
+  const values = new Float64Array(240);
+  const out = new Float32Array(240 * 3);
+  return {
+    name: 'scene',
+    step(from, to) {
+      let s = 0;
+      for (let i = from; i < to; i++) {
+        const shift = (i % 600) / 600;
+        for (let k = 0; k < 240; k++) values[k] = shift + (k / 239) * (1 - shift);
+        sampleInto(x, values, out);
+        s += out[3 * 120] as number;
       }
       return s;
     },
@@ -269,6 +342,9 @@ export const paths: Readonly<Record<string, () => Path>> = {
   sampleInto: sampleIntoPath,
   timeline: timelinePath,
   player: playerPath,
+  structs: structsPath,
+  oneValue: oneValuePath,
+  scene: scenePath,
   leak: leakPath,
 };
 

@@ -89,7 +89,7 @@ function struct(fields: readonly (readonly [string, Spec])[]): Spec {
 
 function tuple(specs: readonly Spec[]): Spec {
   return {
-    dict: tupleInterp(...(specs.map((s) => s.dict) as Interp<never>[])) as unknown as Interp<unknown>,
+    dict: tupleInterp(...(specs.map((s) => s.dict) as unknown as Interp<never>[])) as unknown as Interp<unknown>,
     value: fc.tuple(...specs.map((s) => s.value)),
     flatten: (v, out) => specs.forEach((s, k) => s.flatten((v as readonly unknown[])[k], out)),
     flat: specs.every((s) => s.flat),

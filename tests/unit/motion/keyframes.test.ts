@@ -222,7 +222,9 @@ describe('generic over the dictionary', () => {
     ]);
     expect(frames(x, [0.25]).at(0)).toEqual({ pos: [1, 2, 3], alpha: 0.5 });
     expect(frames(x, [0.75]).at(0)).toEqual({ pos: [2, 4, 6], alpha: 0.75 });
-    expect(x.fill).toBeUndefined();
+    // A struct of flat fields has a flat layout ([x, y, z, alpha]), so the keyframes get a kernel.
+    expect(x.width).toBe(4);
+    expect(Array.from(sampleInto(x, [0.25, 0.75], new Float64Array(8)))).toEqual([1, 2, 3, 0.5, 2, 4, 6, 0.75]);
   });
 });
 

@@ -386,6 +386,10 @@ export type ProductInterp<T, F> = Interp<T> &
  * Tuples componentwise, one dictionary per position; the type is inferred from the dictionaries.
  * Derives `interpInto`, `prepare` and `prepareInto` (in place, field by field), and the vector
  * space and Euclidean product metric when every field has them (see {@link ProductInterp}).
+ * Kernels (`product-fill.ts`): over flat fields a flat layout, the fields' components
+ * concatenated (`tupleInterp(numberInterp, vec2Interp)` is 3 numbers), so every generator gets a
+ * `sampleInto`/`createTimeline` kernel; over flat and kernel fields (`quatSlerp`, byte colours) a
+ * `linear` kernel (`prepareFill`).
  * @example
  * tupleInterp(numberInterp, vec2Interp).interp(0.5, [0, [0, 0]], [2, [2, 4]]); // [1, [1, 2]]
  */
@@ -422,6 +426,11 @@ export function tupleInterp<const D extends readonly AnyInterp[]>(
  * `{ pos: Vec3, q: Quat, c: Rgba }` over `vec3Interp`, `quatSlerp`, `oklabInterp` allocates
  * nothing per `prepareInto` call, its slerp angle and OKLab endpoints computed once), and the
  * vector space and Euclidean product metric when every field has them (see {@link ProductInterp}).
+ * Kernels: over flat fields a flat layout, the fields' components concatenated in
+ * `Object.keys(dicts)` order (`{ pos: vec3Interp, scale: numberInterp }` is `[x, y, z, scale]`),
+ * nested structs and tuples nesting the same way, so every generator gets a kernel; over flat
+ * and kernel fields (`quatSlerp`, byte colours) a `linear` kernel (`prepareFill`); a field
+ * with neither (`oklabInterp`, `integerInterp`, a user's) leaves the struct on the generic path.
  * @example
  * const I = structInterp({ pos: vec3Interp, alpha: numberInterp }); // an Interp<{ pos: Vec3; alpha: number }>
  * I.interp(0.5, { pos: [0, 0, 0], alpha: 0 }, { pos: [2, 2, 2], alpha: 1 }); // { pos: [1, 1, 1], alpha: 0.5 }
@@ -470,7 +479,9 @@ export function structInterp<const D extends { readonly [key: string]: AnyInterp
 /**
  * Arrays elementwise with one dictionary; both arrays must have the same length. Derives
  * `interpInto`, `prepare`, `prepareInto`, and the vector space (zero: the empty array, the zero
- * of every length) and ℓ² metric when `dict` has them.
+ * of every length) and ℓ² metric when `dict` has them. When `dict` has a flat layout or a
+ * `prepareFill`, `linear` over arrays gets a kernel writing the elements' components
+ * concatenated (no static flat layout: the length is per value, so the curves stay generic).
  * @example
  * arrayInterp(numberInterp).interp(0.5, [0, 10, 20], [2, 12, 22]); // [1, 11, 21]
  */

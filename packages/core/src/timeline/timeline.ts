@@ -10,6 +10,9 @@
  * `u = clamp((t - s0) * (1 / d), 0, 1)` (then eased, if it has an easing): before its start it holds
  * the first value, after its end the last. Stagger by giving bindings different starts.
  *
+ * A stream over a product dictionary with a kernel (a struct of vectors and numbers) binds one key
+ * per component of its flat layout: `target[keys[k]]` is component `k` of the frame's layout.
+ *
  * Laws (tested): after `seek(t)`, `target[key]` equals `frames(x, [u]).at(0)` for each binding
  * (exactly for `linear` streams; a curve stream with a kernel agrees within about 1e-15 relative,
  * as `sampleInto` does); bindings are written in the order they were added; a removed binding is
