@@ -28,7 +28,7 @@ declare module 'vitest' {
 }
 
 /** Folders (relative to the repo root) the static server may serve; everything else is a 404. */
-const STATIC_ALLOWED = ['tests/e2e/embed/', 'packages/core/dist/', 'packages/webgl/dist/', 'node_modules/three/'];
+const STATIC_ALLOWED = ['tests/e2e/embed/', 'packages/core/dist/', 'packages/webgl/dist/', 'node_modules/three/', 'node_modules/mediabunny/dist/'];
 
 const MIME: Record<string, string> = {
   '.html': 'text/html; charset=utf-8',

@@ -9,6 +9,7 @@ import { examples, exampleBySlug, type Example } from '../shared/examples.js';
 import type { FromRunner, PlotData, ProgramError, TransportState } from '../shared/protocol.js';
 import { decodeSharedProgram } from '../shared/share-code.js';
 import { createEditor } from './editor.js';
+import { createExportDialog } from './export-dialog.js';
 import { PlotPanel } from './plots.js';
 import { BUILD_MS, RunnerHost, SLOW_BUILD_MS, WATCHDOG_MS, type Restart } from './runner-host.js';
 
@@ -344,6 +345,10 @@ const host = new RunnerHost(runnerBox, runnerLocation, {
     document.documentElement.dataset['restartReason'] = r.reason;
   },
 });
+
+// Frame-exact export of a range (export-dialog.ts): its button sits next to Export PNG.
+const exportDialog = createExportDialog({ host, title: () => current?.title ?? document.title.split(' · ')[0] ?? 'program', canvas: { width: 640, height: 400 } });
+exportBtn.after(exportDialog.button);
 
 /** Export requests sent and not answered yet: an export the editor did not ask for is dropped. */
 let exportsRequested = 0;

@@ -156,6 +156,8 @@ export class RunnerHost {
   private everReady = false;
   /** Load the runner from the editor's own site (the isolated site did not load). */
   private sameSite = false;
+  /** Listeners added by {@link listen}. */
+  private readonly listeners = new Set<Partial<RunnerHostEvents>>();
 
   constructor(
     private readonly container: HTMLElement,
@@ -180,22 +182,40 @@ export class RunnerHost {
     return this.runner?.iframe ?? null;
   }
 
-  /** Sends a command (queued until the runner said hello). */
-  send(command: Command): void {
+  /**
+   * Sends a command (queued until the runner said hello). Returns its sequence number, which the
+   * runner's reply to it carries, or `null` when it was queued.
+   */
+  send(command: Command): number | null {
     const r = this.runner;
     if (!r || !r.ready || !r.port) {
       // Only the newest load matters; transport commands before hello are replayed in order.
       if (command.type === 'load') this.queue = this.queue.filter((c) => c.type !== 'load');
       this.queue.push(command);
-      return;
+      return null;
     }
     const seq = ++this.seq;
     // An export reads the drawing buffer back from the GPU: the runner's own work, slow on software GL.
-    const limit = command.type === 'load' ? (this.budgets.get(command.id) ?? BUILD_MS) : command.type === 'export' ? RUNNER_STEP_MS : this.paced(WATCHDOG_MS, this.slowestCommand);
+    const limit = command.type === 'load' ? (this.budgets.get(command.id) ?? BUILD_MS) : command.type.startsWith('export') ? RUNNER_STEP_MS : this.paced(WATCHDOG_MS, this.slowestCommand);
     const now = performance.now();
     this.pending.set(seq, { sentAt: now, limit, stepStart: now, cap: Infinity, step: null, command });
     if (command.type === 'load') this.inFlight = command;
     r.port.postMessage({ ...command, kinema: TAG, seq });
+    return seq;
+  }
+
+  /**
+   * Adds a listener of every valid message and every restart, besides the host's own events (the
+   * export dialog follows its replies this way); returns its removal.
+   */
+  listen(events: Partial<RunnerHostEvents>): () => void {
+    this.listeners.add(events);
+    return () => this.listeners.delete(events);
+  }
+
+  /** Whether a runner is connected and has said hello (commands go out at once). */
+  get ready(): boolean {
+    return this.runner?.ready === true && this.runner.port !== null;
   }
 
   /** Loads a program; returns its id. */
@@ -353,6 +373,7 @@ export class RunnerHost {
         break;
     }
     this.events.message(msg);
+    for (const l of this.listeners) l.message?.(msg);
   }
 
   /** `base`, or {@link PACE_FACTOR} × the runner's recent slowest, within {@link SLOW_BUILD_MS}. */
@@ -432,6 +453,8 @@ export class RunnerHost {
         restored = 'last-good';
       }
     }
-    this.events.restarted({ reason, pending: pendingLoad, restored, playing });
+    const restart: Restart = { reason, pending: pendingLoad, restored, playing };
+    this.events.restarted(restart);
+    for (const l of this.listeners) l.restarted?.(restart);
   }
 }

@@ -17,6 +17,7 @@ import * as teapot from 'three/addons/geometries/TeapotGeometry.js';
 import { exampleBySlug } from '../shared/examples.js';
 import { LIMITS, TAG, isProtocolMessage, type FromRunnerBody, type LoadCommand, type LoadStep, type PlotData, type ProgramError, type ToRunner, type TransportState } from '../shared/protocol.js';
 import { ProgramFailure, evaluate, messageOf, setLoopLimit, toProgramError, transpile } from './evaluate.js';
+import { beginExport, dropExport, endExport, exportFrame, showAtSize } from './export-frames.js';
 import { samplePlot } from './plots.js';
 import { Scope, currentScope, installScopes, native, setCurrentScope } from './scope.js';
 
@@ -75,6 +76,8 @@ interface Live {
   readonly unsubscribe: (() => void)[];
   /** Timers and listeners the program registered. */
   readonly scope: Scope;
+  /** The camera the program shows (an export refits it to the export size). */
+  readonly camera: THREE.Camera | undefined;
 }
 
 let live: Live | null = null;
@@ -443,6 +446,9 @@ function load(cmd: LoadCommand): boolean {
       runBase: () => runBase,
       unsubscribe: [],
       scope,
+      get camera() {
+        return shownForTests.camera;
+      },
     };
   } catch (err) {
     if (stage) {
@@ -472,7 +478,11 @@ function load(cmd: LoadCommand): boolean {
   // Test hook (tests/e2e): the live program's stage and the scene and camera it shows.
   (window as { __kinemaRunner?: unknown }).__kinemaRunner = { stage: candidate.stage, ...shownForTests };
   stageEl.replaceChildren(candidate.canvas);
-  if (old) disposeLive(old);
+  if (old) {
+    // An export of the old program ends with it (the editor sees the load and stops asking).
+    dropExport(old);
+    disposeLive(old);
+  }
   const p = candidate.player;
   if (p) {
     candidate.unsubscribe.push(p.on('frame', reportState), p.on('end', reportState));
@@ -551,6 +561,24 @@ function handle(msg: ToRunner): void {
       }
       break;
     }
+    case 'export-begin':
+      if (live) beginExport(live);
+      break;
+    case 'export-frame': {
+      // Sought, drawn at the asked size and read back: pixels, never a file.
+      const l = live;
+      if (l) {
+        const frame = frameOf(msg.frame);
+        const width = Math.max(1, Math.min(LIMITS.exportSide, Math.floor(msg.width)));
+        const height = Math.max(1, Math.min(LIMITS.exportSide, Math.floor(msg.height)));
+        const pixels = exportFrame(l, frame, width, height, readPixels);
+        post({ type: 'export-frame', seq: msg.seq, frame, ...pixels }, [pixels.pixels]);
+      }
+      break;
+    }
+    case 'export-end':
+      endExport();
+      break;
     case 'ping':
       break;
   }
@@ -607,7 +635,7 @@ function onCommand(e: MessageEvent<unknown>): void {
     reportRuntimeError(err);
   } finally {
     post({ type: 'ack', seq: msg.seq, ms: performance.now() - t0 });
-    if (msg.type !== 'load' && msg.type !== 'export' && msg.type !== 'ping') reportState();
+    if (msg.type !== 'load' && msg.type !== 'export' && msg.type !== 'export-frame' && msg.type !== 'ping') reportState();
   }
 }
 
@@ -631,5 +659,10 @@ if (embedded) {
   const frame = Number(params.get('frame') ?? '0');
   const example = exampleBySlug(slug);
   if (!example) showFatal(`No example '${slug}'.`);
-  else load({ type: 'load', id: 1, source: example.source, frame: Number.isFinite(frame) ? frame : 0, playing: params.get('play') === '1', speed: 1, repeat: true, loopLimitMs: 0 });
+  else if (load({ type: 'load', id: 1, source: example.source, frame: Number.isFinite(frame) ? frame : 0, playing: params.get('play') === '1', speed: 1, repeat: true, loopLimitMs: 0 }) && live) {
+    // &width=<w>&height=<h>: the frame drawn at that size exactly as an export draws it.
+    const w = Math.floor(Number(params.get('width') ?? WIDTH));
+    const h = Math.floor(Number(params.get('height') ?? HEIGHT));
+    if (w >= 1 && h >= 1 && w <= LIMITS.exportSide && h <= LIMITS.exportSide && (w !== WIDTH || h !== HEIGHT)) showAtSize(live, Number.isFinite(frame) ? Math.max(0, Math.floor(frame)) : 0, w, h);
+  }
 }

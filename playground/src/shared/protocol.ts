@@ -119,7 +119,30 @@ export type Command =
   | { readonly type: 'speed'; readonly value: number }
   | { readonly type: 'repeat'; readonly value: boolean }
   | { readonly type: 'export' }
+  | ExportBeginCommand
+  | ExportFrameCommand
+  | { readonly type: 'export-end' }
   | { readonly type: 'ping' };
+
+/**
+ * Starts a frame-exact export: the runner pauses the live program and remembers its frame and play
+ * state, which `export-end` restores (with the canvas size). A new load ends the session too.
+ */
+export interface ExportBeginCommand {
+  readonly type: 'export-begin';
+}
+
+/**
+ * One frame of an export: the runner seeks frame `frame` (clamped to the sequence like `seek`),
+ * draws it at `width × height` and replies with an `export-frame` report echoing the three fields.
+ * Nothing in the pipeline depends on time, so the pixels are those of frame `frame` on any machine.
+ */
+export interface ExportFrameCommand {
+  readonly type: 'export-frame';
+  readonly frame: number;
+  readonly width: number;
+  readonly height: number;
+}
 
 /** A command as sent. */
 export type ToRunner = Command & { readonly kinema: typeof TAG; readonly seq: number };
@@ -140,6 +163,8 @@ export type FromRunnerBody =
   | { readonly type: 'drawn'; readonly id: number; readonly frame: number }
   /** The canvas as RGBA pixels, rows top to bottom (`width * height * 4` bytes); the editor encodes the PNG. */
   | { readonly type: 'export'; readonly seq: number; readonly width: number; readonly height: number; readonly pixels: ArrayBuffer }
+  /** Frame `frame` of an export drawn at `width × height`, as RGBA rows top to bottom; echoes its `export-frame` command. */
+  | { readonly type: 'export-frame'; readonly seq: number; readonly frame: number; readonly width: number; readonly height: number; readonly pixels: ArrayBuffer }
   | { readonly type: 'probe'; readonly localStorage: string };
 
 /** A runner message as sent. */

@@ -22,6 +22,7 @@ const valid: Record<string, unknown>[] = [
   { kinema: TAG, type: 'plots', plots: [plot, { ...plot, note: 'infinite', length: 600 }] },
   { kinema: TAG, type: 'drawn', id: 2, frame: 0 },
   { kinema: TAG, type: 'export', seq: 9, width: 2, height: 1, pixels: new ArrayBuffer(8) },
+  { kinema: TAG, type: 'export-frame', seq: 10, frame: 7, width: 3, height: 2, pixels: new ArrayBuffer(24) },
   { kinema: TAG, type: 'probe', localStorage: 'blocked: SecurityError' },
 ];
 
@@ -40,6 +41,11 @@ describe('parseRunnerMessage', () => {
     ['an export with a data:text/html string for pixels', { kinema: TAG, type: 'export', seq: 1, width: 1, height: 1, pixels: 'data:text/html,<script>alert(1)</script>' }],
     ['an export whose pixels do not fit its size', { kinema: TAG, type: 'export', seq: 1, width: 640, height: 400, pixels: new ArrayBuffer(16) }],
     ['an oversized export', { kinema: TAG, type: 'export', seq: 1, width: 100_000, height: 100_000, pixels: new ArrayBuffer(4) }],
+    ['an export frame whose pixels do not fit its size', { kinema: TAG, type: 'export-frame', seq: 1, frame: 0, width: 3, height: 2, pixels: new ArrayBuffer(20) }],
+    ['an export frame without its frame', { kinema: TAG, type: 'export-frame', seq: 1, width: 1, height: 1, pixels: new ArrayBuffer(4) }],
+    ['an export frame with a fractional frame', { kinema: TAG, type: 'export-frame', seq: 1, frame: 1.5, width: 1, height: 1, pixels: new ArrayBuffer(4) }],
+    ['an export frame with pixels as a typed array', { kinema: TAG, type: 'export-frame', seq: 1, frame: 0, width: 1, height: 1, pixels: new Uint8Array(4) }],
+    ['an oversized export frame', { kinema: TAG, type: 'export-frame', seq: 1, frame: 0, width: LIMITS.exportSide + 1, height: 1, pixels: new ArrayBuffer((LIMITS.exportSide + 1) * 4) }],
     ['drawn with a string id', { kinema: TAG, type: 'drawn', id: '1', frame: 0 }],
     ['drawn with a negative frame', { kinema: TAG, type: 'drawn', id: 1, frame: -1 }],
     ['loaded without ok', { kinema: TAG, type: 'loaded', id: 1 }],
@@ -85,7 +91,7 @@ describe('parseRunnerMessage', () => {
   });
 
   it('returns null or a valid message for any JSON-like value, never throws', () => {
-    const types = ['hello', 'heartbeat', 'ack', 'progress', 'state', 'loaded', 'error', 'print', 'plots', 'drawn', 'export', 'probe'];
+    const types = ['hello', 'heartbeat', 'ack', 'progress', 'state', 'loaded', 'error', 'print', 'plots', 'drawn', 'export', 'export-frame', 'probe'];
     fc.assert(
       fc.property(fc.record({ kinema: fc.oneof(fc.constant(TAG), fc.anything()), type: fc.constantFrom(...types) }), fc.dictionary(fc.string(), fc.anything()), (head, rest) => {
         const m = { ...rest, ...head };

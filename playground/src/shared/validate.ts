@@ -164,6 +164,15 @@ function parse(data: unknown): FromRunner {
       if (pixels.byteLength !== width * height * 4 || pixels.byteLength > LIMITS.exportBytes) fail('pixels: wrong size');
       return { type, seq: seq(), width, height, pixels, kinema: TAG };
     }
+    case 'export-frame': {
+      const width = int(field(o, 'width'), 1, LIMITS.exportSide, 'width');
+      const height = int(field(o, 'height'), 1, LIMITS.exportSide, 'height');
+      const frame = int(field(o, 'frame'), 0, Number.MAX_SAFE_INTEGER, 'frame');
+      const pixels = field(o, 'pixels');
+      if (!(pixels instanceof ArrayBuffer)) fail('pixels: not an ArrayBuffer');
+      if (pixels.byteLength !== width * height * 4 || pixels.byteLength > LIMITS.exportBytes) fail('pixels: wrong size');
+      return { type, seq: seq(), frame, width, height, pixels, kinema: TAG };
+    }
     case 'probe':
       return { type, localStorage: str(field(o, 'localStorage'), 200, 'localStorage'), kinema: TAG };
     default:
