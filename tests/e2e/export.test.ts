@@ -182,7 +182,8 @@ async function inspectVideo(bytes: Buffer): Promise<VideoFacts> {
     return await p.evaluate(
       async (moduleUrl, b64, t) => {
         type Mb = typeof import('mediabunny');
-        const mb = (await import(moduleUrl)) as Mb;
+        // (A plain import() here would be rewritten by the test runner's transform.)
+        const mb = (await (new Function('u', 'return import(u)') as (u: string) => Promise<Mb>)(moduleUrl));
         const data = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
         const input = new mb.Input({ source: new mb.BufferSource(data), formats: mb.ALL_FORMATS });
         const track = await input.getPrimaryVideoTrack();
@@ -280,7 +281,8 @@ describe('export', () => {
 
   it('needs an explicit range for an infinite stream; Cancel mid-export downloads nothing and leaves the runner usable', async () => {
     await gotoReady(page, `${base}index.html?example=pendulum&frame=12`);
-    expect(await state()).toMatchObject({ frame: 12, playing: false, length: Infinity });
+    // (Infinity travels out of the page as null.)
+    expect(await state()).toMatchObject({ frame: 12, playing: false, length: null });
     await page.click('[data-testid="export-open"]');
     expect(await page.$eval('[data-testid="export-to"]', (e) => (e as HTMLInputElement).value)).toBe('');
     expect(await page.$eval('[data-testid="export-problem"]', (e) => e.textContent)).toMatch(/infinite sequence needs an explicit range/);

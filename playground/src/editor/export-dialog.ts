@@ -194,7 +194,9 @@ export function createExportDialog(options: ExportDialogOptions): ExportDialog {
       progress.value = 0;
       progressText.textContent = '';
     }
-    if (!dialog.open) dialog.showModal();
+    // Not modal: a modal dialog makes the page behind it inert, and Chromium then lets the
+    // runner's frame wait for the compositor, which stalls its read-back of each frame.
+    if (!dialog.open) dialog.show();
     checkCodecs();
     update();
   };
@@ -277,8 +279,15 @@ export function createExportDialog(options: ExportDialogOptions): ExportDialog {
       running.abort();
     }
   });
-  // The page's transport keys (Space, arrows) do not act behind the dialog.
-  dialog.addEventListener('keydown', (e) => e.stopPropagation());
+  // Escape cancels a running export, or closes the dialog; the page's transport keys (Space,
+  // arrows) do not act behind it.
+  dialog.addEventListener('keydown', (e) => {
+    e.stopPropagation();
+    if (e.key !== 'Escape') return;
+    e.preventDefault();
+    if (running) running.abort();
+    else dialog.close();
+  });
   for (const i of [from.input, to.input]) i.addEventListener('input', () => update());
   // The codecs are asked again for a new size or rate (a cheap, cached check).
   for (const i of [width.input, height.input, fps.input]) i.addEventListener('input', checkCodecs);

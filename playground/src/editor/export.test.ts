@@ -80,6 +80,7 @@ describe('file names', () => {
   it('derive from the title, range and fps', () => {
     expect(exportFileName('Bez Curve (Time)', { from: 0, to: 20, fps: 5, width: 1, height: 1, format: 'png-zip' })).toBe('bez-curve-time-frames-0-20-5fps.zip');
     expect(exportFileName('Scène', { from: 3, to: 8, fps: 29.97, width: 1, height: 1, format: 'webm' })).toBe('scene-frames-3-8-29_97fps.webm');
+    expect(exportFileName('BezCurveTime', { from: 0, to: 20, fps: 5, width: 1, height: 1, format: 'png-zip' })).toBe('bez-curve-time-frames-0-20-5fps.zip');
     expect(exportFileName('', { from: 0, to: 1, fps: 30, width: 1, height: 1, format: 'mp4' })).toBe('program-frames-0-1-30fps.mp4');
   });
   it('are made of lower-case letters, digits and dashes', () => {

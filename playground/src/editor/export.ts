@@ -83,9 +83,10 @@ export function settingsProblem(settings: ExportSettings, length: number, progra
   return null;
 }
 
-/** A file name part made of `title`: lower case, letters, digits and dashes. */
+/** A file name part made of `title`: lower case, letters, digits and dashes (camel case split). */
 export function slugOf(title: string): string {
   const slug = title
+    .replace(/([a-z0-9])([A-Z])/g, '$1-$2') // BezCurveTime: bez-curve-time
     .normalize('NFKD')
     .replace(/[\u0300-\u036f]/g, '')
     .toLowerCase()
