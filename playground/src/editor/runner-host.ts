@@ -397,11 +397,11 @@ export class RunnerHost {
     const r = this.runner;
     if (document.hidden || !r) return;
     // While a load builds (synchronously) the runner sends no heartbeat and answers nothing else:
-    // the limits of its steps stand in for both. So for an export frame: its read-back from the
-    // GPU waits for a software rasteriser shared with the editor's own page, however long that is
-    // busy, and it has the runner's long limit instead.
+    // the limits of its steps stand in for both. So for an export (a frame, or the PNG): its
+    // read-back from the GPU waits for a software rasteriser shared with the editor's own page,
+    // however long that is busy, and it has the runner's long limit instead.
     const pending = [...this.pending.values()];
-    const building = pending.filter((p) => p.command.type === 'load' || p.command.type === 'export-frame');
+    const building = pending.filter((p) => p.command.type === 'load' || p.command.type === 'export' || p.command.type === 'export-frame');
     let late = (building.length > 0 ? building : pending).some((p) => now - p.sentAt > p.limit || now - p.stepStart > p.cap);
     if (r.ready && building.length === 0 && now - this.lastBeat > this.paced(WATCHDOG_MS + 500, this.slowestBeat)) late = true;
     // A runner that never says hello (a crash while starting, or a host name the browser does not
