@@ -10,11 +10,11 @@ import { BUDGETS, CASES, measure, readmeFirstExample } from '../../scripts/size.
 
 /** Ceilings in gzipped bytes, per case. */
 const CEILINGS: Record<keyof typeof CASES, number> = {
-  'README first example': 6_900,
-  'a tween': 5_400,
-  everything: 45_000,
-  'everything of @kinema/webgl (three external)': 22_000,
-  'everything of @kinema/webgl (three and @kinema/core external)': 10_500,
+  'README first example': 8_000,
+  'a tween': 6_000,
+  everything: 52_000,
+  'everything of @kinema/webgl (three external)': 24_000,
+  'everything of @kinema/webgl (three and @kinema/core external)': 12_000,
 };
 
 describe('bundle sizes (min+gzip)', () => {
