@@ -4,13 +4,16 @@
  * their content links to (status 200, no console error, no CSP violation, the linked anchor is on
  * the page); `api-index.json` names an entry for every runtime export of both packages and each
  * entry's page and anchor exist; the editor's "Docs" link opens the site, and a hover tooltip's
- * "Reference" link lands on the hovered symbol's entry.
+ * "Reference" link lands on the hovered symbol's entry. Then the documented snippets that need a
+ * page (`needsBrowser`) run here, in Chromium, with the Node test's extraction and checks.
  */
+import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Page } from 'puppeteer';
 import * as core from '@kinema/core';
 import * as webgl from '@kinema/webgl';
 import { EVENT_TIMEOUT, gotoReady, launchBrowser, openPage } from './helpers.js';
+import { allSnippets, difference, needsBrowser, prepare } from '../unit/docs/snippets.js';
 
 const base = inject('playgroundUrl');
 const docs = `${base}docs/`;
@@ -66,10 +69,12 @@ describe('the docs site in the built playground', () => {
         continue;
       }
       if (visited.has(link)) continue;
-      visited.add(link);
       // Pages already seen are re-checked only for their anchor.
       const pageUrl = link.split('#')[0] as string;
-      if (visited.has(pageUrl) && link.includes('#')) {
+      const seenPage = visited.has(pageUrl);
+      visited.add(link);
+      if (seenPage) {
+        if (u.hash === '') continue; // `href="#"` (the toolbar's buttons): the page itself
         await page.goto(pageUrl, { waitUntil: 'load', timeout: EVENT_TIMEOUT });
         const id = decodeURIComponent(u.hash.slice(1));
         expect(await page.evaluate((i) => document.getElementById(i) !== null, id), `${link}: no element #${id}`).toBe(true);
@@ -157,4 +162,166 @@ describe('the docs site in the built playground', () => {
     await visit(href);
     expect(await page.$eval('.tsd-page-title h1', (h) => h.textContent ?? '')).toContain('linear');
   });
+});
+
+// ---------------------------------------------------------------------------------------------
+// Page snippets: the documented code that needs a page (`needsBrowser` in
+// tests/unit/docs/snippets.ts: `document`, `customElements`, `<kinema-player>`), run in Chromium
+// with the same extraction and checks as the Node test, on the packages' `dist` builds through an
+// import map, with a real canvas, stage, scene, camera, mesh and material as the fixture.
+
+const staticUrl = inject('staticUrl');
+const root = fileURLToPath(new URL('../../', import.meta.url));
+const snippets = allSnippets(root);
+const pageSnippets = snippets.filter((s) => needsBrowser(s, snippets));
+/** The page the snippets run on (served by request interception, on the static server's origin). */
+const SNIPPET_PAGE = `${staticUrl}tests/e2e/embed/__docs-snippet.html`;
+const SNIPPET_HTML = `<!doctype html><html lang="en"><head><meta charset="utf-8"><link rel="icon" href="data:,">
+<script type="importmap">${JSON.stringify({
+  imports: {
+    '@kinema/core': '/packages/core/dist/index.js',
+    '@kinema/webgl': '/packages/webgl/dist/index.js',
+    '@kinema/webgl/element': '/packages/webgl/dist/element.js',
+    three: '/node_modules/three/build/three.module.js',
+    'three/addons/': '/node_modules/three/examples/jsm/',
+  },
+})}</script></head><body><div id="app"></div><canvas width="640" height="400" style="width:640px;height:400px"></canvas></body></html>`;
+
+/** What a page run reports: checked values (special numbers encoded), and errors. */
+interface PageRun {
+  readonly checks: { snippet: number; index: number; value: unknown }[];
+  readonly errors: string[];
+}
+
+/** Decodes the page's encoding of values that JSON cannot carry. */
+function decode(v: unknown): unknown {
+  if (Array.isArray(v)) return v.map(decode);
+  if (typeof v === 'object' && v !== null) {
+    const o = v as Record<string, unknown>;
+    if (typeof o['__num'] === 'string') return Number(o['__num']);
+    if (o['__undefined'] === true) return undefined;
+    return Object.fromEntries(Object.entries(o).map(([k, x]) => [k, decode(x)]));
+  }
+  return v;
+}
+
+describe('page snippets of the docs, in Chromium', () => {
+  it('has the packages built (tsc) for the import map', () => {
+    expect(inject('packagesError')).toBe('');
+  });
+
+  for (const snippet of pageSnippets) {
+    it(`${snippet.file}:${snippet.line}`, async () => {
+      const sp = await browser.newPage();
+      const pageErrors: string[] = [];
+      sp.on('console', (m) => void (m.type() === 'error' && pageErrors.push(`console.error: ${m.text()}`)));
+      sp.on('pageerror', (e) => void pageErrors.push(`pageerror: ${e instanceof Error ? e.message : String(e)}`));
+      await sp.setRequestInterception(true);
+      sp.on('request', (r) => {
+        if (r.url() === SNIPPET_PAGE) void r.respond({ status: 200, contentType: 'text/html; charset=utf-8', body: SNIPPET_HTML });
+        else void r.continue();
+      });
+      try {
+        await sp.goto(SNIPPET_PAGE, { waitUntil: 'load', timeout: EVENT_TIMEOUT });
+        // The snippet and the named blocks of its file (for relative imports), prepared in Node.
+        const family = [snippet, ...snippets.filter((s) => s !== snippet && s.file === snippet.file && s.name !== undefined)];
+        const prepared = family.map((s) => prepare(s));
+        const job = {
+          blocks: family.map((s, i) => ({ name: s.name ?? null, body: prepared[i]!.body, hasDefault: prepared[i]!.hasDefault })),
+          tsdocWebgl: snippet.kind === 'tsdoc' && snippet.pkg === '@kinema/webgl',
+          tsdocCore: snippet.kind === 'tsdoc' && snippet.pkg === '@kinema/core',
+        };
+        const run = (await sp.evaluate(async (j) => {
+          const checks: { snippet: number; index: number; value: unknown }[] = [];
+          const errors: string[] = [];
+          const encode = (v: unknown, depth = 0): unknown => {
+            if (typeof v === 'number') return Number.isFinite(v) && !Object.is(v, -0) ? v : { __num: Object.is(v, -0) ? '-0' : String(v) };
+            if (v === undefined) return { __undefined: true };
+            if (depth > 6 || v === null || typeof v !== 'object') return typeof v === 'function' ? `[function ${(v as { name?: string }).name ?? ''}]` : v;
+            if (ArrayBuffer.isView(v)) return Array.from(v as unknown as ArrayLike<number>).map((x) => encode(x, depth + 1));
+            if (Array.isArray(v)) return v.map((x) => encode(x, depth + 1));
+            if (v instanceof Node) return `[${v.nodeName}]`;
+            return Object.fromEntries(Object.keys(v).map((k) => [k, encode((v as Record<string, unknown>)[k], depth + 1)]));
+          };
+          // `import()` written as text: the test file's own dynamic imports are rewritten by Vite.
+          const load = new Function('s', 'return import(s)') as (s: string) => Promise<unknown>;
+          const known = new Set(['@kinema/core', '@kinema/webgl', '@kinema/webgl/element', 'three', 'three/addons/geometries/TeapotGeometry.js']);
+          const core = (await load('@kinema/core')) as Record<string, unknown>;
+          const webgl = (await load('@kinema/webgl')) as Record<string, (...a: unknown[]) => unknown>;
+          const element = (j.tsdocWebgl ? await load('@kinema/webgl/element') : {}) as Record<string, unknown>; // the custom element's exports
+          const THREE = (await load('three')) as Record<string, new (...a: unknown[]) => Record<string, unknown>>;
+          const canvas = document.querySelector('canvas') as HTMLCanvasElement;
+          const stage = webgl['createStage']!(canvas, { time: { reducedMotion: false } }) as Record<string, (...a: unknown[]) => unknown>;
+          const scene = new THREE['Scene']!();
+          const camera = new THREE['PerspectiveCamera']!(45, 640 / 400, 0.1, 100);
+          const material = new THREE['MeshStandardMaterial']!();
+          const mesh = new THREE['Mesh']!(new THREE['BoxGeometry']!(), material);
+          (scene['add'] as (o: unknown) => void)(mesh);
+          stage['show']!(scene, camera);
+          const fixture = { canvas, stage, scene, camera, mesh, material, renderer: stage['renderer'], plot: (n: unknown, s: unknown, b: unknown) => stage['plot']!(n, s, b) };
+          const scope: Record<string, unknown> = { ...(j.tsdocWebgl ? { ...THREE, THREE, ...core, ...webgl, ...element } : j.tsdocCore ? core : {}), ...fixture };
+          const names = Object.keys(scope).filter((n) => /^[A-Za-z_$][\w$]*$/.test(n));
+          const resolve = (from: string | null, spec: string): string => {
+            const parts = (from ?? '').split('/').slice(0, -1);
+            for (const seg of spec.split('/')) {
+              if (seg === '..') parts.pop();
+              else if (seg !== '.' && seg !== '') parts.push(seg);
+            }
+            return parts.join('/');
+          };
+          const ran = new Map<number, Promise<Record<string, unknown>>>();
+          const execute = async (b: number): Promise<Record<string, unknown>> => {
+            const block = j.blocks[b]!;
+            const pending: Promise<unknown>[] = [];
+            const check = (index: number, actual: unknown): unknown => {
+              const record = (value: unknown) => void checks.push({ snippet: b, index, value: encode(value) });
+              if (typeof actual === 'object' && actual !== null && typeof (actual as { then?: unknown }).then === 'function') pending.push(Promise.resolve(actual).then(record, (e: unknown) => void errors.push(`statement ${index} rejected: ${String(e)}`)));
+              else record(actual);
+              return actual;
+            };
+            const importModule = async (spec: string): Promise<unknown> => {
+              if (spec.startsWith('.')) {
+                const target = resolve(block.name, spec);
+                const k = j.blocks.findIndex((x) => x.name === target);
+                if (k < 0) throw new Error(`import of "${spec}": no block of the file is ${target}`);
+                if (!ran.has(k)) ran.set(k, execute(k));
+                return ran.get(k);
+              }
+              if (!known.has(spec)) throw new Error(`import of "${spec}": not one of the repo's modules`);
+              return load(spec);
+            };
+            const fn = new Function('__scope', '__check', '__import', `const { ${names.join(', ')} } = __scope;\nreturn (async () => {\n${block.body}\n})();`) as (s: unknown, c: unknown, i: unknown) => Promise<Record<string, unknown>>;
+            const exports = await fn(scope, check, importModule);
+            await Promise.all(pending);
+            return exports;
+          };
+          try {
+            const exports = await execute(0);
+            if (j.blocks[0]!.hasDefault) await (exports['default'] as (s: unknown) => unknown)(stage);
+            // Let the page run its frames and element callbacks once before judging it.
+            await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+          } catch (e) {
+            errors.push(`the snippet threw ${(e as Error)?.name ?? 'an error'}: ${(e as Error)?.message ?? String(e)}`);
+          }
+          return { checks, errors };
+        }, job)) as PageRun;
+        const failures = run.errors.map((e) => `${snippet.file}:${snippet.line}: ${e}`);
+        const statements = prepared[0]!.statements;
+        const seen = new Set<number>();
+        for (const c of run.checks) {
+          if (c.snippet !== 0) continue;
+          const st = statements[c.index]!;
+          seen.add(c.index);
+          const d = difference(decode(c.value), st.expected, st.approx);
+          if (d) failures.push(`${snippet.file}:${st.line}: \`${st.source}\` states ${st.approx ? '≈ ' : ''}${st.expectedText}: ${d}`);
+        }
+        statements.forEach((st, i) => void (!seen.has(i) && failures.push(`${snippet.file}:${st.line}: \`${st.source}\` states ${st.expectedText} but never ran`)));
+        failures.push(...prepared.flatMap((p) => p.problems));
+        failures.push(...pageErrors.map((e) => `${snippet.file}:${snippet.line}: ${e}`));
+        if (failures.length > 0) throw new Error(`${failures.length} failure(s) in the snippet at ${snippet.file}:${snippet.line}:\n${failures.join('\n')}\n--- snippet ---\n${snippet.code}`);
+      } finally {
+        await sp.close();
+      }
+    });
+  }
 });
