@@ -5,7 +5,9 @@
  *   older than its sources (the packages' sources, `docs/index.md`, `docs/guide/*.md`, the
  *   TypeDoc config and plugin).
  * - **Build** (`npm run build -w playground`): the site, built the same way when stale, is copied
- *   to `dist/docs/`.
+ *   to `dist/docs/`. If TypeDoc fails (a warning is an error: a broken `{@link}`, an unexported
+ *   type in a signature), the app is built without `docs/` and the build warns with TypeDoc's
+ *   output; `npm run docs` and `tests/e2e/docs.test.ts` fail on it.
  *
  * The pages carry their own Content-Security-Policy ({@link docsCsp} in `csp.ts`): TypeDoc's pages
  * run one inline script (the colour theme), allowed by its hash, and nothing else inline. In the
@@ -15,7 +17,7 @@
  */
 import { execFile } from 'node:child_process';
 import { createHash } from 'node:crypto';
-import { cpSync, existsSync, mkdirSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { cpSync, existsSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Connect, Plugin } from 'vite';
@@ -62,10 +64,17 @@ export function ensureSite(log: (line: string) => void = () => {}): Promise<void
   building ??= new Promise<void>((ok, fail) => {
     const started = Date.now();
     const typedoc = join(repo, 'node_modules', 'typedoc', 'bin', 'typedoc');
-    execFile(process.execPath, [typedoc], { cwd: repo, maxBuffer: 16 << 20 }, (error, stdout, stderr) => {
+    // Built aside and swapped in, so a concurrent build (dev server and a test build) never
+    // copies a half-written site.
+    const aside = join(repo, 'docs', `.site-${process.pid}`);
+    execFile(process.execPath, [typedoc, '--out', aside], { cwd: repo, maxBuffer: 16 << 20 }, (error, stdout, stderr) => {
       building = null;
-      if (error) fail(new Error(`docs: typedoc failed:\n${stdout}${stderr}`));
-      else {
+      if (error) {
+        rmSync(aside, { recursive: true, force: true });
+        fail(new Error(`docs: typedoc failed:\n${stdout}${stderr}`));
+      } else {
+        rmSync(SITE_DIR, { recursive: true, force: true });
+        renameSync(aside, SITE_DIR);
         log(`docs: built docs/site in ${((Date.now() - started) / 1000).toFixed(1)} s`);
         ok();
       }
@@ -155,8 +164,16 @@ export function docsSite(): Plugin {
     },
     async closeBundle() {
       if (this.meta?.watchMode || process.env['KINEMA_RUNNER_BUILD'] === '1') return;
-      await ensureSite((l) => this.info(l));
       const target = join(outDir, 'docs');
+      try {
+        await ensureSite((l) => this.info(l));
+      } catch (error) {
+        // The app builds without its docs (the browser tests of everything else still run);
+        // `npm run docs` and tests/e2e/docs.test.ts fail on the same error.
+        this.warn(`the docs site is not included: ${String(error)}`);
+        rmSync(target, { recursive: true, force: true });
+        return;
+      }
       rmSync(target, { recursive: true, force: true });
       mkdirSync(target, { recursive: true });
       cpSync(SITE_DIR, target, { recursive: true });

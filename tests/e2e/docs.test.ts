@@ -13,7 +13,7 @@ import type { Browser, Page } from 'puppeteer';
 import * as core from '@kinema/core';
 import * as webgl from '@kinema/webgl';
 import { EVENT_TIMEOUT, gotoReady, launchBrowser, openPage } from './helpers.js';
-import { allSnippets, difference, needsBrowser, prepare } from '../unit/docs/snippets.js';
+import { allSnippets, difference, needsBrowser, pageMarkup, prepare, siblingOf } from '../unit/docs/snippets.js';
 
 const base = inject('playgroundUrl');
 const docs = `${base}docs/`;
@@ -61,6 +61,11 @@ describe('the docs site in the built playground', () => {
     }
     const outside: string[] = [];
     let followed = 0;
+    // Every linked page is fetched (200, and its anchor is an id on it); the first page of each
+    // kind (functions/, interfaces/, types/, variables/, modules/) is also opened in the browser:
+    // pages of one kind share one template, so their scripts and policy behave the same.
+    const kinds = new Set<string>();
+    const fetched = new Map<string, string>();
     for (const link of queue) {
       const u = new URL(link);
       if (u.origin !== new URL(base).origin) continue; // external sites (none are expected)
@@ -69,21 +74,25 @@ describe('the docs site in the built playground', () => {
         continue;
       }
       if (visited.has(link)) continue;
-      // Pages already seen are re-checked only for their anchor.
-      const pageUrl = link.split('#')[0] as string;
-      const seenPage = visited.has(pageUrl);
       visited.add(link);
-      if (seenPage) {
-        if (u.hash === '') continue; // `href="#"` (the toolbar's buttons): the page itself
-        await page.goto(pageUrl, { waitUntil: 'load', timeout: EVENT_TIMEOUT });
-        const id = decodeURIComponent(u.hash.slice(1));
-        expect(await page.evaluate((i) => document.getElementById(i) !== null, id), `${link}: no element #${id}`).toBe(true);
-        continue;
+      const pageUrl = link.split('#')[0] as string;
+      if (!fetched.has(pageUrl)) {
+        const r = await fetch(pageUrl);
+        expect(r.status, pageUrl).toBe(200);
+        fetched.set(pageUrl, await r.text());
+        followed += 1;
+        const kind = u.pathname.slice(new URL(docs).pathname.length).split('/')[0] ?? '';
+        if (kind.length > 0 && !u.pathname.endsWith(kind) && !kinds.has(kind)) {
+          kinds.add(kind);
+          await visit(link);
+        }
       }
-      visited.add(pageUrl);
-      await visit(link);
-      followed += 1;
+      if (u.hash !== '') {
+        const id = decodeURIComponent(u.hash.slice(1));
+        expect(fetched.get(pageUrl)?.includes(`id="${id}"`), `${link}: no element #${id}`).toBe(true);
+      }
     }
+    expect([...kinds].sort()).toEqual(expect.arrayContaining(['functions', 'interfaces', 'variables']));
     expect(followed).toBeGreaterThan(30);
     // The one way out of the site is the toolbar's link back to the playground.
     for (const link of new Set(outside)) {
@@ -226,8 +235,18 @@ describe('page snippets of the docs, in Chromium', () => {
         // The snippet and the named blocks of its file (for relative imports), prepared in Node.
         const family = [snippet, ...snippets.filter((s) => s !== snippet && s.file === snippet.file && s.name !== undefined)];
         const prepared = family.map((s) => prepare(s));
+        // Relative imports, resolved here (`siblingOf`): block → specifier → block.
+        const links = family.map((s) => {
+          const out: Record<string, number> = {};
+          for (const m of s.code.matchAll(/from\s+['"](\.{1,2}\/[^'"]+)['"]/g)) {
+            const sib = siblingOf(s, m[1] as string, snippets);
+            if (sib) out[m[1] as string] = family.indexOf(sib);
+          }
+          return out;
+        });
         const job = {
-          blocks: family.map((s, i) => ({ name: s.name ?? null, body: prepared[i]!.body, hasDefault: prepared[i]!.hasDefault })),
+          markup: pageMarkup(root, snippet),
+          blocks: family.map((s, i) => ({ name: s.name ?? null, body: prepared[i]!.body, hasDefault: prepared[i]!.hasDefault, links: links[i]! })),
           tsdocWebgl: snippet.kind === 'tsdoc' && snippet.pkg === '@kinema/webgl',
           tsdocCore: snippet.kind === 'tsdoc' && snippet.pkg === '@kinema/core',
         };
@@ -251,6 +270,8 @@ describe('page snippets of the docs, in Chromium', () => {
           const element = (j.tsdocWebgl ? await load('@kinema/webgl/element') : {}) as Record<string, unknown>; // the custom element's exports
           const THREE = (await load('three')) as Record<string, new (...a: unknown[]) => Record<string, unknown>>;
           const canvas = document.querySelector('canvas') as HTMLCanvasElement;
+          // The page's own markup (a multi-file example's index.html), before the canvas.
+          if (j.markup) document.body.insertAdjacentHTML('afterbegin', j.markup);
           const stage = webgl['createStage']!(canvas, { time: { reducedMotion: false } }) as Record<string, (...a: unknown[]) => unknown>;
           const scene = new THREE['Scene']!();
           const camera = new THREE['PerspectiveCamera']!(45, 640 / 400, 0.1, 100);
@@ -261,14 +282,6 @@ describe('page snippets of the docs, in Chromium', () => {
           const fixture = { canvas, stage, scene, camera, mesh, material, renderer: stage['renderer'], plot: (n: unknown, s: unknown, b: unknown) => stage['plot']!(n, s, b) };
           const scope: Record<string, unknown> = { ...(j.tsdocWebgl ? { ...THREE, THREE, ...core, ...webgl, ...element } : j.tsdocCore ? core : {}), ...fixture };
           const names = Object.keys(scope).filter((n) => /^[A-Za-z_$][\w$]*$/.test(n));
-          const resolve = (from: string | null, spec: string): string => {
-            const parts = (from ?? '').split('/').slice(0, -1);
-            for (const seg of spec.split('/')) {
-              if (seg === '..') parts.pop();
-              else if (seg !== '.' && seg !== '') parts.push(seg);
-            }
-            return parts.join('/');
-          };
           const ran = new Map<number, Promise<Record<string, unknown>>>();
           const execute = async (b: number): Promise<Record<string, unknown>> => {
             const block = j.blocks[b]!;
@@ -281,9 +294,8 @@ describe('page snippets of the docs, in Chromium', () => {
             };
             const importModule = async (spec: string): Promise<unknown> => {
               if (spec.startsWith('.')) {
-                const target = resolve(block.name, spec);
-                const k = j.blocks.findIndex((x) => x.name === target);
-                if (k < 0) throw new Error(`import of "${spec}": no block of the file is ${target}`);
+                const k = block.links[spec];
+                if (k === undefined || k < 0) throw new Error(`import of "${spec}": no block of the file is that file`);
                 if (!ran.has(k)) ran.set(k, execute(k));
                 return ran.get(k);
               }

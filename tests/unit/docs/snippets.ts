@@ -400,7 +400,34 @@ export function resolveSibling(from: string | undefined, spec: string): string {
 /** The named block of the same Markdown file a relative import resolves to, or `undefined`. */
 export function siblingOf(snippet: Snippet, spec: string, all: readonly Snippet[]): Snippet | undefined {
   const path = resolveSibling(snippet.name, spec);
-  return all.find((s) => s.file === snippet.file && s.name !== undefined && s.name === path);
+  const named = all.filter((s) => s.file === snippet.file && s.name !== undefined);
+  const exact = named.find((s) => s.name === path);
+  if (exact) return exact;
+  // `vite-app/main.js` importing `./spin.js` where the file shows `spin.js` once: that block.
+  const base = path.split('/').pop();
+  const same = named.filter((s) => s.name?.split('/').pop() === base);
+  return same.length === 1 ? same[0] : undefined;
+}
+
+/**
+ * The markup of the page a named block belongs to: the `<body>` of the ```html block named
+ * `index.html` in the block's folder (`vite-app/main.js` → `vite-app/index.html`), scripts
+ * removed, or `''`.
+ */
+export function pageMarkup(root: string, snippet: Snippet): string {
+  if (snippet.kind !== 'markdown' || snippet.name === undefined) return '';
+  const dir = snippet.name.split('/').slice(0, -1).join('/');
+  const want = dir === '' ? 'index.html' : `${dir}/index.html`;
+  const lines = readFileSync(join(root, snippet.file), 'utf8').split('\n');
+  for (let i = 1; i < lines.length; i++) {
+    const named = /^\s*<!--\s*file:\s*(\S+)\s*-->\s*$/.exec(lines[i - 1] ?? '');
+    if (named?.[1] !== want || !/^\s*```\s*html\b/.test(lines[i] ?? '')) continue;
+    const end = lines.findIndex((l, k) => k > i && /^\s*```\s*$/.test(l));
+    const html = lines.slice(i + 1, end < 0 ? undefined : end).join('\n');
+    const body = /<body[^>]*>([\s\S]*?)<\/body>/i.exec(html)?.[1] ?? '';
+    return body.replace(/<script[\s\S]*?<\/script>/gi, '').trim();
+  }
+  return '';
 }
 
 /** Globals of a page that Node does not have. */
