@@ -5,19 +5,21 @@
  */
 import './style.css';
 import LZString from 'lz-string';
-import { examples, exampleBySlug, type Example } from '../shared/examples.js';
+import type { Example } from '../shared/examples.js';
 import type { FromRunner, PlotData, ProgramError, TransportState } from '../shared/protocol.js';
 import { decodeSharedProgram } from '../shared/share-code.js';
 import { createEditor } from './editor.js';
 import { createExportDialog } from './export-dialog.js';
 import { PlotPanel } from './plots.js';
 import { BUILD_MS, RunnerHost, SLOW_BUILD_MS, WATCHDOG_MS, type Restart } from './runner-host.js';
+import { Programs } from './programs.js';
+import { ProgramStore, browserStorage } from './programs-store.js';
+import { installLayout } from './layout.js';
 
 /** Frames the scrubber spans for an infinite stream. */
 const INFINITE_SCRUB = 600;
 const AUTORUN_DEBOUNCE_MS = 400;
 const MAX_OUTPUT_LINES = 2000;
-const storageKey = (slug: string): string => `kinema:code:${slug}`;
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string, string> = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
@@ -175,6 +177,8 @@ const side = el(
 );
 
 app.append(header, helpPanel, el('main', {}, gallery, editorHost, side));
+// Resizable panes, the full-size canvas and the phone tabs (layout.ts); the sizes are remembered.
+const layout = installLayout({ main: app.querySelector('main') as HTMLElement, gallery, editorHost, side, runnerBox, transportBar, below: errorPanel, readSetting: readStorage, writeSetting: writeStorage });
 
 // ---------------------------------------------------------------- state
 
@@ -455,9 +459,8 @@ function run(options: { frame?: number; budget?: number } = {}): void {
 let autorunTimer: number | undefined;
 const editor = createEditor(editorHost, '', {
   changed(source) {
-    // Saved at once (a small synchronous write), so switching examples right after an edit keeps it.
-    const slug = current?.slug;
-    if (slug && !suppressAutorun) writeStorage(storageKey(slug), source === exampleBySlug(slug)?.source ? null : source);
+    // Saved at once (a small synchronous write), so switching programs right after an edit keeps it.
+    if (!suppressAutorun) programs.changed(source);
     if (suppressAutorun) return;
     window.clearTimeout(autorunTimer);
     if (autorun.checked) autorunTimer = window.setTimeout(() => run(), AUTORUN_DEBOUNCE_MS);
@@ -476,48 +479,29 @@ function setSource(source: string): void {
   suppressAutorun = false;
 }
 
-// ---------------------------------------------------------------- gallery
+// ---------------------------------------------------------------- programs and gallery
 
-function renderGallery(): void {
-  gallery.replaceChildren(el('h2', {}, 'Examples'));
-  const list = el('ul', {});
-  for (const ex of examples) {
-    const item = el(
-      'button',
-      { 'data-testid': 'gallery-item', 'data-slug': ex.slug, class: current?.slug === ex.slug ? 'active' : '', title: ex.description },
-      el('span', { class: 'g-title' }, ex.title),
-      el('span', { class: 'g-desc' }, plainText(ex.description)),
-    );
-    if (current?.slug === ex.slug) item.setAttribute('aria-current', 'true');
-    item.addEventListener('click', () => selectExample(ex, { frame: 0, playing: true, pushUrl: true }));
-    list.append(el('li', {}, item));
-  }
-  gallery.append(list);
-}
-
-function plainText(md: string): string {
-  return md.replace(/`([^`]*)`/g, '$1');
-}
-
-function selectExample(ex: Example, opts: { frame: number; playing: boolean; pushUrl: boolean; original?: boolean }): void {
-  current = ex;
-  const edited = opts.original ? null : readStorage(storageKey(ex.slug));
-  setSource(edited ?? ex.source);
-  resetBtn.disabled = false;
-  writeStorage('kinema:last', ex.slug);
-  renderGallery();
-  if (opts.pushUrl) {
-    const url = new URL(location.href);
-    url.search = `?example=${encodeURIComponent(ex.slug)}`;
-    url.hash = '';
-    history.replaceState(null, '', url);
-  }
-  document.title = `${ex.title} · Kinema playground`;
-  wantPlaying = opts.playing;
-  outputLines = [];
-  renderOutput();
-  run({ frame: opts.frame });
-}
+const programs = new Programs(
+  {
+    root: gallery,
+    resetButton: resetBtn,
+    source: () => editor.source(),
+    setSource,
+    opened({ example, title, frame, playing }) {
+      current = example;
+      document.title = `${title} · Kinema playground`;
+      wantPlaying = playing;
+      outputLines = [];
+      renderOutput();
+      run({ frame });
+    },
+    rerun: () => run(),
+    toast: showToast,
+    readSetting: readStorage,
+    writeSetting: writeStorage,
+  },
+  new ProgramStore(browserStorage()),
+);
 
 // ---------------------------------------------------------------- transport
 
@@ -614,6 +598,8 @@ function shareUrl(): string {
   const url = new URL(location.href);
   url.search = '';
   url.hash = `code=${LZString.compressToEncodedURIComponent(editor.source())}&frame=${transport.frame}`;
+  const title = programs.shareTitle();
+  if (title !== null) url.hash += `&title=${encodeURIComponent(title)}`;
   return url.href;
 }
 
@@ -631,13 +617,7 @@ shareBtn.addEventListener('click', async () => {
   }
 });
 
-resetBtn.addEventListener('click', () => {
-  if (!current) return;
-  writeStorage(storageKey(current.slug), null);
-  setSource(current.source);
-  run();
-  showToast(`Reset ${current.title}`);
-});
+resetBtn.addEventListener('click', () => programs.revert());
 
 exportBtn.addEventListener('click', () => {
   exportsRequested++;
@@ -659,13 +639,8 @@ function loadFromHash(hp: URLSearchParams): boolean {
     setError({ message: decoded.reason, phase: 'syntax', line: null, column: null });
     return false;
   }
-  const source = decoded.source;
-  current = null;
-  resetBtn.disabled = true;
-  renderGallery();
-  setSource(source);
-  wantPlaying = false;
-  run({ frame: Math.max(0, Math.floor(Number(hp.get('frame') ?? '0')) || 0) });
+  // A program of its own, not saved until Save: it never replaces a saved program.
+  programs.openShared(decoded.source, hp.get('title'), { frame: Math.max(0, Math.floor(Number(hp.get('frame') ?? '0')) || 0), playing: false });
   return true;
 }
 
@@ -675,16 +650,8 @@ window.addEventListener('hashchange', () => {
 });
 
 if (!loadFromHash(hashParams)) {
-  const slug = params.get('example');
   const frameParam = params.get('frame');
-  const ex = (slug ? exampleBySlug(slug) : undefined) ?? exampleBySlug(readStorage('kinema:last') ?? '') ?? examples[0];
-  if (slug && !exampleBySlug(slug)) showToast(`No example '${slug}'`);
-  if (ex) {
-    const deterministic = frameParam !== null;
-    const frame = deterministic ? Math.max(0, Math.floor(Number(frameParam)) || 0) : 0;
-    // ?example=<slug>&frame=<k>: the original source at frame k, paused.
-    selectExample(ex, { frame, playing: !deterministic, pushUrl: false, original: deterministic });
-  }
+  programs.start({ slug: params.get('example'), program: params.get('program'), frame: frameParam === null ? null : Number(frameParam) });
   if (linkError) {
     // The link's fault stays in view over the example shown instead, until the next run.
     setError({ message: linkError, phase: 'syntax', line: null, column: null });
@@ -713,6 +680,8 @@ void editor.typesReady.then(
     repeat: transport.repeat,
     error,
     example: current?.slug ?? null,
+    program: programs.current?.kind === 'program' ? programs.current.id : programs.current?.kind === 'draft' ? 'draft' : null,
+    layout: layout.state(),
     plots: plots.map((p) => p.name),
     output: outputLines.length,
     lastLoadOk,
