@@ -8,6 +8,7 @@
  *
  * `rock` plays the eased motion forward on the base values at even positions, then backward on
  * those at odd positions, so the return trip is the same easing in reverse and `loop` is seamless.
+ * Each row is labelled with its easing's name, left of its track.
  */
 import { baseWith, ease, easings, linear, loop, map, numberInterp, par, rock, run, withTime, type EasingName, type Stream } from '@kinema/core';
 import { bindPosition, type Player, type Stage } from '@kinema/webgl';
@@ -40,6 +41,30 @@ export function motion(name: EasingName): Stream<number> {
   return loop(rock(eased(name)));
 }
 
+/**
+ * The row labels: every name right-aligned on one canvas texture, row `i` at height `i * rowPx`,
+ * on a plane left of the tracks. `null` where there is no DOM to draw text with (node tests).
+ */
+function labels(rowH: number, width: number): THREE.Mesh | null {
+  if (typeof document === 'undefined') return null;
+  const rowPx = 24;
+  const canvas = document.createElement('canvas');
+  canvas.width = Math.round((width / rowH) * rowPx);
+  canvas.height = names.length * rowPx;
+  const ctx = canvas.getContext('2d');
+  if (!ctx) return null;
+  ctx.font = `${Math.round(rowPx * 0.72)}px ui-monospace, Menlo, Consolas, monospace`;
+  ctx.fillStyle = '#aab2c0';
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'middle';
+  names.forEach((name, i) => ctx.fillText(name, canvas.width - 4, (i + 0.5) * rowPx));
+  const texture = new THREE.CanvasTexture(canvas);
+  texture.colorSpace = THREE.SRGBColorSpace;
+  const plane = new THREE.Mesh(new THREE.PlaneGeometry(width, names.length * rowH), new THREE.MeshBasicMaterial({ map: texture, transparent: true }));
+  plane.name = 'labels';
+  return plane;
+}
+
 /** Runs the demo; returns the player. */
 export default function easingsDemo(stage: Stage): Player {
   const scene = new THREE.Scene();
@@ -65,6 +90,13 @@ export default function easingsDemo(stage: Stage): Player {
     scene.add(dot);
     return dot;
   });
+  // The labels fill the space from the left edge to just before the tracks.
+  const labelWidth = halfH * aspect + left - 0.3;
+  const rowLabels = labels(rowH, labelWidth);
+  if (rowLabels) {
+    rowLabels.position.set(left - 0.3 - labelWidth / 2, 0, 0);
+    scene.add(rowLabels);
+  }
   stage.show(scene, camera);
 
   // Each dot's position, written in place every frame by a binding.

@@ -23,8 +23,8 @@ export const meta = {
 };
 
 // The animation: the same lines as scene.ts (each example is one self-contained file).
-/** `baseWith 30`. */
-export const base = baseWith(30);
+/** `baseWith 180`, as Scene (the paper: `baseWith 30`; see scene.ts). */
+export const base = baseWith(180);
 /** The turn in degrees. */
 export const rotation = linear(numberInterp, 0, 360);
 /** The field of view, there and back. */

@@ -13,8 +13,9 @@
  * The demo mixes two conventions, and this port keeps both literally: `a` is the identity
  * quaternion, but `b`..`g` are written as (angle, axis); the slerp (which normalises) blends them
  * as quaternions, and `qRotate` then reads each result as "turn by w radians about (x, y, z)".
- * The model therefore turns by about 45–53°, not 90°. 101 frames, played once, then the last
- * frame is held.
+ * The model therefore turns by about 45–53°, not 90°. 101 frames. The paper plays them once
+ * and holds the last; the playground's loop box is on by default, so there they play again from
+ * the start (the jump back to `a` included). Turn loop off to hold the last frame.
  */
 import { baseWith, map, quatFromAxisAngle, quatSlerp, run, slidingWindow, withTime, type Quat } from '@kinema/core';
 import { bindQuaternion, type Player, type Stage } from '@kinema/webgl';
@@ -24,7 +25,7 @@ import * as THREE from 'three';
 export const meta = {
   title: 'SceneQ',
   description:
-    'A model turning smoothly through six orientations along a sliding-window B-spline of quaternions blended by slerp: `slidingWindow` with the `quatSlerp` dictionary, 101 frames, then held.',
+    'A model turning smoothly through six orientations along a sliding-window B-spline of quaternions blended by slerp: `slidingWindow` with the `quatSlerp` dictionary, 101 frames, replayed while loop is on (held at the end with loop off).',
   paper: 'SceneQ.hs',
 };
 

@@ -11,7 +11,12 @@
  *
  * `infD` is `loopDropped`, `+=+` is `par`, `(>><<)` is `rock`. `displayInt angle` turns the
  * scene, `setView fovy` sets the perspective camera: neither keeps any state of its own, the
- * stream hands each frame its values. One cycle is 30 frames (frame 30 is frame 0 again).
+ * stream hands each frame its values.
+ *
+ * The base is the one change: the paper's `baseWith 30` turns the scene a full circle in 30
+ * frames, one second at the stage's 30 fps (the paper's timer rate is unknown), too fast to
+ * follow the blocks. The same streams on `baseWith 180` make the same turn and zoom in 6 s, 2° a
+ * frame. One cycle is 180 frames (frame 180 is frame 0 again).
  */
 import { baseWith, linear, loopDropped, map, numberInterp, par, rock, run, withTime, zip } from '@kinema/core';
 import type { Player, Stage } from '@kinema/webgl';
@@ -21,14 +26,14 @@ import * as THREE from 'three';
 export const meta = {
   title: 'Scene',
   description:
-    'A few coloured blocks turning a full circle while the camera’s field of view goes 45° → 90° → 45°, looped: `par` runs the turn and the zoom together, `rock` goes there and back, `loopDropped` cycles every 30 frames.',
+    'A few coloured blocks turning a full circle while the camera’s field of view goes 45° → 90° → 45°, looped: `par` runs the turn and the zoom together, `rock` goes there and back, `loopDropped` cycles every 180 frames (6 s).',
   paper: 'Scene.hs',
 };
 
-/** `baseWith 30`: 31 parameters, 30 frames per cycle once `loopDropped` drops the last. */
-export const base = baseWith(30);
+/** `baseWith 180` (the paper: `baseWith 30`): 181 parameters, 180 frames per cycle once `loopDropped` drops the last. */
+export const base = baseWith(180);
 
-/** The turn in degrees: 0, 12, …, 360. */
+/** The turn in degrees: 0, 2, …, 360. */
 export const rotation = linear(numberInterp, 0, 360);
 
 /** The field of view in degrees: 45 → 90 on even frames, back down on odd ones (`rock`). */

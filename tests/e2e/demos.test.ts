@@ -160,8 +160,8 @@ describe('Texture (§11.7)', () => {
 });
 
 describe('SceneInteraction (§11.6)', () => {
-  /** Scene's frame values `[degrees, fovy]` (§11.4): computed with core, 30-frame cycle. */
-  const sceneValues = frames(loopDropped(zip(linear(numberInterp, 0, 360), rock(linear(numberInterp, 45, 90)))), baseWith(30));
+  /** Scene's frame values `[degrees, fovy]` (§11.4): computed with core, on the example's `baseWith(180)` (a 180-frame cycle). */
+  const sceneValues = frames(loopDropped(zip(linear(numberInterp, 0, 360), rock(linear(numberInterp, 45, 90)))), baseWith(180));
 
   /** The turntable's rotation (degrees) and the camera's field of view in the mounted program. */
   function readValues(target: Page): Promise<{ degrees: number; fov: number; frame: number | null }> {
@@ -183,10 +183,11 @@ describe('SceneInteraction (§11.6)', () => {
   }
 
   it('has the frame values of Scene', async () => {
-    expect(sceneValues.at(7)[0]).toBeCloseTo(84, 9);
-    expect(sceneValues.at(21)).toEqual([expect.closeTo(252, 9), expect.closeTo(73.5, 9)]);
+    expect(sceneValues.at(42)[0]).toBeCloseTo(84, 9);
+    // Frame 126 is on the way back: the odd parameter 109/180 of the zoom.
+    expect(sceneValues.at(126)).toEqual([expect.closeTo(252, 9), expect.closeTo(72.25, 9)]);
     for (const slug of ['scene', 'scene-interaction']) {
-      for (const k of [0, 7, 21, 29]) {
+      for (const k of [0, 42, 126, 179]) {
         await gotoReady(page, `${base}runner.html?example=${slug}&frame=${k}`);
         await expectHook(page);
         const v = await readValues(page);

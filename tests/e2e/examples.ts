@@ -26,9 +26,9 @@ export const CHOSEN_FRAMES: Readonly<Record<string, readonly number[]>> = {
   'bez-curve': [0],
   // 21 frames, 200 ms apart; the points accumulate.
   'bez-curve-time': [0, 10, 20],
-  // A 30-frame cycle (infD): rotation 0°, 84°, 252°.
-  scene: [0, 7, 21],
-  'scene-interaction': [0, 7, 21],
+  // A 180-frame cycle (infD on baseWith 180): rotation 0°, 84°, 252°.
+  scene: [0, 42, 126],
+  'scene-interaction': [0, 42, 126],
   // 101 frames played once.
   'scene-q': [0, 50, 100],
   // Z (46 frames), then Y (45), then X (45): one frame in each phase.
