@@ -219,8 +219,21 @@ export function installLayout(parts: LayoutParts): Layout {
   side.insertBefore(handle('canvas', 'Resize the canvas and the output', false, 1, () => LIMITS.canvas[1]).element, below);
 
   // ---- full size
-  const fullBtn = el('button', { 'data-testid': 'fullsize', 'aria-pressed': 'false', title: 'Full-size canvas (Escape leaves)', class: 'kin-full-btn' }, '⛶');
-  fullBtn.setAttribute('aria-label', 'Full-size canvas');
+  const fullBtn = el('button', { 'data-testid': 'fullsize', 'aria-pressed': 'false', title: 'Full-size canvas (Escape leaves)', class: 'kin-full-btn', 'aria-label': 'Full-size canvas' });
+  const fullIcon = (full: boolean): SVGSVGElement => {
+    const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+    svg.setAttribute('viewBox', '0 0 16 16');
+    svg.setAttribute('width', '14');
+    svg.setAttribute('height', '14');
+    svg.setAttribute('aria-hidden', 'true');
+    const p = document.createElementNS('http://www.w3.org/2000/svg', 'path');
+    // Four corners pointing out (enter) or in (leave).
+    p.setAttribute('d', full ? 'M4 1h2v5H1V4h3zM10 1h2v3h3v2h-5zM1 10h5v5H4v-3H1zM10 10h5v2h-3v3h-2z' : 'M1 1h5v2H3v3H1zM10 1h5v5h-2V3h-3zM1 10h2v3h3v2H1zM13 10h2v5h-5v-2h3z');
+    p.setAttribute('fill', 'currentColor');
+    svg.append(p);
+    return svg;
+  };
+  fullBtn.append(fullIcon(false));
   fullBtn.addEventListener('click', () => setFull(!full));
   transportBar.append(fullBtn);
   function setFull(v: boolean): void {
@@ -229,7 +242,7 @@ export function installLayout(parts: LayoutParts): Layout {
     side.classList.toggle('kin-full', full);
     document.documentElement.classList.toggle('kin-full-page', full);
     fullBtn.setAttribute('aria-pressed', String(full));
-    fullBtn.textContent = full ? '✕' : '⛶';
+    fullBtn.replaceChildren(fullIcon(full));
     fullBtn.title = full ? 'Leave full size (Escape)' : 'Full-size canvas (Escape leaves)';
     fit();
   }
@@ -276,7 +289,8 @@ export function installLayout(parts: LayoutParts): Layout {
     }
     fit();
   }
-  setTab('code');
+  // A phone opens on the canvas: the program is what one comes to see (the runner draws only while shown).
+  setTab('canvas');
 
   new ResizeObserver(() => fit()).observe(side);
   window.addEventListener('resize', () => apply());
