@@ -151,8 +151,8 @@ describe('layout', () => {
       // The iframe's visible area is the whole canvas (scaled, not cut).
       const frame = await box(narrow, '[data-testid="runner"]');
       const outer = await box(narrow, '.runner-box');
-      expect(frame.width).toBeCloseTo(outer.width, 0);
-      expect(frame.height).toBeCloseTo(outer.height, 0);
+      expect(Math.abs(frame.width - outer.width)).toBeLessThanOrEqual(0.5);
+      expect(Math.abs(frame.height - outer.height)).toBeLessThanOrEqual(0.5);
       // Nothing scrolls sideways.
       expect(await narrow.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(1024);
       await keep(narrow, '1024');

@@ -123,9 +123,9 @@ export function installLayout(parts: LayoutParts): Layout {
       h = phoneQuery.matches ? Infinity : sizes.canvas;
     }
     scale = Math.max(0.1, Math.min(w / CANVAS_WIDTH, h / CANVAS_HEIGHT));
-    // Whole CSS pixels: the box and the iframe agree exactly.
-    const cw = Math.floor(CANVAS_WIDTH * scale);
-    const ch = Math.floor(CANVAS_HEIGHT * scale);
+    // Whole CSS pixels in both directions (a multiple of 8 × 5), so the scaled iframe fills its box exactly.
+    const cw = Math.max(8, Math.floor((CANVAS_WIDTH * scale) / 8) * 8);
+    const ch = (cw * CANVAS_HEIGHT) / CANVAS_WIDTH;
     runnerBox.style.width = `${cw}px`;
     runnerBox.style.height = `${ch}px`;
     runnerBox.style.setProperty('--canvas-scale', String(cw / CANVAS_WIDTH));
