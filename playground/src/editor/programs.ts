@@ -430,8 +430,9 @@ export class Programs {
     root.append(gallery);
 
     const reset = this.host.resetButton;
-    reset.disabled = !this.canRevert();
-    reset.title = this.canRevert() ? 'Discard your edits of this example (back to the original)' : 'Reset applies to an edited gallery example';
+    // Reset runs an example's original (dropping an edited copy); own programs have no original.
+    reset.disabled = o?.kind !== 'example';
+    reset.title = this.canRevert() ? 'Discard your edits of this example (back to the original)' : o?.kind === 'example' ? 'Run the original example' : 'Reset applies to gallery examples';
     if (focused && !this.renaming) root.querySelector<HTMLElement>(`[data-testid="${focused}"]:not(:disabled)`)?.focus();
   }
 }
