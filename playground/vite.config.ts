@@ -13,6 +13,7 @@ import { resolve } from 'node:path';
 import { build, defaultClientConditions, defineConfig, type Connect, type Plugin } from 'vite';
 import { editorCsp, runnerCsp } from './csp.ts';
 import { docsSite } from './docs-plugin.ts';
+import { editorTypes } from './editor-types.ts';
 
 const root = fileURLToPath(new URL('.', import.meta.url));
 const conditions = ['kinema-source', ...defaultClientConditions];
@@ -135,5 +136,5 @@ export default defineConfig({
       },
     },
   },
-  plugins: [contentSecurityPolicy(), classicRunner(), docsSite()],
+  plugins: [contentSecurityPolicy(), classicRunner(), docsSite(), editorTypes(resolve(root, '..'))],
 });

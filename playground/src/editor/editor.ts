@@ -1,21 +1,31 @@
 /**
- * The code editor: CodeMirror 6 with TypeScript highlighting, and completion, hover and
- * diagnostics from the TypeScript worker; a second lint source shows the runner's errors at their
- * line.
+ * The code editor: CodeMirror 6 with TypeScript highlighting, and from the TypeScript worker:
+ * completion with auto-imports (`completion.ts`), hover (`hover.ts`), parameter help
+ * (`signature.ts`), diagnostics with quick fixes (`quick-fix.ts`) and go to definition
+ * (`definition.ts`); a second lint source shows the runner's errors at their line (an error
+ * without a line is shown in the error panel only). The worker starts at once; until its types
+ * are loaded, hover and completion say "loading types…".
  * @module
  */
 import { basicSetup } from 'codemirror';
 import { EditorView, keymap } from '@codemirror/view';
 import { EditorState, Prec, StateEffect, StateField } from '@codemirror/state';
 import { javascript } from '@codemirror/lang-javascript';
-import { autocompletion } from '@codemirror/autocomplete';
 import { indentWithTab } from '@codemirror/commands';
 import { forceLinting, linter, lintGutter, type Diagnostic } from '@codemirror/lint';
-import { tsFacetWorker, tsSyncWorker, tsAutocompleteWorker, tsHoverWorker, type HoverInfo } from '@valtown/codemirror-ts';
+import type { HoverInfo } from '@valtown/codemirror-ts';
 import { appendHoverReference, withReferenceLinks } from './doc-links.js';
-import type { WorkerShape } from '@valtown/codemirror-ts/worker';
 import * as Comlink from 'comlink';
 import type { ProgramError } from '../shared/protocol.js';
+import type { KinemaWorkerApi } from './ts-worker.js';
+import type { LanguageClient, LanguageWorker } from './language-client.js';
+import { kinemaCompletion } from './completion.js';
+import { kinemaHover } from './hover.js';
+import { kinemaSignatureHelp } from './signature.js';
+import { typeDiagnostics, typeLinter } from './quick-fix.js';
+import { goToDefinition, type SourceViewer } from './definition.js';
+import type { FixableDiagnostic } from './language.js';
+import './language.css';
 
 /** What the editor calls back. */
 export interface EditorCallbacks {
@@ -25,6 +35,12 @@ export interface EditorCallbacks {
   run(): void;
   /** Ctrl/Cmd+. */
   stop(): void;
+}
+
+/** Options of {@link createEditor}. */
+export interface EditorOptions {
+  /** Waits for {@link CodeEditor.loadTypes} before starting the TypeScript worker (tests of the loading state). */
+  readonly deferTypes?: boolean;
 }
 
 /** The editor and its TypeScript worker. */
@@ -40,8 +56,12 @@ export interface CodeEditor {
   setProgramError(error: ProgramError | null): void;
   /** Moves the cursor to the start of a 1-based line and focuses the editor. */
   goToLine(line: number): void;
-  /** The TypeScript diagnostics of the program now (for debugging). */
-  typeDiagnostics(): Promise<readonly Diagnostic[]>;
+  /** The TypeScript diagnostics of the program now, with their quick fixes (for debugging). */
+  typeDiagnostics(): Promise<readonly FixableDiagnostic[]>;
+  /** Starts the TypeScript worker now if it has not started (see {@link EditorOptions.deferTypes}). */
+  loadTypes(): void;
+  /** The read-only source views opened by go to definition. */
+  readonly sources: SourceViewer;
 }
 
 const PROGRAM_PATH = '/program.ts';
@@ -58,12 +78,14 @@ const errorField = StateField.define<ProgramError | null>({
   },
 });
 
-function errorDiagnostic(view: EditorView, error: ProgramError): Diagnostic {
+/** The runner's error at its line; an error without a line gets no marker (the error panel shows it). */
+function errorDiagnostic(view: EditorView, error: ProgramError): Diagnostic | null {
+  if (error.line === null) return null;
   const doc = view.state.doc;
-  const lineNo = Math.min(Math.max(error.line ?? 1, 1), doc.lines);
+  const lineNo = Math.min(Math.max(error.line, 1), doc.lines);
   const line = doc.line(lineNo);
   let from = line.from;
-  if (error.line !== null && error.column !== null) from = Math.min(line.to, line.from + Math.max(0, error.column - 1));
+  if (error.column !== null) from = Math.min(line.to, line.from + Math.max(0, error.column - 1));
   // Mark from the column (or the first non-blank character) to the end of the line.
   if (error.column === null) from = line.from + (line.text.length - line.text.trimStart().length);
   const to = Math.max(from, line.to);
@@ -110,45 +132,44 @@ function renderHover(info: HoverInfo): { dom: HTMLElement } {
 }
 
 /** Makes the editor in `parent`. */
-export function createEditor(parent: HTMLElement, initial: string, callbacks: EditorCallbacks): CodeEditor {
+export function createEditor(parent: HTMLElement, initial: string, callbacks: EditorCallbacks, options: EditorOptions = {}): CodeEditor {
   let typesOk = false;
-  // The worker (TypeScript and all declarations, several MB) starts once the page is idle, so the
-  // editor and the runner load first; until it is ready the extensions get empty answers.
-  let remote: WorkerShape | null = null;
-  const started = new Promise<WorkerShape>((resolve) => {
-    const start = (): void => {
+  // The worker (TypeScript and all declarations, several MB, one module) starts at once: it loads
+  // and parses on its own thread while the page and the runner start. Until its types are loaded
+  // the features say "loading types…".
+  let startWorker: () => void = () => undefined;
+  const started = new Promise<LanguageWorker>((resolve) => {
+    startWorker = () => {
+      startWorker = () => undefined;
       const inner = new Worker(new URL('./ts-worker.ts', import.meta.url), { type: 'module' });
-      remote = Comlink.wrap(inner) as unknown as WorkerShape;
-      resolve(remote);
+      resolve(Comlink.wrap<KinemaWorkerApi>(inner));
     };
-    if (typeof requestIdleCallback === 'function') requestIdleCallback(start, { timeout: 1500 });
-    else setTimeout(start, 300);
   });
-  const ready = (): WorkerShape | null => (typesOk ? remote : null);
-  const worker = {
-    initialize: async () => (await started).initialize(),
-    updateFile: async (a: { path: string; code: string }) => ready()?.updateFile(a),
-    getLints: async (a: { path: string; diagnosticCodesToIgnore: number[] }) => (await ready()?.getLints(a)) ?? [],
-    getAutocompletion: async (a: Parameters<WorkerShape['getAutocompletion']>[0]) => (await ready()?.getAutocompletion(a)) ?? null,
-    getHover: async (a: { path: string; pos: number }) => (await ready()?.getHover(a)) ?? undefined,
-  } as unknown as WorkerShape;
+  let markReady: (w: LanguageWorker) => void = () => undefined;
+  const client: LanguageClient = {
+    path: PROGRAM_PATH,
+    isReady: () => typesOk,
+    ready: new Promise<LanguageWorker>((resolve) => (markReady = resolve)),
+  };
+  const definitions = goToDefinition(client, parent, () => view);
 
   // Re-lints when the error changes (forceLinting alone only hurries a lint already scheduled).
   const runtimeLint = linter(
     (view) => {
       const error = view.state.field(errorField);
-      return error ? [errorDiagnostic(view, error)] : [];
+      const d = error ? errorDiagnostic(view, error) : null;
+      // For tests: where the runner's error is marked ('none' when it has no line).
+      document.documentElement.dataset['errorMarker'] = error ? (d ? String(view.state.doc.lineAt(d.from).number) : 'none') : '';
+      return d ? [d] : [];
     },
     { delay: 0, needsRefresh: (u) => u.transactions.some((t) => t.effects.some((e) => e.is(setErrorEffect) || e.is(relintEffect))) },
   );
-  // The TypeScript linter, skipping until the environment is ready (a cold worker answers []).
-  const typeLint = linter(
-    async (view) => {
-      if (!typesOk) return [];
-      return worker.getLints({ path: PROGRAM_PATH, diagnosticCodesToIgnore: [] });
-    },
-    { delay: 400 },
-  );
+  // The TypeScript linter with quick fixes, skipping until the environment is ready.
+  const typeLint = typeLinter(client);
+  // Edits go to the worker once it is ready (it gets the whole text then).
+  const sync = EditorView.updateListener.of((u) => {
+    if (u.docChanged && typesOk) void client.ready.then((w) => w.updateFile({ path: PROGRAM_PATH, code: u.state.doc.toString() }));
+  });
 
   const view = new EditorView({
     parent,
@@ -164,14 +185,15 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
             { key: 'Mod-.', run: () => (callbacks.stop(), true), preventDefault: true },
           ]),
         ),
-        tsFacetWorker.of({ worker, path: PROGRAM_PATH }),
-        tsSyncWorker(),
+        sync,
         errorField,
         typeLint,
         runtimeLint,
         lintGutter(),
-        autocompletion({ override: [withReferenceLinks(tsAutocompleteWorker())] }),
-        tsHoverWorker({ renderTooltip: renderHover }),
+        kinemaCompletion(client, withReferenceLinks),
+        kinemaHover(client, renderHover),
+        kinemaSignatureHelp(client),
+        definitions.extension,
         EditorView.updateListener.of((u) => {
           if (u.docChanged) callbacks.changed(u.state.doc.toString());
         }),
@@ -185,14 +207,18 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
   const typesReady = (async () => {
     const w = await started;
     await w.initialize();
-    // The sync extension's edits were dropped until now: from here they go through (in order,
-    // after this), and the current text is sent once.
+    // Edits were not sent until now: from here they go through (in order, after this), and the
+    // current text is sent once.
+    const sent = w.updateFile({ path: PROGRAM_PATH, code: view.state.doc.toString() });
     typesOk = true;
-    await w.updateFile({ path: PROGRAM_PATH, code: view.state.doc.toString() });
+    markReady(w);
+    await sent;
     view.dispatch({ effects: relintEffect.of(null) });
     forceLinting(view);
     document.documentElement.dataset['types'] = 'ready';
   })();
+
+  if (!options.deferTypes) startWorker();
 
   return {
     view,
@@ -206,7 +232,9 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
       view.dispatch({ selection: { anchor: l.from }, scrollIntoView: true });
       view.focus();
     },
-    typeDiagnostics: () => worker.getLints({ path: PROGRAM_PATH, diagnosticCodesToIgnore: [] }),
+    typeDiagnostics: () => typeDiagnostics(client),
+    loadTypes: () => startWorker(),
+    sources: definitions.viewer,
     setProgramError(error) {
       view.dispatch({ effects: setErrorEffect.of(error) });
       forceLinting(view);

@@ -75,6 +75,9 @@ const helpPanel = el(
       ['Shift + ← / →', 'Step ten frames'],
       ['Home / End', 'First / last frame (outside the editor)'],
       ['Ctrl/Cmd + Space', 'Completions (in the editor)'],
+      ['Ctrl/Cmd + Shift + Space', 'Parameter help (in a call)'],
+      ['F12 / Ctrl/Cmd + click', 'Go to definition (Escape: back)'],
+      ['Ctrl/Cmd + Shift + M', 'Problems and their quick fixes'],
     ].map(([k, v]) => el('tr', {}, el('td', {}, el('kbd', {}, k as string)), el('td', {}, v as string))),
   ),
   el(
@@ -289,6 +292,7 @@ function renderTransport(): void {
   timeReadout.textContent = `${transport.time.toFixed(2)} s`;
   for (const b of [playBtn, backBtn, fwdBtn, scrubber]) (b as HTMLButtonElement | HTMLInputElement).disabled = !transport.hasPlayer;
   plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
+  if (statusEl.dataset['state'] === 'ok') setStatus('ok');
 }
 
 // ---------------------------------------------------------------- runner
@@ -435,7 +439,8 @@ function onRunnerMessage(msg: FromRunner): void {
 
 function setStatus(s: 'running' | 'ok' | 'error' | 'restarted'): void {
   statusEl.dataset['state'] = s;
-  statusEl.textContent = { running: 'running…', ok: '✓ running', error: '✗ error', restarted: '⟲ restarted' }[s];
+  // A program that loaded is "running" while it plays and "paused" while it does not.
+  statusEl.textContent = { running: 'running…', ok: transport.playing ? '✓ running' : '✓ paused', error: '✗ error', restarted: '⟲ restarted' }[s];
 }
 
 function run(options: { frame?: number; budget?: number } = {}): void {
@@ -470,7 +475,7 @@ const editor = createEditor(editorHost, '', {
     run();
   },
   stop: () => pause(),
-});
+}, { deferTypes: params.get('types') === 'defer' });
 
 let suppressAutorun = false;
 function setSource(source: string): void {
@@ -546,9 +551,19 @@ function inEditor(target: EventTarget | null): boolean {
 function inFormField(target: EventTarget | null): boolean {
   return target instanceof HTMLElement && (target.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA'].includes(target.tagName));
 }
+/** Inputs that take no typing: frame keys stay with the transport when one of them has the focus. */
+const NON_TEXT_INPUTS = ['checkbox', 'radio', 'range', 'button', 'submit', 'reset', 'color', 'file'];
+/** Whether the target takes typed text (the editor, a text input): arrows and Home/End are its own there. */
+function inTextField(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  if (target.isContentEditable || target.tagName === 'TEXTAREA') return true;
+  return target instanceof HTMLInputElement && !NON_TEXT_INPUTS.includes(target.type);
+}
 
 document.addEventListener('keydown', (e) => {
   const mod = e.ctrlKey || e.metaKey;
+  // The editor's own keymap runs and pauses (this listener would do it a second time).
+  if (mod && (e.key === 'Enter' || e.key === '.') && inEditor(e.target)) return;
   if (mod && e.key === 'Enter') {
     e.preventDefault();
     window.clearTimeout(autorunTimer);
@@ -571,10 +586,10 @@ document.addEventListener('keydown', (e) => {
     // (whose own activation is cancelled on keyup below), as in video players.
     e.preventDefault();
     togglePlay();
-  } else if ((e.key === 'ArrowLeft' || e.key === 'ArrowRight') && (!inFormField(e.target) || range)) {
+  } else if ((e.key === 'ArrowLeft' || e.key === 'ArrowRight') && !inTextField(e.target)) {
     e.preventDefault();
     step((e.key === 'ArrowLeft' ? -1 : 1) * (e.shiftKey ? 10 : 1));
-  } else if ((e.key === 'Home' || e.key === 'End') && !inFormField(e.target)) {
+  } else if ((e.key === 'Home' || e.key === 'End') && !inTextField(e.target)) {
     e.preventDefault();
     send({ type: 'seek', frame: e.key === 'Home' ? 0 : scrubMax() });
   }
@@ -692,4 +707,8 @@ void editor.typesReady.then(
   }),
   typesReady: () => editor.typesReady,
   typeDiagnostics: () => editor.typeDiagnostics(),
+  /** Starts loading the types (with `?types=defer`). */
+  loadTypes: () => editor.loadTypes(),
+  /** The library source shown by go to definition, or `null`. */
+  sourceView: () => editor.sources.current()?.title ?? null,
 };
