@@ -122,7 +122,8 @@ export default defineConfig({
   preview: {
     cors: { origin: [localOrigin, 'null'] },
   },
-  worker: { format: 'es' },
+  // The worker bundle has its own plugins: the TypeScript worker imports the editor's type files.
+  worker: { format: 'es', plugins: () => [editorTypes(resolve(root, '..'))] },
   optimizeDeps: {
     include: ['typescript', '@typescript/vfs', 'sucrase', 'three', 'lz-string', 'comlink', '@valtown/codemirror-ts', '@valtown/codemirror-ts/worker', 'codemirror'],
   },
