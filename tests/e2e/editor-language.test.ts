@@ -6,8 +6,8 @@
  * Every step waits on DOM state.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import type { Browser, Page } from 'puppeteer';
-import { EVENT_TIMEOUT, gotoReady, launchBrowser, openPage } from './helpers.js';
+import puppeteer, { type Browser, type Page } from 'puppeteer';
+import { EVENT_TIMEOUT, gotoReady, LAUNCH_ARGS, openPage } from './helpers.js';
 import { clearFlags, cursorToEnd, editorText, pasteProgram, waitReadyAgain, waitTypes, withControl, wordPoint } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
@@ -15,7 +15,8 @@ let browser: Browser;
 let page: Page;
 
 beforeAll(async () => {
-  browser = await launchBrowser();
+  // Waits on the types can take minutes on a saturated machine: the protocol must not give up first.
+  browser = await puppeteer.launch({ headless: true, args: LAUNCH_ARGS, protocolTimeout: EVENT_TIMEOUT + 60_000 });
   ({ page } = await openPage(browser, 1400, 1000));
   // Auto-run off: these tests edit half-written programs.
   await page.evaluateOnNewDocument(() => localStorage.setItem('kinema:autorun', 'false'));
@@ -203,10 +204,10 @@ describe('editor language features', () => {
         polling: 50,
       });
       await fresh.evaluate(() => (window as unknown as { __kinema: { loadTypes(): void } }).__kinema.loadTypes());
+      await waitTypes(fresh);
       // The same tooltip fills in with the type.
       await fresh.waitForFunction(() => /function linear/.test(document.querySelector('.cm-tooltip-hover')?.textContent ?? ''), { timeout: EVENT_TIMEOUT, polling: 100 });
       expect(await fresh.$('.cm-tooltip-hover [data-testid="hover-loading"]')).toBeNull();
-      await waitTypes(fresh);
 
       // Completion works from then on.
       await cursorToEnd(fresh);
