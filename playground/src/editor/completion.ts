@@ -183,8 +183,7 @@ export function kinemaCompletion(client: LanguageClient, wrap: (source: Completi
     };
   });
   return [
-    autocompletion({ override: [wrap(source)], icons: true }),
-    whenReady,
+    // Before autocompletion's own keymap (same precedence, earlier wins), which would accept it.
     Prec.highest(
       keymap.of([
         {
@@ -197,5 +196,7 @@ export function kinemaCompletion(client: LanguageClient, wrap: (source: Completi
         },
       ]),
     ),
+    autocompletion({ override: [wrap(source)], icons: true }),
+    whenReady,
   ];
 }
