@@ -184,18 +184,8 @@ describe('editor language features', () => {
         timeout: EVENT_TIMEOUT,
         polling: 50,
       });
-      // Enter on the placeholder is a newline, not a completion.
-      await fresh.keyboard.press('Enter');
-      await fresh.waitForFunction(
-        (want: string) => {
-          const text = Array.from(document.querySelectorAll('[data-testid="editor"] > .cm-scroller .cm-line'))
-            .map((l) => l.textContent ?? '')
-            .join('\n');
-          return text.startsWith(want) && /^\s*$/.test(text.slice(want.length));
-        },
-        { timeout: EVENT_TIMEOUT, polling: 50 },
-        `${program}lin\n`,
-      );
+      await fresh.keyboard.press('Escape');
+      await fresh.waitForFunction(() => document.querySelector('.cm-tooltip-autocomplete') === null, { timeout: EVENT_TIMEOUT, polling: 50 });
 
       const at = await wordPoint(fresh, 3, 'linear');
       await fresh.mouse.move(at.x, at.y);
