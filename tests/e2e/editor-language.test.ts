@@ -195,8 +195,8 @@ describe('editor language features', () => {
       });
       await fresh.evaluate(() => (window as unknown as { __kinema: { loadTypes(): void } }).__kinema.loadTypes());
       await waitTypes(fresh);
-      // The same tooltip fills in with the type.
-      await fresh.waitForFunction(() => /function linear/.test(document.querySelector('.cm-tooltip-hover')?.textContent ?? ''), { timeout: EVENT_TIMEOUT, polling: 100 });
+      // The same tooltip fills in with the type (an imported name's quick info: `(alias) linear<number>(…)`).
+      await fresh.waitForFunction(() => /linear<number>\(I: Interp<number>/.test(document.querySelector('.cm-tooltip-hover')?.textContent ?? ''), { timeout: EVENT_TIMEOUT, polling: 100 });
       expect(await fresh.$('.cm-tooltip-hover [data-testid="hover-loading"]')).toBeNull();
 
       // Completion works from then on.
