@@ -106,7 +106,10 @@ export {
   reducedMotionFrames,
 } from './stream/reduce-motion.js';
 export { type Timeline, type Binding, type BindingOptions, createTimeline } from './timeline/timeline.js';
+export { type TimelineGroup } from './timeline/timeline.js';
 export { slerpFill } from './quat/slerp.js';
+export { type SlerpRegime } from './quat/slerp.js';
+export { type LinearForm, linearForm } from './fast/linear-form.js';
 export { byteColorFill } from './interp/bytes.js';
 export { type TypedBase, typedBase } from './fast/typed-base.js';
 export type { Action, ActionStream, RunHandle, Time, Sequence } from './time/types.js';

@@ -45,3 +45,4 @@ export { type CopyableValue, bindPosition, bindScale, bindQuaternion, bindRotati
 export { curveGeometry, updateCurveGeometry, curvePoints, curveLine } from './curve.js';
 export { type DataTextureOptions, fillTextureData, fillDataTexture } from './texture.js';
 export { type AlongPathOptions, bindAlongPath } from './along-path.js';
+export { type ItemTiming, type InstanceMotion, type ArrayWritable, type ItemMotion, type BufferRange, bindInstanceMatrices, bindAttribute, seekActions } from './buffers.js';

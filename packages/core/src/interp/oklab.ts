@@ -8,6 +8,7 @@
 import { show } from '../errors.js';
 import { lerp, type Interp } from './interp.js';
 import type { Metric, VectorSpace } from './structure.js';
+import { markKernel } from '../stream/kernel.js';
 
 /**
  * The largest magnitude of an `oklabInterp` component: OKLab raises linear light to the power
@@ -173,6 +174,54 @@ export const oklabInterp: Interp<Rgba> & VectorSpace<Rgba> & Metric<Rgba> = {
       o[3] = lerp(t, a3, b3);
       return out;
     };
+  },
+  // The bulk kernel of `linear(oklabInterp, a, b)`: sRGB `[r, g, b, a]` per frame, the same
+  // arithmetic as `interp` (endpoints exact), so `sampleInto`, `createTimeline` and the webgl
+  // bindings write it without allocating.
+  prepareFill: (a, b) => {
+    const la = new Float64Array(3);
+    const lb = new Float64Array(3);
+    srgbToOklabInto(la, a[0], a[1], a[2]);
+    srgbToOklabInto(lb, b[0], b[1], b[2]);
+    const a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], b0 = b[0], b1 = b[1], b2 = b[2], b3 = b[3];
+    const La = la[0] as number, Aa = la[1] as number, Ba = la[2] as number;
+    const Lb = lb[0] as number, Ab = lb[1] as number, Bb = lb[2] as number;
+    const dL = Lb - La, dA = Ab - Aa, dB = Bb - Ba, d3 = b3 - a3;
+    // oklabToSrgbInto and linearToSrgb written out, term for term: a call the compiler does not
+    // inline boxes its number arguments (an allocation per frame).
+    const fill = markKernel((base, out, offset, stride) => {
+      const n = base.length;
+      for (let i = 0, o = offset; i < n; i++, o += stride) {
+        const t = base[i] as number;
+        if (t === 0) {
+          out[o] = a0; out[o + 1] = a1; out[o + 2] = a2; out[o + 3] = a3;
+          continue;
+        }
+        if (t === 1) {
+          out[o] = b0; out[o + 1] = b1; out[o + 2] = b2; out[o + 3] = b3;
+          continue;
+        }
+        const lo = t < 0.5, s = 1 - t;
+        const L = lo ? La + dL * t : Lb - dL * s;
+        const A = lo ? Aa + dA * t : Ab - dA * s;
+        const B = lo ? Ba + dB * t : Bb - dB * s;
+        const l = (0.9999999984505199 * L + 0.39633779217376786 * A + 0.2158037580607588 * B) ** 3;
+        const m = (1.0000000088817607 * L - 0.10556134232365634 * A - 0.0638541747717059 * B) ** 3;
+        const q = (1.000000054672411 * L - 0.08948418209496577 * A - 1.291485537864092 * B) ** 3;
+        const r = 4.076741661347994 * l - 3.3077115904081933 * m + 0.23096992872942784 * q;
+        const g = -1.268438004092176 * l + 2.6097574006633715 * m - 0.34131939631021946 * q;
+        const bl = -0.004196086541837046 * l - 0.7034186144594494 * m + 1.7076147009309446 * q;
+        const ar = Math.abs(r), ag = Math.abs(g), ab = Math.abs(bl);
+        const vr = ar <= 0.0031308 ? ar * 12.92 : 1.055 * ar ** (1 / 2.4) - 0.055;
+        const vg = ag <= 0.0031308 ? ag * 12.92 : 1.055 * ag ** (1 / 2.4) - 0.055;
+        const vb = ab <= 0.0031308 ? ab * 12.92 : 1.055 * ab ** (1 / 2.4) - 0.055;
+        out[o] = r < 0 ? -vr : vr;
+        out[o + 1] = g < 0 ? -vg : vg;
+        out[o + 2] = bl < 0 ? -vb : vb;
+        out[o + 3] = lo ? a3 + d3 * t : b3 - d3 * s;
+      }
+    });
+    return { width: 4, fill };
   },
   zero: [0, 0, 0, 0],
   add: (a, b) => labCombine([0, 0, 0, 0], a, b, 1, 1),

@@ -54,7 +54,28 @@ export function slerpFill(a: Quat, b: Quat, shortest: boolean): { readonly width
   P[9] = st;
   // An obtuse angle renormalises, as quatSlerp does (see quat.ts: acos is ill-conditioned near -1).
   const kernel = st >= 1e-9 ? (d < 0 ? slerpSineRenormalised : slerpSine) : d > 0 ? slerpNlerp : slerpAntipodal;
-  return { width: 4, fill: markKernel((base, out, offset, stride) => kernel(base, out, offset, stride, P)) };
+  const fill = markKernel((base, out, offset, stride) => kernel(base, out, offset, stride, P));
+  const regime: SlerpRegime = kernel === slerpSine ? 'sine' : kernel === slerpSineRenormalised ? 'sine-renormalised' : kernel === slerpNlerp ? 'nlerp' : 'antipodal';
+  slerps.set(fill, { P, regime });
+  return { width: 4, fill };
+}
+
+/**
+ * Which formula a slerp kernel evaluates: `'sine'` (`wa = sin((1 - u)θ) / sin θ`,
+ * `wb = sin(uθ) / sin θ`, `r = wa·p + wb·q`), `'sine-renormalised'` (the same, then `r / |r|`
+ * except at `u` = 0 and 1; an obtuse angle), `'nlerp'` (near-identical ends) or `'antipodal'`.
+ */
+export type SlerpRegime = 'sine' | 'sine-renormalised' | 'nlerp' | 'antipodal';
+
+const slerps = new WeakMap<object, { readonly P: Float64Array; readonly regime: SlerpRegime }>();
+
+/**
+ * The parameters of a slerp kernel made by {@link slerpFill}: `P = [p0..p3, q0..q3, θ, sin θ]`
+ * (normalised ends `[w, x, y, z]`, `q` negated for the shortest arc) and its regime; `undefined`
+ * for any other fill. Read-only for callers (the kernel reads the same array).
+ */
+export function slerpParametersOf(fill: Fill): { readonly P: Float64Array; readonly regime: SlerpRegime } | undefined {
+  return slerps.get(fill);
 }
 
 function slerpSine(base: BaseLike, out: NumericArray, offset: number, stride: number, P: Float64Array): void {

@@ -24,6 +24,10 @@
  * per key set with `new Function`, so every store is a monomorphic named store rather than a
  * keyed store through a variable key; where a Content-Security-Policy forbids `new Function`, the
  * same loop with keyed stores is used. Other bindings go through their kernel or `point`.
+ *
+ * Groups: `attach(group)` adds a {@link TimelineGroup} that writes itself with a loop of its own
+ * (buffer bindings write typed arrays this way); it is sought at its place in the binding order,
+ * and `remove` takes it out like any binding.
  * @module
  */
 import { MAX_SIZE, checkFinite, checkFunction, checkOptions, show } from '../errors.js';
@@ -58,6 +62,24 @@ export interface Binding {
   readonly bound: boolean;
 }
 
+/**
+ * A group of bindings that writes itself with a loop of its own (`@kinema/webgl`'s buffer
+ * bindings: instance matrices, attribute arrays), driven by a timeline through
+ * {@link Timeline.attach}: each {@link Timeline.seek} calls `group.seek(t)` at the group's place
+ * in the binding order. A group's `seek` should allocate nothing and must not throw for a finite
+ * `t` (the timeline checks `t`).
+ */
+export interface TimelineGroup {
+  /** Writes every value of the group for time `t` (seconds). */
+  seek(t: number): void;
+  /** The earliest start of the group's bindings, in seconds. */
+  readonly start: number;
+  /** The latest end of the group's bindings, in seconds. */
+  readonly end: number;
+  /** What the group writes, for {@link Binding.keys} (e.g. `['instanceMatrix']`). */
+  readonly keys: readonly string[];
+}
+
 /** Many (stream, target, key) bindings driven together by time (see {@link createTimeline}). */
 export interface Timeline {
   /**
@@ -75,6 +97,12 @@ export interface Timeline {
    * per component of its flat layout (the fields' components concatenated in field order).
    */
   add(stream: Stream<object>, target: object, keys: readonly string[], options?: BindingOptions): Binding;
+  /**
+   * Adds a group that writes itself (see {@link TimelineGroup}): every later seek calls
+   * `group.seek(t)` in binding order. Throws a `TypeError` when `group` has no `seek` function or
+   * finite `start` ≤ `end`, or it is already attached to this timeline.
+   */
+  attach(group: TimelineGroup): Binding;
   /** Removes a binding (the others keep their order); returns `false` if it was not in this timeline. */
   remove(binding: Binding): boolean;
   /** Removes every binding. */
@@ -94,11 +122,16 @@ type Target = Record<string, unknown>;
 /** The loop of a linear run (see the module notes): writes the `n` bindings of a run at time `t`. */
 type RunWriter = (t: number, n: number, S: Float64Array, I: Float64Array, C: Float64Array, T: Target[], E: (Easing | null)[]) => void;
 
-/** Consecutive linear bindings with the same keys and easing presence. */
+/**
+ * Consecutive linear bindings with the same keys. A run without eased bindings uses the loop
+ * without the easing test; the first eased binding switches it to the eased loop (so bindings that
+ * alternate eased and not stay one run: a run of one binding per call would box numbers).
+ */
 interface LinearRun {
   readonly linear: true;
   readonly signature: string;
-  readonly write: RunWriter;
+  write: RunWriter;
+  eased: boolean;
   /** Components per binding. */
   readonly w: number;
   /** Bindings in the run; the typed arrays have room for more (grown by doubling). */
@@ -123,6 +156,40 @@ function grown(a: Float64Array, size: number): Float64Array {
 interface SlotRun {
   readonly linear: false;
   readonly slots: Slot[];
+}
+
+/** An attached group (see {@link TimelineGroup}). */
+interface GroupRun {
+  readonly linear: null;
+  readonly group: TimelineGroup;
+}
+
+type Run = LinearRun | SlotRun | GroupRun;
+
+/** The binding of an attached group. */
+class GroupSlot implements Binding {
+  index: number;
+  constructor(
+    readonly group: TimelineGroup,
+    index: number,
+  ) {
+    this.index = index;
+  }
+  get start(): number {
+    return this.group.start;
+  }
+  get end(): number {
+    return this.group.end;
+  }
+  get duration(): number {
+    return this.group.end - this.group.start;
+  }
+  get keys(): readonly string[] {
+    return this.group.keys;
+  }
+  get bound(): boolean {
+    return this.index >= 0;
+  }
 }
 
 const writers = new Map<string, RunWriter>();
@@ -176,9 +243,37 @@ for (let i = 0; i < n; i++) {
   return write;
 }
 
+/** Stores a tuple kernel's frame `B[0 .. w - 1]` into `o` by name (see {@link storeFor}). */
+type Store = (o: Target, B: Float64Array) => void;
+
+const stores = new Map<string, Store>();
+
+/**
+ * The named-store function of a key set, generated once per key set like the run loops (`null`
+ * when code generation is off or past the cap): a keyed store through a variable key goes through a
+ * generic stub that boxes each number, one allocation per component and frame.
+ */
+function storeFor(keys: readonly string[]): Store | null {
+  const signature = JSON.stringify(keys);
+  const known = stores.get(signature);
+  if (known) return known;
+  if (generated === false || stores.size >= MAX_GENERATED) return null;
+  try {
+    const body = `"use strict";\n${keys.map((key, k) => `o[${JSON.stringify(key)}] = B[${k}];`).join('\n')}`;
+    const store = new Function('o', 'B', body) as Store;
+    stores.set(signature, store);
+    return store;
+  } catch {
+    generated = false;
+    return null;
+  }
+}
+
 /** One binding; every instance has the same shape so the seek loop stays monomorphic. */
 class Slot implements Binding {
   index: number;
+  /** The named stores of a tuple binding's keys (`null`: keyed stores). */
+  store: Store | null = null;
   readonly inv: number;
   readonly end: number;
   constructor(
@@ -215,15 +310,17 @@ class Slot implements Binding {
  * dots[500].x; // 0 (it starts at 1 s)
  */
 export function createTimeline(): Timeline {
-  const slots: Slot[] = [];
+  const slots: (Slot | GroupSlot)[] = [];
   // One-value bases and a scratch frame for tuple kernels: reused, so seeking allocates nothing.
   // The library's kernels read a Float64Array (keeping them monomorphic), a user's fill an array.
   const one = new Float64Array(1);
   const oneArray: number[] = [0];
   let scratch = new Float64Array(4);
-  let time = 0;
+  // The latest seek's time, in a typed array: a double kept in a closure variable is boxed, one
+  // heap number per seek.
+  const time = new Float64Array(1);
   // Null after a removal until the next seek rebuilds it.
-  let runs: (LinearRun | SlotRun)[] | null = [];
+  let runs: Run[] | null = [];
 
   function add(stream: Stream<number> | Stream<ArrayLike<number>> | Stream<object>, target: object, keyOrKeys: string | readonly string[], options: BindingOptions = {}): Binding {
     checkStream('Timeline.add', 'stream', stream);
@@ -279,27 +376,52 @@ export function createTimeline(): Timeline {
     const linear = C !== undefined && C.length === 3 * keys.length ? C : null;
     const slot = new Slot(start, duration, ease, point, fill, kernel, width, linear, target as Target, key, keys, slots.length);
     boundStreams.set(slot, s);
+    if (width > 0 && linear === null) slot.store = storeFor(keys);
+    slots.push(slot);
+    if (runs !== null) place(runs, slot);
+    return slot;
+  }
+
+  function attach(group: TimelineGroup): Binding {
+    if (typeof group !== 'object' || group === null || typeof (group as { seek?: unknown }).seek !== 'function') {
+      throw new TypeError(`Timeline.attach: group must be an object with a seek function, got ${show(group)}`);
+    }
+    const { start, end } = group;
+    if (typeof start !== 'number' || typeof end !== 'number' || !Number.isFinite(start) || !Number.isFinite(end) || !(start <= end)) {
+      throw new TypeError(`Timeline.attach: group.start and group.end must be finite with start <= end, got ${show(start)} and ${show(end)}`);
+    }
+    if (slots.some((s) => s instanceof GroupSlot && s.group === group)) throw new TypeError('Timeline.attach: this group is already attached to this timeline');
+    if (slots.length >= MAX_SIZE) throw new RangeError(`Timeline.attach: a timeline holds at most MAX_SIZE (${MAX_SIZE}) bindings`);
+    const slot = new GroupSlot(group, slots.length);
     slots.push(slot);
     if (runs !== null) place(runs, slot);
     return slot;
   }
 
   /** Appends `slot` to the plan: to the last run when it fits, else as a new run. */
-  function place(plan: (LinearRun | SlotRun)[], slot: Slot): void {
+  function place(plan: Run[], slot: Slot | GroupSlot): void {
+    if (slot instanceof GroupSlot) {
+      plan.push({ linear: null, group: slot.group });
+      return;
+    }
     const last = plan[plan.length - 1];
     if (slot.linear === null) {
-      if (last !== undefined && !last.linear) last.slots.push(slot);
+      if (last !== undefined && last.linear === false) last.slots.push(slot);
       else plan.push({ linear: false, slots: [slot] });
       return;
     }
     const eased = slot.ease !== null;
-    const signature = `${eased ? 'e' : 'p'}${JSON.stringify(slot.keys)}`;
+    const signature = JSON.stringify(slot.keys);
     let run: LinearRun;
     if (last !== undefined && last.linear && last.signature === signature) run = last;
     else {
       const w = slot.keys.length;
-      run = { linear: true, signature, write: runWriter(slot.keys, eased, signature), w, n: 0, S: new Float64Array(8), I: new Float64Array(8), C: new Float64Array(24 * w), T: [], E: [] };
+      run = { linear: true, signature, write: runWriter(slot.keys, eased, `${eased ? 'e' : 'p'}${signature}`), eased, w, n: 0, S: new Float64Array(8), I: new Float64Array(8), C: new Float64Array(24 * w), T: [], E: [] };
       plan.push(run);
+    }
+    if (eased && !run.eased) {
+      run.eased = true;
+      run.write = runWriter(slot.keys, true, `e${signature}`);
     }
     const i = run.n++;
     if (i === run.S.length) {
@@ -315,7 +437,7 @@ export function createTimeline(): Timeline {
   }
 
   /** The plan of runs, rebuilt after a removal. */
-  function plan(): (LinearRun | SlotRun)[] {
+  function plan(): Run[] {
     if (runs === null) {
       runs = [];
       for (const slot of slots) place(runs, slot);
@@ -324,12 +446,12 @@ export function createTimeline(): Timeline {
   }
 
   function remove(binding: Binding): boolean {
-    if (!(binding instanceof Slot)) return false;
+    if (!(binding instanceof Slot) && !(binding instanceof GroupSlot)) return false;
     const i = binding.index;
     if (i < 0 || slots[i] !== binding) return false;
     // Keep the order of the others: a splice is O(n) but removal is rare next to seeking.
     slots.splice(i, 1);
-    for (let j = i; j < slots.length; j++) (slots[j] as Slot).index = j;
+    for (let j = i; j < slots.length; j++) (slots[j] as Slot | GroupSlot).index = j;
     binding.index = -1;
     runs = null;
     return true;
@@ -343,10 +465,11 @@ export function createTimeline(): Timeline {
 
   function seek(t: number): void {
     checkFinite('Timeline.seek', 't', t);
-    time = t;
+    time[0] = t;
     for (const run of plan()) {
       if (run.linear) run.write(t, run.n, run.S, run.I, run.C, run.T, run.E);
-      else writeSlots(run.slots, t);
+      else if (run.linear === false) writeSlots(run.slots, t);
+      else run.group.seek(t);
     }
   }
 
@@ -362,13 +485,19 @@ export function createTimeline(): Timeline {
       } else if (s.kernel !== null) {
         one[0] = u;
         s.kernel(one, scratch, 0, s.width);
-        const keys = s.keys;
-        for (let k = 0; k < s.width; k++) s.target[keys[k] as string] = scratch[k];
+        if (s.store !== null) s.store(s.target, scratch);
+        else {
+          const keys = s.keys;
+          for (let k = 0; k < s.width; k++) s.target[keys[k] as string] = scratch[k];
+        }
       } else if (s.fill !== null) {
         oneArray[0] = u;
         s.fill(oneArray, scratch, 0, s.width);
-        const keys = s.keys;
-        for (let k = 0; k < s.width; k++) s.target[keys[k] as string] = scratch[k];
+        if (s.store !== null) s.store(s.target, scratch);
+        else {
+          const keys = s.keys;
+          for (let k = 0; k < s.width; k++) s.target[keys[k] as string] = scratch[k];
+        }
       } else {
         const v = s.point(u) as ArrayLike<number>;
         const keys = s.keys;
@@ -379,11 +508,12 @@ export function createTimeline(): Timeline {
 
   const tl: Timeline = {
     add: add as Timeline['add'],
+    attach,
     remove,
     clear,
     seek,
     get time() {
-      return time;
+      return time[0] as number;
     },
     get duration() {
       let d = 0;
@@ -399,7 +529,8 @@ export function createTimeline(): Timeline {
     kind: 'timeline',
     params: { bindings: slots.length },
     duration: tl.duration,
-    children: slots.map((sl) => ({
+    // Attached groups (buffer bindings) write themselves: they have no stream to describe.
+    children: slots.filter((sl): sl is Slot => sl instanceof Slot).map((sl) => ({
       of: boundStreams.get(sl),
       base: (b: readonly number[]) =>
         b.map((t) => {

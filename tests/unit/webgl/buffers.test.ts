@@ -1,0 +1,311 @@
+/**
+ * Buffer bindings (`packages/webgl/src/buffers.ts`) and what they stand on in core (`linearForm`,
+ * `Timeline.attach`, `oklabInterp`'s kernel): instance matrices equal three.js's
+ * `setMatrixAt(i, compose(p, q, s))` bit for bit for the closed forms and within float32 rounding
+ * for the other streams; attribute items equal the stream's frames; needsUpdate and update ranges;
+ * timing as the timeline's; clear errors at bind time.
+ */
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import {
+  bezier,
+  createTimeline,
+  easings,
+  frames,
+  linear,
+  linearForm,
+  map,
+  numberInterp,
+  oklabInterp,
+  quatSlerp,
+  quatSlerpShortest,
+  sampleInto,
+  vec2Interp,
+  vec3Interp,
+  type Quat,
+  type Rgba,
+  type Vec3,
+} from '@kinema/core';
+import { BoxGeometry, BufferAttribute, Color, InstancedMesh, InterleavedBuffer, InterleavedBufferAttribute, Matrix4, MeshBasicMaterial, Quaternion, Vector3 } from 'three';
+import { bindAttribute, bindInstanceMatrices, colorInterp, quaternionInterp, seekActions } from '@kinema/webgl';
+import { rgba, unitQuat, vec3 } from '../arbitraries.js';
+
+const time = fc.double({ min: -1, max: 4, noNaN: true });
+const start = fc.double({ min: -1, max: 2, noNaN: true });
+const duration = fc.double({ min: 0.05, max: 3, noNaN: true });
+
+/** u as the timeline computes it. */
+function uAt(t: number, s: number, d: number): number {
+  const u = (t - s) * (1 / d);
+  return u <= 0 ? 0 : u >= 1 ? 1 : u;
+}
+
+function mesh(n: number): InstancedMesh {
+  return new InstancedMesh(new BoxGeometry(), new MeshBasicMaterial(), n);
+}
+
+/** What three.js writes for instance `i`: `setMatrixAt(i, compose(p, q, s))`, as float32. */
+function threeMatrix(p: Vec3, q: Quat, s: Vec3): Float32Array {
+  const m = new InstancedMesh(new BoxGeometry(), new MeshBasicMaterial(), 1);
+  m.setMatrixAt(0, new Matrix4().compose(new Vector3(...p), new Quaternion(q[1], q[2], q[3], q[0]), new Vector3(...s)));
+  return m.instanceMatrix.array.slice(0, 16) as Float32Array;
+}
+
+describe('linearForm', () => {
+  test('a lerp form is exactly the kernel: a + d·u below 0.5, b - d·(1 - u) above', () => {
+    fc.assert(
+      fc.property(vec3, vec3, fc.double({ min: -1, max: 2, noNaN: true }), (a, b, u) => {
+        const x = linear(vec3Interp, a, b);
+        const f = linearForm(x);
+        if (f?.kind !== 'lerp') return false;
+        const out = new Float64Array(3);
+        sampleInto(x, [u], out);
+        const C = f.coefficients;
+        for (let k = 0; k < 3; k++) {
+          const v = u < 0.5 ? C[3 * k]! + C[3 * k + 2]! * u : C[3 * k + 1]! - C[3 * k + 2]! * (1 - u);
+          if (!Object.is(v, out[k])) return false;
+        }
+        return f.width === 3;
+      }),
+    );
+  });
+
+  test('a slerp form is exactly the kernel (sine regime, renormalised for obtuse angles)', () => {
+    fc.assert(
+      fc.property(unitQuat, unitQuat, fc.boolean(), fc.double({ min: 0, max: 1, noNaN: true }), (a, b, shortest, u) => {
+        const x = linear(shortest ? quatSlerpShortest : quatSlerp, a, b);
+        const f = linearForm(x);
+        if (f?.kind !== 'slerp') return false;
+        if (f.regime !== 'sine' && f.regime !== 'sine-renormalised') return true;
+        const out = new Float64Array(4);
+        sampleInto(x, [u], out);
+        const wa = Math.sin((1 - u) * f.theta) / f.sinTheta;
+        const wb = Math.sin(u * f.theta) / f.sinTheta;
+        const r = [0, 1, 2, 3].map((k) => wa * f.from[k]! + wb * f.to[k]!);
+        const len = Math.sqrt(r[0]! * r[0]! + r[1]! * r[1]! + r[2]! * r[2]! + r[3]! * r[3]!);
+        const want = f.regime === 'sine-renormalised' && u !== 0 && u !== 1 ? r.map((c) => c / len) : r;
+        return want.every((c, k) => Object.is(c, out[k]));
+      }),
+    );
+  });
+
+  test('other streams have no form; copies do not change the stream; a non-stream throws', () => {
+    expect(linearForm(bezier(numberInterp, 0, 1, 2, 3))).toBeUndefined();
+    expect(linearForm(map(linear(numberInterp, 0, 1), (v) => v * 2))).toBeUndefined();
+    const x = linear(vec2Interp, [0, 10], [4, 6]);
+    const f = linearForm(x);
+    if (f?.kind === 'lerp') f.coefficients.fill(99);
+    expect(frames(x, [0.5]).at(0)).toEqual([2, 8]);
+    expect(() => linearForm(42)).toThrow(/^linearForm: stream must be a stream, got 42/);
+  });
+});
+
+describe('oklabInterp kernel', () => {
+  test('linear(oklabInterp) has a kernel that writes exactly what interp returns', () => {
+    fc.assert(
+      fc.property(rgba, rgba, fc.double({ min: -0.5, max: 1.5, noNaN: true }), (a, b, u) => {
+        const x = linear(oklabInterp, a, b);
+        if (!x.fill || x.width !== 4) return false;
+        const out = new Float64Array(4);
+        x.fill([u], out, 0, 4);
+        const want = oklabInterp.interp(u, a as Rgba, b as Rgba);
+        return want.every((c, k) => Object.is(c, out[k]));
+      }),
+    );
+  });
+});
+
+describe('Timeline.attach', () => {
+  test('a group is sought in binding order, removed like a binding, and checked', () => {
+    const tl = createTimeline();
+    const log: string[] = [];
+    const o = { v: 0 };
+    tl.add(linear(numberInterp, 0, 1), o, 'v');
+    const g = tl.attach({ seek: (t) => log.push(`g${t}:${o.v}`), start: 0, end: 5, keys: ['k'] });
+    expect(g.start).toBe(0);
+    expect(g.end).toBe(5);
+    expect(g.duration).toBe(5);
+    expect(g.keys).toEqual(['k']);
+    expect(tl.duration).toBe(5);
+    tl.seek(0.5);
+    expect(log).toEqual(['g0.5:0.5']);
+    expect(tl.remove(g)).toBe(true);
+    expect(g.bound).toBe(false);
+    tl.seek(1);
+    expect(log).toEqual(['g0.5:0.5']);
+    expect(() => tl.attach({ seek: 1 } as never)).toThrow(/^Timeline\.attach: group must be an object with a seek function/);
+    expect(() => tl.attach({ seek: () => {}, start: 2, end: 1, keys: [] })).toThrow(/^Timeline\.attach: group\.start and group\.end must be finite with start <= end, got 2 and 1/);
+    const h = { seek: () => {}, start: 0, end: 1, keys: [] };
+    tl.attach(h);
+    expect(() => tl.attach(h)).toThrow(/^Timeline\.attach: this group is already attached/);
+  });
+
+  test('eased and uneased bindings of the same keys stay one run and keep their values', () => {
+    const tl = createTimeline();
+    const dots = Array.from({ length: 6 }, () => ({ x: 0 }));
+    dots.forEach((d, i) => tl.add(linear(numberInterp, 0, 10), d, 'x', i % 2 ? { ease: easings.quadIn } : {}));
+    tl.seek(0.5);
+    expect(dots.map((d) => d.x)).toEqual([5, 2.5, 5, 2.5, 5, 2.5]);
+  });
+});
+
+describe('bindInstanceMatrices', () => {
+  test('closed forms: each matrix is bit for bit what setMatrixAt(compose(p, q, s)) writes', () => {
+    fc.assert(
+      fc.property(
+        fc.array(fc.record({ p0: vec3, p1: vec3, q0: unitQuat, q1: unitQuat, s0: vec3, s1: vec3, start, duration, shortest: fc.boolean(), eased: fc.boolean() }), { minLength: 1, maxLength: 6 }),
+        time,
+        (items, t) => {
+          const tl = createTimeline();
+          const m = mesh(items.length);
+          bindInstanceMatrices(tl, m, (i) => {
+            const it = items[i]!;
+            return {
+              position: linear(vec3Interp, it.p0, it.p1),
+              quaternion: linear(it.shortest ? quatSlerpShortest : quatSlerp, it.q0, it.q1),
+              scale: linear(vec3Interp, it.s0, it.s1),
+              start: it.start,
+              duration: it.duration,
+              ...(it.eased ? { ease: easings.cubicInOut } : {}),
+            };
+          });
+          tl.seek(t);
+          return items.every((it, i) => {
+            let u = uAt(t, it.start, it.duration);
+            if (it.eased) u = easings.cubicInOut(u);
+            const p = frames(linear(vec3Interp, it.p0, it.p1), [u]).at(0);
+            const q = frames(linear(it.shortest ? quatSlerpShortest : quatSlerp, it.q0, it.q1), [u]).at(0);
+            const s = frames(linear(vec3Interp, it.s0, it.s1), [u]).at(0);
+            const want = threeMatrix(p, q, s);
+            const got = m.instanceMatrix.array.slice(16 * i, 16 * i + 16);
+            return want.every((v, k) => Object.is(v, got[k]));
+          });
+        },
+      ),
+    );
+  });
+
+  test('other streams (a curve, three.js quaternions, a mapped stream) agree to float32 rounding', () => {
+    fc.assert(
+      fc.property(vec3, vec3, vec3, unitQuat, unitQuat, fc.double({ min: 0, max: 1, noNaN: true }), (a, b, c, q0, q1, t) => {
+        const tl = createTimeline();
+        const m = mesh(1);
+        const position = bezier(vec3Interp, a, b, c, a);
+        const tq0 = new Quaternion(q0[1], q0[2], q0[3], q0[0]);
+        const tq1 = new Quaternion(q1[1], q1[2], q1[3], q1[0]);
+        const quaternion = linear(quaternionInterp, tq0, tq1);
+        const scale = map(linear(numberInterp, 1, 2), (v): Vec3 => [v, v, 1]);
+        bindInstanceMatrices(tl, m, () => ({ position, quaternion, scale }));
+        tl.seek(t);
+        const p = frames(position, [t]).at(0);
+        const q = frames(quaternion, [t]).at(0);
+        const s = frames(scale, [t]).at(0);
+        const want = threeMatrix(p, [q.w, q.x, q.y, q.z], s);
+        const got = m.instanceMatrix.array;
+        return want.every((v, k) => Math.abs(v - got[k]!) <= 1e-5 * (1 + Math.abs(v)));
+      }),
+    );
+  });
+
+  test('missing streams hold the bind-time transform; a range binds only its instances; needsUpdate once per seek', () => {
+    const m = mesh(4);
+    const held = new Matrix4().compose(new Vector3(1, 2, 3), new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), 0.7), new Vector3(2, 2, 2));
+    for (let i = 0; i < 4; i++) m.setMatrixAt(i, held);
+    const tl = createTimeline();
+    const v0 = m.instanceMatrix.version;
+    bindInstanceMatrices(tl, m, () => ({ position: linear(vec3Interp, [0, 0, 0], [10, 0, 0]) }), { first: 1, count: 2 });
+    tl.seek(0.5);
+    expect(m.instanceMatrix.version).toBe(v0 + 1);
+    const a = m.instanceMatrix.array;
+    expect([a[16 + 12], a[16 + 13], a[16 + 14]]).toEqual([5, 0, 0]);
+    const rest = new Float32Array(held.elements);
+    for (const i of [0, 3]) expect(Array.from(a.slice(16 * i, 16 * i + 16))).toEqual(Array.from(rest));
+    // Rotation and scale held, to float32 rounding of the decomposition.
+    for (let k = 0; k < 12; k++) expect(a[16 + k]).toBeCloseTo(rest[k]!, 5);
+    // A partial group asks three.js to upload only its range, once however often it seeks.
+    tl.seek(0.7);
+    expect(m.instanceMatrix.updateRanges).toEqual([{ start: 16, count: 32 }]);
+  });
+
+  test('bad input is a clear error at bind time', () => {
+    const tl = createTimeline();
+    const m = mesh(2);
+    const p = linear(vec3Interp, [0, 0, 0], [1, 1, 1]);
+    expect(() => bindInstanceMatrices({} as never, m, () => ({}))).toThrow(/^bindInstanceMatrices: timeline must be a Timeline/);
+    expect(() => bindInstanceMatrices(tl, {} as never, () => ({}))).toThrow(/^bindInstanceMatrices: mesh must be a THREE\.InstancedMesh, got \{\}/);
+    expect(() => bindInstanceMatrices(tl, m, 3 as never)).toThrow(/^bindInstanceMatrices: motion must be a function of the item index, got 3/);
+    expect(() => bindInstanceMatrices(tl, m, () => 5 as never)).toThrow(/^bindInstanceMatrices: motion\(0\) must be an object/);
+    expect(() => bindInstanceMatrices(tl, m, () => ({ position: linear(numberInterp, 0, 1) as never }))).toThrow(/^bindInstanceMatrices: motion\(0\)\.position must have \[x, y, z\] or THREE\.Vector3 frames, got 0/);
+    expect(() => bindInstanceMatrices(tl, m, () => ({ quaternion: p as never }))).toThrow(/^bindInstanceMatrices: motion\(0\)\.quaternion must have Quat/);
+    expect(() => bindInstanceMatrices(tl, m, () => ({ position: p, duration: 0 }))).toThrow(/^bindInstanceMatrices: item 0: duration must be a finite number > 0, got 0/);
+    expect(() => bindInstanceMatrices(tl, m, () => ({ position: p, start: NaN }))).toThrow(/^bindInstanceMatrices: item 0: start must be a finite number, got NaN/);
+    expect(() => bindInstanceMatrices(tl, m, () => ({ position: p }), { count: 3 })).toThrow(/^bindInstanceMatrices: options\.count must be an integer in \[0, 2\]/);
+    expect(() => bindInstanceMatrices(tl, m, () => ({ position: p }), { first: -1 })).toThrow(/^bindInstanceMatrices: options\.first must be an integer in \[0, 2\], got -1/);
+    expect(() => bindInstanceMatrices(tl, m, () => ({ position: { frames: () => ({ length: 0, at: () => 0 }), infinite: false } as never }))).toThrow(/^bindInstanceMatrices: motion\(0\)\.position must be pointwise/);
+    expect(tl.size).toBe(0);
+  });
+});
+
+describe('bindAttribute', () => {
+  test('each item equals its stream frame at its u (float32), closed forms and others', () => {
+    fc.assert(
+      fc.property(fc.array(fc.record({ a: vec3, b: vec3, c: vec3, curve: fc.boolean(), start, duration }), { minLength: 1, maxLength: 8 }), time, (items, t) => {
+        const tl = createTimeline();
+        const attr = new BufferAttribute(new Float32Array(3 * items.length), 3);
+        const streams = items.map((it) => (it.curve ? bezier(vec3Interp, it.a, it.b, it.c, it.a) : linear(vec3Interp, it.a, it.b)));
+        bindAttribute(tl, attr, (i) => ({ stream: streams[i]!, start: items[i]!.start, duration: items[i]!.duration }));
+        tl.seek(t);
+        return items.every((it, i) => {
+          const out = new Float32Array(3);
+          sampleInto(streams[i]!, [uAt(t, it.start, it.duration)], out);
+          return [0, 1, 2].every((k) => Object.is(out[k], attr.array[3 * i + k]));
+        });
+      }),
+    );
+  });
+
+  test('scalar items, colours, interleaved attributes, ranges and needsUpdate', () => {
+    const tl = createTimeline();
+    const sizes = new BufferAttribute(new Float32Array(3), 1);
+    bindAttribute(tl, sizes, (i) => ({ stream: linear(numberInterp, i, 10 * i), duration: 2 }));
+    const colors = new BufferAttribute(new Float32Array(6), 3);
+    bindAttribute(tl, colors, () => ({ stream: linear(colorInterp, new Color(1, 0, 0), new Color(0, 0, 1)) }));
+    const data = new InterleavedBuffer(new Float32Array(2 * 5), 5);
+    const inter = new InterleavedBufferAttribute(data, 2, 3);
+    bindAttribute(tl, inter, (i) => ({ stream: linear(vec2Interp, [0, 0], [4, 8 * i]) }), { first: 1 });
+    const v = sizes.version;
+    const dv = data.version;
+    tl.seek(1);
+    expect(Array.from(sizes.array)).toEqual([0, 5.5, 11]);
+    expect(Array.from(colors.array)).toEqual([0, 0, 1, 0, 0, 1]);
+    expect(Array.from(data.array)).toEqual([0, 0, 0, 0, 0, 0, 0, 0, 4, 8]);
+    expect(sizes.version).toBe(v + 1);
+    expect(data.version).toBe(dv + 1);
+    expect(tl.duration).toBe(2);
+  });
+
+  test('bad input is a clear error at bind time', () => {
+    const tl = createTimeline();
+    const attr = new BufferAttribute(new Float32Array(6), 3);
+    expect(() => bindAttribute(tl, {} as never, () => ({ stream: linear(numberInterp, 0, 1) }))).toThrow(/^bindAttribute: attribute must be a THREE\.BufferAttribute/);
+    expect(() => bindAttribute(tl, new BufferAttribute(new Uint8Array(3), 3, true), () => ({ stream: linear(vec3Interp, [0, 0, 0], [1, 1, 1]) }))).toThrow(/^bindAttribute: attribute is normalized/);
+    expect(() => bindAttribute(tl, attr, () => ({ stream: linear(vec2Interp, [0, 0], [1, 1]) }))).toThrow(/^bindAttribute: item\(0\)\.stream must have frames of 3 numbers .*got \[0,0\]/);
+    expect(() => bindAttribute(tl, attr, () => ({ stream: 7 as never }))).toThrow(/^bindAttribute: item\(0\)\.stream must be a stream, got 7/);
+    expect(() => bindAttribute(tl, attr, () => ({ stream: linear(vec3Interp, [0, 0, 0], [1, 1, 1]), ease: 3 as never }))).toThrow(/^bindAttribute: item 0: ease must be a function, got 3/);
+    expect(tl.size).toBe(0);
+  });
+});
+
+describe('seekActions', () => {
+  test('frame i seeks the timeline to base[i] seconds; actions are reused', () => {
+    const tl = createTimeline();
+    const attr = new BufferAttribute(new Float32Array(3), 3);
+    bindAttribute(tl, attr, () => ({ stream: linear(vec3Interp, [0, 0, 0], [2, 4, 6]), duration: 2 }));
+    const fx = frames(seekActions(tl), [0, 1, 2]);
+    fx.at(1)();
+    expect(Array.from(attr.array)).toEqual([1, 2, 3]);
+    expect(tl.time).toBe(1);
+    expect(fx.at(2)).toBe(fx.at(2));
+    expect(() => seekActions({} as never)).toThrow(/^seekActions: timeline must be a Timeline/);
+  });
+});
