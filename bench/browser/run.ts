@@ -30,7 +30,7 @@ import type { BenchApi, CaseName, Lib } from './page.js';
 
 const here = fileURLToPath(new URL('.', import.meta.url));
 const root = fileURLToPath(new URL('../../', import.meta.url));
-const out = `${root}bench/.out/browser/`;
+const out = `${root}bench/.out/browser-bundle/`;
 
 /** Largest absolute difference allowed between a peer's values and Kinema's (anime.js rounds to 4 decimals). */
 export const TOLERANCE = 1e-4;
