@@ -8,6 +8,7 @@
  * page (`needsBrowser`) run here, in Chromium, with the Node test's extraction and checks.
  */
 import { fileURLToPath } from 'node:url';
+import ts from 'typescript';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Page } from 'puppeteer';
 import * as core from '@kinema/core';
@@ -196,6 +197,18 @@ const SNIPPET_HTML = `<!doctype html><html lang="en"><head><meta charset="utf-8"
   },
 })}</script></head><body><div id="app"></div><canvas width="640" height="400" style="width:640px;height:400px"></canvas></body></html>`;
 
+/**
+ * The files next to the snippet page: every named block of the guide (`<!-- file: spin.js -->`),
+ * by its name, so a snippet that loads a program by URL (`<kinema-player src="./spin.js">`)
+ * finds the guide's program there.
+ */
+const SNIPPET_DIR = SNIPPET_PAGE.slice(0, SNIPPET_PAGE.lastIndexOf('/') + 1);
+const namedFiles = new Map(
+  snippets
+    .filter((s) => s.kind === 'markdown' && s.name !== undefined && s.file.startsWith('docs/guide/'))
+    .map((s) => [`${SNIPPET_DIR}${s.name}`, ts.transpileModule(s.code, { compilerOptions: { target: ts.ScriptTarget.ES2022, module: ts.ModuleKind.ESNext } }).outputText] as const),
+);
+
 /** What a page run reports: checked values (special numbers encoded), and errors. */
 interface PageRun {
   readonly checks: { snippet: number; index: number; value: unknown }[];
@@ -227,7 +240,9 @@ describe('page snippets of the docs, in Chromium', () => {
       sp.on('pageerror', (e) => void pageErrors.push(`pageerror: ${e instanceof Error ? e.message : String(e)}`));
       await sp.setRequestInterception(true);
       sp.on('request', (r) => {
+        const file = namedFiles.get(r.url().split(/[?#]/)[0] as string);
         if (r.url() === SNIPPET_PAGE) void r.respond({ status: 200, contentType: 'text/html; charset=utf-8', body: SNIPPET_HTML });
+        else if (file !== undefined) void r.respond({ status: 200, contentType: 'text/javascript; charset=utf-8', body: file });
         else void r.continue();
       });
       try {
