@@ -11,6 +11,7 @@ import { decodeSharedProgram } from '../shared/share-code.js';
 import { createEditor } from './editor.js';
 import { createExportDialog } from './export-dialog.js';
 import { PlotPanel } from './plots.js';
+import { TimelinePanel } from './timeline.js';
 import { BUILD_MS, RunnerHost, SLOW_BUILD_MS, WATCHDOG_MS, type Restart } from './runner-host.js';
 import { Programs } from './programs.js';
 import { ProgramStore, browserStorage } from './programs-store.js';
@@ -167,11 +168,33 @@ const plotPanel = new PlotPanel(plotsRoot, (frame) => {
   host.send({ type: 'seek', frame: Math.min(frame, scrubMax()) });
 });
 
+// The timeline of the running sequence; its window (frames shown of an infinite run) is the scrubber's.
+const timelinePanel = new TimelinePanel(
+  {
+    seek: (frame) => {
+      wantPlaying = false;
+      host.send({ type: 'pause' });
+      host.send({ type: 'seek', frame: Math.min(frame, scrubMax()) });
+    },
+    view: () => {
+      try {
+        return editor.view;
+      } catch {
+        return null; // not created yet
+      }
+    },
+  },
+  INFINITE_SCRUB,
+  () => renderTransport(),
+);
+const infiniteScrub = (): number => timelinePanel.window;
+
 const side = el(
   'section',
   { class: 'side' },
   runnerBox,
   transportBar,
+  timelinePanel.root,
   errorPanel,
   el('h2', {}, 'Output'),
   output,
@@ -258,7 +281,7 @@ function flushRender(): void {
   if (dirty.output) renderOutputNow();
   if (dirty.plots) {
     plotPanel.set(plots);
-    plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
+    plotPanel.playhead(transport.frame, transport.length === Infinity ? infiniteScrub() : transport.length);
   }
   dirty.output = dirty.plots = false;
 }
@@ -278,7 +301,7 @@ function appendOutput(lines: readonly string[]): void {
 }
 
 function scrubMax(): number {
-  return transport.length === Infinity ? INFINITE_SCRUB - 1 : Math.max(0, transport.length - 1);
+  return transport.length === Infinity ? infiniteScrub() - 1 : Math.max(0, transport.length - 1);
 }
 
 function renderTransport(): void {
@@ -286,12 +309,13 @@ function renderTransport(): void {
   playBtn.setAttribute('aria-pressed', String(transport.playing));
   scrubber.max = String(scrubMax());
   // An infinite stream wraps around the scrubber's span.
-  if (!scrubbing) scrubber.value = String(transport.length === Infinity ? transport.frame % INFINITE_SCRUB : Math.min(transport.frame, scrubMax()));
+  if (!scrubbing) scrubber.value = String(transport.length === Infinity ? transport.frame % infiniteScrub() : Math.min(transport.frame, scrubMax()));
   frameReadout.textContent = String(transport.frame);
   lengthReadout.textContent = `/ ${transport.length === Infinity ? '∞' : transport.length}`;
   timeReadout.textContent = `${transport.time.toFixed(2)} s`;
   for (const b of [playBtn, backBtn, fwdBtn, scrubber]) (b as HTMLButtonElement | HTMLInputElement).disabled = !transport.hasPlayer;
-  plotPanel.playhead(transport.frame, transport.length === Infinity ? INFINITE_SCRUB : transport.length);
+  plotPanel.playhead(transport.frame, transport.length === Infinity ? infiniteScrub() : transport.length);
+  timelinePanel.playhead(transport.frame);
   if (statusEl.dataset['state'] === 'ok') setStatus('ok');
 }
 
@@ -410,6 +434,9 @@ function onRunnerMessage(msg: FromRunner): void {
     case 'plots':
       plots = msg.plots;
       scheduleRender('plots');
+      break;
+    case 'timeline':
+      if (msg.id === host.latestLoadId) timelinePanel.set(msg.timeline);
       break;
     case 'drawn':
       // Ready means: the latest program asked for is on screen (not an earlier one).

@@ -18,6 +18,7 @@ import { exampleBySlug } from '../shared/examples.js';
 import { LIMITS, TAG, isProtocolMessage, type FromRunnerBody, type LoadCommand, type LoadStep, type PlotData, type ProgramError, type ToRunner, type TransportState } from '../shared/protocol.js';
 import { ProgramFailure, evaluate, messageOf, setLoopLimit, toProgramError, transpile } from './evaluate.js';
 import { beginExport, dropExport, endExport, exportFrame, showAtSize } from './export-frames.js';
+import { recordingCore, timelineOf } from './describe.js';
 import { samplePlot } from './plots.js';
 import { Scope, currentScope, installScopes, native, setCurrentScope } from './scope.js';
 
@@ -298,14 +299,19 @@ function load(cmd: LoadCommand): boolean {
     else plots.push(req);
     if (isLive() && live) samplePlots(live);
   };
-  const programCore = {
+  // The timeline: the sequence of the latest run, and each Kinema call's place while building.
+  let building = true;
+  let evaluatedCode = '';
+  let lastRun: { sequence: unknown; base: Base } | null = null;
+  const programCore = recordingCore({
     ...core,
     run: <H extends RunHandle>(sequence: core.Sequence<H>, base: Base): H => {
       const h = core.run(sequence, base);
       runBase = base;
+      lastRun = { sequence, base };
       return h;
     },
-  };
+  }, cmd.source, () => evaluatedCode, () => building);
   const modules = new Map<string, unknown>([
     ['@kinema/core', programCore],
     ['@kinema/webgl', webgl],
@@ -342,7 +348,7 @@ function load(cmd: LoadCommand): boolean {
   };
   try {
     step('transpile');
-    const code = transpile(cmd.source);
+    const code = (evaluatedCode = transpile(cmd.source));
     step('module');
     const mod = evaluate(code, modules, plotGlobal);
     const fps = mod['fps'] ?? 30;
@@ -464,6 +470,7 @@ function load(cmd: LoadCommand): boolean {
     fail(cmd.id, toProgramError(err, 'build'), output);
     return false;
   } finally {
+    building = false;
     buildSink = null;
     signOfLife = null;
     setLoopLimit(null);
@@ -490,6 +497,8 @@ function load(cmd: LoadCommand): boolean {
   }
   queuePrint(output, true);
   post({ type: 'loaded', id: cmd.id, ok: true });
+  const ran = lastRun as { sequence: unknown; base: Base } | null;
+  post({ type: 'timeline', id: cmd.id, timeline: ran ? timelineOf(ran.sequence, ran.base, candidate.player?.length ?? ran.base.length) : null });
   samplePlots(candidate);
   reportState();
   const drawn = candidate;

@@ -42,6 +42,12 @@ export const LIMITS = {
   exportSide: 8192,
   /** Bytes of one exported frame (RGBA). */
   exportBytes: 64 * 1024 * 1024,
+  /** Blocks in one `timeline` message. */
+  timelineBlocks: 600,
+  /** Rows of a timeline. */
+  timelineRows: 40,
+  /** Characters of a timeline block's label. */
+  timelineLabel: 200,
 } as const;
 
 /** Where an evaluation failed. */
@@ -81,6 +87,47 @@ export type LoadStep = 'transpile' | 'module' | 'stage' | 'build' | 'compile' | 
 
 /** The steps that run program code. */
 export const PROGRAM_STEPS: readonly LoadStep[] = ['module', 'build', 'first-frame'];
+
+/** Where the code that built a timeline block is (1-based lines and columns; the end is exclusive). */
+export interface SourceRange {
+  readonly line: number;
+  readonly column: number;
+  readonly endLine: number;
+  readonly endColumn: number;
+}
+
+/** One block of the timeline: a part of the running sequence's description (see `runner/describe.ts`). */
+export interface TimelineBlock {
+  /** Row, 0 at the top. */
+  readonly row: number;
+  /** First frame it shows in. */
+  readonly start: number;
+  /** Frame after the last it shows in (`Infinity` for a loop). */
+  readonly end: number;
+  /** The generator or combinator (`'seq'`, `'clip'`, …). */
+  readonly kind: string;
+  /** Its one-line description. */
+  readonly label: string;
+  /** Index of the parent block (-1 for the root). */
+  readonly parent: number;
+  /** Index of the last block of its subtree (itself when it has no children). */
+  readonly last: number;
+  /** Frames per pass of a `repeat` or `loop` (its first pass is its subtree), else `null`. */
+  readonly period: number | null;
+  /** The code that built it, when known. */
+  readonly source: SourceRange | null;
+}
+
+/** The running sequence as a timeline. */
+export interface TimelineData {
+  /** Frames of the run (`Infinity` for an infinite one). */
+  readonly length: number;
+  /** Rows used. */
+  readonly rows: number;
+  readonly blocks: readonly TimelineBlock[];
+  /** Why some of it is not shown, or `null`. */
+  readonly note: string | null;
+}
 
 /** What the runner's transport is doing. */
 export interface TransportState {
@@ -161,6 +208,8 @@ export type FromRunnerBody =
   | { readonly type: 'print'; readonly lines: readonly string[]; readonly reset: boolean }
   | { readonly type: 'plots'; readonly plots: readonly PlotData[] }
   | { readonly type: 'drawn'; readonly id: number; readonly frame: number }
+  /** The live program's timeline (`null`: it made no run that can be described). */
+  | { readonly type: 'timeline'; readonly id: number; readonly timeline: TimelineData | null }
   /** The canvas as RGBA pixels, rows top to bottom (`width * height * 4` bytes); the editor encodes the PNG. */
   | { readonly type: 'export'; readonly seq: number; readonly width: number; readonly height: number; readonly pixels: ArrayBuffer }
   /** Frame `frame` of an export drawn at `width × height`, as RGBA rows top to bottom; echoes its `export-frame` command. */

@@ -6,7 +6,7 @@
  * object, so no prototype key or extra field travels further), or `null`.
  * @module
  */
-import { LIMITS, TAG, type ErrorPhase, type FromRunner, type LoadStep, type PlotData, type ProgramError, type TransportState } from './protocol.js';
+import { LIMITS, TAG, type ErrorPhase, type FromRunner, type LoadStep, type PlotData, type ProgramError, type SourceRange, type TimelineBlock, type TimelineData, type TransportState } from './protocol.js';
 
 const PHASES: readonly ErrorPhase[] = ['syntax', 'module', 'build', 'first-frame', 'frame', 'loop', 'timeout'];
 const STEPS: readonly LoadStep[] = ['transpile', 'module', 'stage', 'build', 'compile', 'first-frame'];
@@ -125,6 +125,49 @@ function parsePlot(v: unknown, i: number): PlotData {
   };
 }
 
+const KIND = /^[\w$.…() "-]{1,40}$/u;
+
+function parseSource(v: unknown, what: string): SourceRange {
+  const o = record(v, what);
+  return {
+    line: int(field(o, 'line'), 1, 1e7, `${what}.line`),
+    column: int(field(o, 'column'), 1, 1e7, `${what}.column`),
+    endLine: int(field(o, 'endLine'), 1, 1e7, `${what}.endLine`),
+    endColumn: int(field(o, 'endColumn'), 1, 1e7, `${what}.endColumn`),
+  };
+}
+
+/** Checks a timeline: bounded blocks, rows, frames and labels; parents and subtrees pointing inside the list. */
+export function parseTimeline(v: unknown): TimelineData {
+  const o = record(v, 'timeline');
+  const length = num(field(o, 'length'), 'timeline.length', { finite: false, min: 0 });
+  const rows = int(field(o, 'rows'), 0, LIMITS.timelineRows, 'timeline.rows');
+  const raw = field(o, 'blocks');
+  const n = Array.isArray(raw) ? raw.length : 0;
+  const blocks = list(raw, LIMITS.timelineBlocks, 'timeline.blocks', (b, i): TimelineBlock => {
+    const what = `timeline.blocks[${i}]`;
+    const bo = record(b, what);
+    const start = num(field(bo, 'start'), `${what}.start`, { min: 0 });
+    const end = num(field(bo, 'end'), `${what}.end`, { finite: false, min: start });
+    const kind = str(field(bo, 'kind'), 40, `${what}.kind`);
+    if (!KIND.test(kind)) fail(`${what}.kind: not a kind`);
+    const parent = int(field(bo, 'parent'), -1, i - 1, `${what}.parent`);
+    const period = nullable(field(bo, 'period'), (x) => num(x, `${what}.period`, { min: 1 }));
+    return {
+      row: int(field(bo, 'row'), 0, rows - 1, `${what}.row`),
+      start,
+      end,
+      kind,
+      label: str(field(bo, 'label'), LIMITS.timelineLabel, `${what}.label`),
+      parent,
+      last: int(field(bo, 'last'), i, n - 1, `${what}.last`),
+      period,
+      source: nullable(field(bo, 'source'), (x) => parseSource(x, `${what}.source`)),
+    };
+  });
+  return { length, rows, blocks, note: nullable(field(o, 'note'), (x) => str(x, LIMITS.line, 'timeline.note')) };
+}
+
 function parse(data: unknown): FromRunner {
   const o = record(data, 'message');
   if (field(o, 'kinema') !== TAG) fail('not a protocol message');
@@ -154,6 +197,8 @@ function parse(data: unknown): FromRunner {
       return { type, lines: lines(field(o, 'lines'), 'lines'), reset: bool(field(o, 'reset'), 'reset'), kinema: TAG };
     case 'plots':
       return { type, plots: list(field(o, 'plots'), LIMITS.plots, 'plots', parsePlot), kinema: TAG };
+    case 'timeline':
+      return { type, id: id(), timeline: nullable(field(o, 'timeline'), parseTimeline), kinema: TAG };
     case 'drawn':
       return { type, id: id(), frame: int(field(o, 'frame'), 0, Number.MAX_SAFE_INTEGER, 'frame'), kinema: TAG };
     case 'export': {
