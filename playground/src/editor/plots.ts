@@ -1,6 +1,7 @@
 /**
  * The plot panel: each registered plot drawn on a 2-D canvas, one line per numeric component,
- * with the playhead as a vertical line.
+ * with the playhead as a vertical line (only on plots over the run's base: a plot on a base of its
+ * own, such as a palette or a texture's texels, is not a function of time and has none).
  * @module
  */
 import type { PlotData } from '../shared/protocol.js';
@@ -49,6 +50,8 @@ export class PlotPanel {
       box.dataset['name'] = data.name;
       box.dataset['samples'] = String(data.index.length);
       box.dataset['series'] = String(data.series.length);
+      // A plot on a base of its own (a palette, a texture's texels) is not a function of the run's time.
+      box.dataset['playhead'] = data.sameBase ? 'moving' : 'none';
       const caption = document.createElement('figcaption');
       const title = document.createElement('strong');
       title.textContent = data.name;
@@ -100,6 +103,7 @@ export class PlotPanel {
       }
       this.root.append(box);
       this.drawn.push({ data, canvas, readouts, min, max });
+      if (!data.sameBase) continue;
       // Clicking or dragging on a plot seeks the player to the frame under the pointer.
       canvas.title = 'Click or drag to seek';
       const seekAt = (e: PointerEvent): void => {
@@ -176,7 +180,12 @@ function draw(d: Drawn, frame: number, playerLength: number): void {
     if (s.values.length === 1) ctx.arc(x(0), y(s.values[0] as number), 2, 0, 2 * Math.PI);
     ctx.stroke();
   });
-  // The playhead: the player's frame on the plot's own frames (proportionally if the bases differ).
+  // No playhead on a plot whose base is not the run's (its values are not a function of time).
+  if (!data.sameBase) {
+    for (const r of d.readouts) r.textContent = '';
+    return;
+  }
+  // The playhead: the player's frame on the plot's own frames.
   const f = data.sameBase ? (playerLength > n ? frame % n : Math.min(frame, n - 1)) : playerLength <= 1 ? 0 : (frame / (playerLength - 1)) * (n - 1);
   const count = data.index.length;
   const j = count <= 1 || n <= 1 ? 0 : Math.min(count - 1, Math.max(0, Math.round((f / (n - 1)) * (count - 1))));

@@ -64,17 +64,18 @@ describe('source locations of Kinema calls', () => {
 describe('layoutTimeline', () => {
   const a = core.linear(core.numberInterp, 0, 1);
   it('puts seq halves side by side on one row and zip parts on rows of their own', () => {
-    const t = layoutTimeline(describeStream(core.seq(a, core.zip(a, a)), baseWith(6)), 7);
+    const t = layoutTimeline(describeStream(core.seq(a, core.map(core.zip(a, a), ([p]) => p)), baseWith(6)), 7);
     expect(t.blocks.map((b) => [b.kind, b.row, b.start, b.end, b.parent])).toEqual([
       ['seq', 0, 0, 7, -1],
       ['linear', 1, 0, 4, 0],
-      ['zip', 1, 4, 7, 0],
-      ['linear', 2, 4, 7, 2],
-      ['linear', 3, 4, 7, 2],
+      ['map', 1, 4, 7, 0],
+      ['zip', 2, 4, 7, 2],
+      ['linear', 3, 4, 7, 3],
+      ['linear', 4, 4, 7, 3],
     ]);
-    expect(t.rows).toBe(4);
-    expect(t.blocks[0]?.last).toBe(4);
-    expect(t.blocks[2]?.last).toBe(4);
+    expect(t.rows).toBe(5);
+    expect(t.blocks[0]?.last).toBe(5);
+    expect(t.blocks[2]?.last).toBe(5);
   });
 
   it('blocks on one row never overlap, and lie inside their parent (property)', () => {
