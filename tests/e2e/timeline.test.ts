@@ -5,8 +5,8 @@
  * highlighting, and the window of an infinite run shared with the scrubber.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import type { Browser, Page } from 'puppeteer';
-import { EVENT_TIMEOUT, gotoReady, launchBrowser, openPage } from './helpers.js';
+import type { Browser, Frame, Page } from 'puppeteer';
+import { EVENT_TIMEOUT, canvasPixels, compareImages, gotoReady, launchBrowser, openPage } from './helpers.js';
 
 const base = inject('playgroundUrl');
 let browser: Browser;
@@ -49,6 +49,8 @@ export default function (stage: Stage) {
   const scene = new THREE.Scene();
   const camera = new THREE.OrthographicCamera(-2, 2, 1.25, -1.25, 0.1, 10);
   stage.show(scene, camera);
+  plot('v', linear(numberInterp, 0, 1));
+  stage.plot('palette', linear(numberInterp, 0, 1), baseWith(7));
   return run(withTime(map(loop(linear(numberInterp, 0, 1)), (v) => () => { scene.userData.v = v; }), stage.time), baseWith(9));
 }`;
 
@@ -210,7 +212,7 @@ describe('timeline panel', () => {
     expect(where).not.toBeNull();
     await page.mouse.click(where!.x, where!.y);
     await page.waitForFunction(
-      () => [...document.querySelectorAll('[data-testid="timeline-block"].current')].map((e) => (e as HTMLElement).dataset.kind).join(',') === 'rock',
+      () => Array.from(document.querySelectorAll('[data-testid="timeline-block"].current')).map((e) => (e as HTMLElement).dataset.kind).join(',') === 'rock',
       { timeout: EVENT_TIMEOUT, polling: 50 },
     );
     expect(errors).toEqual([]);
@@ -236,6 +238,76 @@ describe('timeline panel', () => {
     await waitFrame(page, 95);
     expect(await page.$eval('[data-testid="scrubber"]', (e) => (e as HTMLInputElement).value)).toBe('95');
     expect(await page.$eval('[data-testid="frame-readout"]', (e) => e.textContent)).toBe('95');
+    // Ten frames on: frame 105 is frame 5 of the window's second pass, on the scrubber and the readout.
+    await page.keyboard.down('Shift');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.up('Shift');
+    await page.waitForFunction(() => (window as unknown as KinemaWindow).__kinema.state().frame === 105, { timeout: EVENT_TIMEOUT, polling: 50 });
+    await page.waitForFunction(() => document.querySelector('[data-testid="frame-readout"]')?.textContent === '5', { timeout: EVENT_TIMEOUT, polling: 50 });
+    expect(await page.$eval('[data-testid="scrubber"]', (e) => (e as HTMLInputElement).value)).toBe('5');
+    expect(await page.$eval('[data-testid="timeline-playhead"]', (e) => (e as HTMLElement).dataset.frame)).toBe('5');
+    expect(errors).toEqual([]);
+  });
+
+  it('a palette plot (a base of its own) has no moving playhead; a plot over the run has one', async () => {
+    await load(page, LOOPING, 4);
+    await page.waitForFunction(() => document.querySelectorAll('[data-testid="plot"]').length === 2, { timeout: EVENT_TIMEOUT, polling: 50 });
+    const kinds = await page.$$eval('[data-testid="plot"]', (els) => els.map((e) => [(e as HTMLElement).dataset.name, (e as HTMLElement).dataset.playhead]));
+    expect(kinds).toEqual([['v', 'moving'], ['palette', 'none']]);
+    const plotPixels = (name: string): Promise<string> =>
+      page.$eval(`[data-testid="plot"][data-name="${name}"] canvas`, (c) => (c as HTMLCanvasElement).toDataURL());
+    const at2 = await frameX(page, 2, 600);
+    await page.mouse.click(at2.x, at2.y);
+    await waitFrame(page, 2);
+    const [v2, p2] = [await plotPixels('v'), await plotPixels('palette')];
+    const at7 = await frameX(page, 7, 600);
+    await page.mouse.click(at7.x, at7.y);
+    await waitFrame(page, 7);
+    await page.waitForFunction(
+      (before: string) => (document.querySelector('[data-testid="plot"][data-name="v"] canvas') as HTMLCanvasElement).toDataURL() !== before,
+      { timeout: EVENT_TIMEOUT, polling: 'raf' },
+      v2,
+    );
+    expect(await plotPixels('palette'), 'no playhead moved on the palette').toBe(p2);
+  });
+});
+
+/** The runner iframe's frame. */
+async function runner(target: Page): Promise<Frame> {
+  const handle = await target.waitForSelector('[data-testid="runner"]', { timeout: EVENT_TIMEOUT });
+  const frame = await handle?.contentFrame();
+  if (!frame) throw new Error('runner: the iframe has no frame');
+  return frame;
+}
+
+/** Toggles `box` (trail or onion) and waits until the runner drew the overlays it asked for. */
+async function toggle(target: Page, box: 'trail' | 'onion', expected: string): Promise<void> {
+  await target.click(`[data-testid="${box}"]`);
+  const r = await runner(target);
+  await r.waitForFunction((want: string) => document.documentElement.dataset.overlay === want, { timeout: EVENT_TIMEOUT, polling: 50 }, expected);
+}
+
+describe('motion trail and onion skin', () => {
+  it('draw the moved box\'s path and ghosts, and restore the frame exactly when switched off', async () => {
+    await load(page, PROGRAM, 9);
+    const at30 = await frameX(page, 30, 61);
+    await page.mouse.click(at30.x, at30.y);
+    await waitFrame(page, 30);
+    const plain = await canvasPixels(await runner(page));
+
+    await toggle(page, 'trail', 'trail:1'); // one moved object: the box
+    const withTrail = await canvasPixels(await runner(page));
+    expect(compareImages(plain, withTrail).differing, 'the trail is drawn').toBeGreaterThan(200);
+    expect(await playerFrame(page), 'sampling the cycle restored the frame').toBe(30);
+
+    await toggle(page, 'onion', 'trail+onion:1');
+    const withBoth = await canvasPixels(await runner(page));
+    expect(compareImages(withTrail, withBoth).differing, 'the ghosts are drawn').toBeGreaterThan(200);
+
+    await toggle(page, 'trail', '+onion:1');
+    await toggle(page, 'onion', ':0');
+    expect(compareImages(plain, await canvasPixels(await runner(page))).differing, 'the frame is as before').toBe(0);
+    expect(await playerFrame(page)).toBe(30);
     expect(errors).toEqual([]);
   });
 });

@@ -159,6 +159,19 @@ const transportBar = el(
   el('label', { class: 'toggle', for: 'loop', title: 'Loop at the end' }, loop, ' loop'),
 );
 
+// Overlays of the objects the program moves: the path over the cycle, ghosts at neighbouring frames.
+const trailBox = el('input', { type: 'checkbox', id: 'trail', 'data-testid': 'trail' });
+const onionBox = el('input', { type: 'checkbox', id: 'onion', 'data-testid': 'onion' });
+transportBar.append(
+  el('label', { class: 'toggle', for: 'trail', title: 'Motion trail: the path of each moved object over the cycle' }, trailBox, ' trail'),
+  el('label', { class: 'toggle', for: 'onion', title: 'Onion skin: ghosts of each moved object at the neighbouring frames' }, onionBox, ' onion'),
+);
+const sendOverlay = (): void => {
+  host.send({ type: 'overlay', trail: trailBox.checked, onion: onionBox.checked, window: timelinePanel.window });
+};
+trailBox.addEventListener('change', sendOverlay);
+onionBox.addEventListener('change', sendOverlay);
+
 const errorPanel = el('div', { 'data-testid': 'error-panel', class: 'error-panel', role: 'alert' });
 const output = el('pre', { 'data-testid': 'output', class: 'output', 'aria-label': 'Output' });
 const plotsRoot = el('div', { 'data-testid': 'plots', class: 'plots' });
@@ -185,7 +198,10 @@ const timelinePanel = new TimelinePanel(
     },
   },
   INFINITE_SCRUB,
-  () => renderTransport(),
+  () => {
+    renderTransport();
+    if (trailBox.checked || onionBox.checked) sendOverlay();
+  },
 );
 const infiniteScrub = (): number => timelinePanel.window;
 
@@ -310,8 +326,11 @@ function renderTransport(): void {
   scrubber.max = String(scrubMax());
   // An infinite stream wraps around the scrubber's span.
   if (!scrubbing) scrubber.value = String(transport.length === Infinity ? transport.frame % infiniteScrub() : Math.min(transport.frame, scrubMax()));
-  frameReadout.textContent = String(transport.frame);
-  lengthReadout.textContent = `/ ${transport.length === Infinity ? '∞' : transport.length}`;
+  // An infinite run's readout is the frame within the window, as the scrubber shows it.
+  const infinite = transport.length === Infinity;
+  frameReadout.textContent = String(infinite ? transport.frame % infiniteScrub() : transport.frame);
+  frameReadout.title = infinite ? `Frame ${transport.frame} (pass ${Math.floor(transport.frame / infiniteScrub()) + 1} of the window)` : 'Frame';
+  lengthReadout.textContent = `/ ${infinite ? `∞ (window 0–${infiniteScrub()})` : transport.length}`;
   timeReadout.textContent = `${transport.time.toFixed(2)} s`;
   for (const b of [playBtn, backBtn, fwdBtn, scrubber]) (b as HTMLButtonElement | HTMLInputElement).disabled = !transport.hasPlayer;
   plotPanel.playhead(transport.frame, transport.length === Infinity ? infiniteScrub() : transport.length);

@@ -10,7 +10,7 @@
  */
 import * as core from '@kinema/core';
 import * as webgl from '@kinema/webgl';
-import type { Base, RunHandle, Stream } from '@kinema/core';
+import type { Action, Base, Frames, RunHandle, Stream } from '@kinema/core';
 import type { FrameTime, Player, Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 import * as teapot from 'three/addons/geometries/TeapotGeometry.js';
@@ -19,6 +19,7 @@ import { LIMITS, TAG, isProtocolMessage, type FromRunnerBody, type LoadCommand, 
 import { ProgramFailure, evaluate, messageOf, setLoopLimit, toProgramError, transpile } from './evaluate.js';
 import { beginExport, dropExport, endExport, exportFrame, showAtSize } from './export-frames.js';
 import { recordingCore, timelineOf } from './describe.js';
+import { Overlays } from './overlays.js';
 import { samplePlot } from './plots.js';
 import { Scope, currentScope, installScopes, native, setCurrentScope } from './scope.js';
 
@@ -79,7 +80,12 @@ interface Live {
   readonly scope: Scope;
   /** The camera the program shows (an export refits it to the export size). */
   readonly camera: THREE.Camera | undefined;
+  /** Motion trail and onion skin of the objects the program moves (when it shows a scene and plays a run). */
+  readonly overlays: Overlays | null;
 }
+
+/** The overlays asked for by the editor; kept across loads. */
+let overlayState = { trail: false, onion: false, window: 600 };
 
 let live: Live | null = null;
 
@@ -237,6 +243,7 @@ function clipPlot(p: PlotData): PlotData {
 
 function disposeLive(l: Live): void {
   for (const u of l.unsubscribe) u();
+  l.overlays?.dispose();
   l.scope.dispose();
   try {
     if (l.handle && l.handle !== l.player) l.handle.stop();
@@ -303,6 +310,7 @@ function load(cmd: LoadCommand): boolean {
   let building = true;
   let evaluatedCode = '';
   let lastRun: { sequence: unknown; base: Base } | null = null;
+  let runActions: Frames<Action> | null = null;
   const programCore = recordingCore({
     ...core,
     run: <H extends RunHandle>(sequence: core.Sequence<H>, base: Base): H => {
@@ -391,6 +399,7 @@ function load(cmd: LoadCommand): boolean {
     const realStage = stage;
     const time: FrameTime = {
       start(actions) {
+        runActions = actions;
         return realStage.time.start({
           length: actions.length,
           at(i) {
@@ -441,6 +450,10 @@ function load(cmd: LoadCommand): boolean {
     } catch (err) {
       throw new ProgramFailure(toProgramError(err, 'first-frame'));
     }
+    const acts = runActions as Frames<Action> | null;
+    const shownScene = shownForTests.scene;
+    const liveStage = stage;
+    const overlays = player && acts && shownScene ? new Overlays({ scene: shownScene, actions: acts, player, render: () => liveStage.render() }, overlayState.window) : null;
     candidate = {
       id: cmd.id,
       token,
@@ -455,6 +468,7 @@ function load(cmd: LoadCommand): boolean {
       get camera() {
         return shownForTests.camera;
       },
+      overlays,
     };
   } catch (err) {
     if (stage) {
@@ -495,6 +509,7 @@ function load(cmd: LoadCommand): boolean {
     candidate.unsubscribe.push(p.on('frame', reportState), p.on('end', reportState));
     if (cmd.playing) p.play();
   }
+  if (overlayState.trail || overlayState.onion) candidate.overlays?.set(overlayState.trail, overlayState.onion, overlayState.window);
   queuePrint(output, true);
   post({ type: 'loaded', id: cmd.id, ok: true });
   const ran = lastRun as { sequence: unknown; base: Base } | null;
@@ -587,6 +602,14 @@ function handle(msg: ToRunner): void {
     }
     case 'export-end':
       endExport();
+      break;
+    case 'overlay':
+      // Commands are checked like reports: booleans, and a window of whole frames.
+      if (typeof msg.trail !== 'boolean' || typeof msg.onion !== 'boolean' || !Number.isSafeInteger(msg.window) || msg.window < 2) break;
+      overlayState = { trail: msg.trail, onion: msg.onion, window: Math.min(msg.window, 100_000) };
+      live?.overlays?.set(overlayState.trail, overlayState.onion, overlayState.window);
+      // Test hook (tests/e2e): which overlays are drawn, over how many moved objects.
+      document.documentElement.dataset['overlay'] = `${overlayState.trail ? 'trail' : ''}${overlayState.onion ? '+onion' : ''}:${live?.overlays?.objects.length ?? 0}`;
       break;
     case 'ping':
       break;

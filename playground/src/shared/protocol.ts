@@ -169,6 +169,8 @@ export type Command =
   | ExportBeginCommand
   | ExportFrameCommand
   | { readonly type: 'export-end' }
+  /** Motion trail and onion skin of the moved objects; `window`: the frames of an infinite run's cycle. */
+  | { readonly type: 'overlay'; readonly trail: boolean; readonly onion: boolean; readonly window: number }
   | { readonly type: 'ping' };
 
 /**
