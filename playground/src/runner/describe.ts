@@ -125,12 +125,16 @@ export function locateCall(source: string, evaluated: string, name: string, line
  */
 export function recordingCore<T extends object>(core: T, source: string, evaluated: () => string, recording: () => boolean): T {
   const out: Record<string, unknown> = { ...(core as Record<string, unknown>) };
+  // A program building streams in a loop pays for at most MAX_RECORDED call sites (the timeline
+  // shows at most MAX_BLOCKS parts anyway).
+  let left = MAX_RECORDED;
   for (const name of RECORDED) {
     const f = (core as Record<string, unknown>)[name];
     if (typeof f !== 'function') continue;
     const wrapped = function (this: unknown, ...args: unknown[]): unknown {
       const r: unknown = (f as (...a: unknown[]) => unknown).apply(this, args);
-      if (recording() && typeof r === 'object' && r !== null) {
+      if (left > 0 && recording() && typeof r === 'object' && r !== null) {
+        left--;
         const site = programFrame(new Error().stack ?? '');
         const loc = site ? locateCall(source, evaluated(), name, site.line, site.column) : null;
         if (loc) annotate(r, { source: loc });
@@ -142,6 +146,9 @@ export function recordingCore<T extends object>(core: T, source: string, evaluat
   }
   return out as T;
 }
+
+/** Most call sites recorded per program. */
+export const MAX_RECORDED = 2000;
 
 /** Most blocks and rows sent to the editor. */
 export const MAX_BLOCKS = 600;
