@@ -79,6 +79,9 @@ const helpPanel = el(
       ['Ctrl/Cmd + Shift + Space', 'Parameter help (in a call)'],
       ['F12 / Ctrl/Cmd + click', 'Go to definition (Escape: back)'],
       ['Ctrl/Cmd + Shift + M', 'Problems and their quick fixes'],
+      ['Ctrl/Cmd + S', 'Save a shared program as your own'],
+      ['Escape', 'Leave the full-size canvas'],
+      ['Arrows on a pane bar', 'Resize the panes (Shift: faster)'],
     ].map(([k, v]) => el('tr', {}, el('td', {}, el('kbd', {}, k as string)), el('td', {}, v as string))),
   ),
   el(
