@@ -37,7 +37,7 @@ import { linearForm, type ActionStream, type Binding, type Easing, type Fill, ty
 import { Matrix4, Quaternion, Vector3, type BufferAttribute, type InstancedMesh, type InterleavedBufferAttribute } from 'three';
 import { checkStream, show } from './errors.js';
 
-/** Timing of one item or instance (as {@link @kinema/core!BindingOptions | BindingOptions} of `Timeline.add`). */
+/** Timing of one item or instance (as `BindingOptions` from `@kinema/core` of `Timeline.add`). */
 export interface ItemTiming {
   /** Seconds at which the item starts (default 0). */
   readonly start?: number;
