@@ -122,6 +122,8 @@ export function installLayout(parts: LayoutParts): Layout {
       w = side.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
       h = phoneQuery.matches ? Infinity : sizes.canvas;
     }
+    // A pane not laid out (or hidden, as on a phone's Code tab) keeps the scale it had.
+    if (!(w > 0) || !(h > 0)) return;
     scale = Math.max(0.1, Math.min(w / CANVAS_WIDTH, h / CANVAS_HEIGHT));
     // Whole CSS pixels in both directions (a multiple of 8 × 5), so the scaled iframe fills its box exactly.
     const cw = Math.max(8, Math.floor((CANVAS_WIDTH * scale) / 8) * 8);
@@ -129,6 +131,8 @@ export function installLayout(parts: LayoutParts): Layout {
     runnerBox.style.width = `${cw}px`;
     runnerBox.style.height = `${ch}px`;
     runnerBox.style.setProperty('--canvas-scale', String(cw / CANVAS_WIDTH));
+    // At scale 1 the iframe has no transform at all (no extra compositing of the runner's canvas).
+    runnerBox.classList.toggle('kin-scaled', cw !== CANVAS_WIDTH);
     side.style.setProperty('--canvas-w', `${cw}px`);
     document.documentElement.dataset['canvasScale'] = (cw / CANVAS_WIDTH).toFixed(4);
   }
