@@ -256,11 +256,13 @@ describe('timeline panel', () => {
     expect(kinds).toEqual([['v', 'moving'], ['palette', 'none']]);
     const plotPixels = (name: string): Promise<string> =>
       page.$eval(`[data-testid="plot"][data-name="${name}"] canvas`, (c) => (c as HTMLCanvasElement).toDataURL());
-    const at2 = await frameX(page, 2, 600);
+    // Frames shown: the window of this infinite run (as the previous test may have set it).
+    const shown = Number(await page.$eval('[data-testid="timeline"]', (e) => (e as HTMLElement).dataset.shown));
+    const at2 = await frameX(page, 2, shown);
     await page.mouse.click(at2.x, at2.y);
     await waitFrame(page, 2);
     const [v2, p2] = [await plotPixels('v'), await plotPixels('palette')];
-    const at7 = await frameX(page, 7, 600);
+    const at7 = await frameX(page, 7, shown);
     await page.mouse.click(at7.x, at7.y);
     await waitFrame(page, 7);
     await page.waitForFunction(
