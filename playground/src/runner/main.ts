@@ -15,6 +15,7 @@ import type { FrameTime, Player, Stage } from '@kinema/webgl';
 import * as THREE from 'three';
 import * as teapot from 'three/addons/geometries/TeapotGeometry.js';
 import { exampleBySlug } from '../shared/examples.js';
+import { decodeSharedProgram } from '../shared/share-code.js';
 import { LIMITS, TAG, isProtocolMessage, type FromRunnerBody, type LoadCommand, type LoadStep, type PlotData, type ProgramError, type ToRunner, type TransportState } from '../shared/protocol.js';
 import { ProgramFailure, evaluate, messageOf, setLoopLimit, toProgramError, transpile } from './evaluate.js';
 import { beginExport, dropExport, endExport, exportFrame, showAtSize } from './export-frames.js';
@@ -30,6 +31,25 @@ export const WIDTH = 640;
 export const HEIGHT = 400;
 
 const embedded = window.parent !== window;
+const urlParams = new URLSearchParams(location.search);
+const urlHash = new URLSearchParams(location.hash.slice(1));
+/**
+ * A runner given its program in its URL (`?example=<slug>` or a share link's `#code=…`) plays it
+ * on its own, framed or not (embedding); only a framed runner without one waits for the editor.
+ */
+const standalone = !embedded || urlParams.has('example') || urlHash.has('code');
+/**
+ * A standalone runner fits its canvas to the window (drawing buffer included): framed (an embed),
+ * or top-level without `frame=` (a page to watch), or with `fit=1`. Top-level with `frame=<k>` it
+ * keeps the deterministic 640 × 400 of screenshots; `fit=0` keeps that size anywhere, and
+ * `width=`/`height=` (a frame drawn at an export's size) turn fitting off.
+ */
+const fitParam = urlParams.get('fit');
+const fitBuffer =
+  standalone && fitParam !== '0' && !urlParams.has('width') && !urlParams.has('height') && (fitParam === '1' || embedded || !(urlParams.has('frame') || urlHash.has('frame')));
+let stageWidth = fitBuffer ? Math.max(1, window.innerWidth) : WIDTH;
+let stageHeight = fitBuffer ? Math.max(1, window.innerHeight) : HEIGHT;
+if (fitBuffer) document.documentElement.classList.add('fit');
 const stageEl = document.getElementById('stage') as HTMLDivElement;
 
 /** The channel to the editor, handed over once by its `connect` message. */
@@ -264,7 +284,7 @@ function afterTwoFrames(fn: () => void): void {
 
 function fail(id: number, error: ProgramError, output: readonly string[]): void {
   post({ type: 'loaded', id, ok: false, error: clipError(error), output: clipLines(output) });
-  if (!embedded) showFatal(`${error.line !== null ? `line ${error.line}: ` : ''}${error.message}`);
+  if (standalone) showFatal(`${error.line !== null ? `line ${error.line}: ` : ''}${error.message}`);
 }
 
 function showFatal(text: string): void {
@@ -374,11 +394,11 @@ function load(cmd: LoadCommand): boolean {
     }
     step('stage');
     const canvas = document.createElement('canvas');
-    canvas.width = WIDTH;
-    canvas.height = HEIGHT;
+    canvas.width = stageWidth;
+    canvas.height = stageHeight;
     stage = webgl.createStage(canvas, {
-      width: WIDTH,
-      height: HEIGHT,
+      width: stageWidth,
+      height: stageHeight,
       pixelRatio: 1,
       // reducedMotion: false: the editor's transport is user-initiated motion, and `frame=k` must
       // show frame k (the stage's default would honour prefers-reduced-motion by showing the end).
@@ -671,7 +691,7 @@ function onCommand(e: MessageEvent<unknown>): void {
   }
 }
 
-if (embedded) {
+if (!standalone) {
   // The editor hands over the channel once, after this page loaded and before any program ran.
   const connect = (e: MessageEvent<unknown>): void => {
     const p = e.ports[0];
@@ -685,16 +705,46 @@ if (embedded) {
   };
   window.addEventListener('message', connect);
 } else {
-  // Standalone: runner.html?example=<slug>&frame=<k>[&play=1].
-  const params = new URLSearchParams(location.search);
-  const slug = params.get('example') ?? 'simple';
-  const frame = Number(params.get('frame') ?? '0');
-  const example = exampleBySlug(slug);
-  if (!example) showFatal(`No example '${slug}'.`);
-  else if (load({ type: 'load', id: 1, source: example.source, frame: Number.isFinite(frame) ? frame : 0, playing: params.get('play') === '1', speed: 1, repeat: true, loopLimitMs: 0 }) && live) {
-    // &width=<w>&height=<h>: the frame drawn at that size exactly as an export draws it.
-    const w = Math.floor(Number(params.get('width') ?? WIDTH));
-    const h = Math.floor(Number(params.get('height') ?? HEIGHT));
-    if (w >= 1 && h >= 1 && w <= LIMITS.exportSide && h <= LIMITS.exportSide && (w !== WIDTH || h !== HEIGHT)) showAtSize(live, Number.isFinite(frame) ? Math.max(0, Math.floor(frame)) : 0, w, h);
+  // Standalone: runner.html?example=<slug>[&frame=<k>][&play=0|1], or a share link's program,
+  // runner.html#code=<lz-string>[&frame=<k>]. Plays unless a frame is given (then paused there).
+  const frameText = urlHash.get('frame') ?? urlParams.get('frame');
+  const frame = Number(frameText ?? '0');
+  const play = urlParams.get('play');
+  const playing = play === null ? frameText === null : play === '1';
+  const start = (source: string): void => {
+    if (load({ type: 'load', id: 1, source, frame: Number.isFinite(frame) ? frame : 0, playing, speed: 1, repeat: true, loopLimitMs: 0 }) && live) {
+      // &width=<w>&height=<h>: the frame drawn at that size exactly as an export draws it.
+      const w = Math.floor(Number(urlParams.get('width') ?? WIDTH));
+      const h = Math.floor(Number(urlParams.get('height') ?? HEIGHT));
+      if (w >= 1 && h >= 1 && w <= LIMITS.exportSide && h <= LIMITS.exportSide && (w !== WIDTH || h !== HEIGHT)) showAtSize(live, Number.isFinite(frame) ? Math.max(0, Math.floor(frame)) : 0, w, h);
+    }
+  };
+  const code = urlHash.get('code');
+  if (code !== null) {
+    // Bounded like the editor's: a link of a few kilobytes must not expand to megabytes.
+    const decoded = decodeSharedProgram(code);
+    if (decoded.ok) start(decoded.source);
+    else showFatal(decoded.reason);
+  } else {
+    const slug = urlParams.get('example') ?? 'simple';
+    const example = exampleBySlug(slug);
+    if (!example) showFatal(`No example '${slug}'.`);
+    else start(example.source);
   }
+  if (fitBuffer) window.addEventListener('resize', fitToWindow);
+}
+
+/** Resizes the live stage's drawing buffer (and a perspective camera's aspect) to the window. */
+function fitToWindow(): void {
+  stageWidth = Math.max(1, window.innerWidth);
+  stageHeight = Math.max(1, window.innerHeight);
+  const l = live;
+  if (!l) return;
+  l.stage.renderer.setSize(stageWidth, stageHeight, false);
+  const camera = (window as { __kinemaRunner?: { camera?: THREE.Camera } }).__kinemaRunner?.camera;
+  if (camera instanceof THREE.PerspectiveCamera) {
+    camera.aspect = stageWidth / stageHeight;
+    camera.updateProjectionMatrix();
+  }
+  l.stage.render();
 }

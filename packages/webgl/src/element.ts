@@ -1,0 +1,22 @@
+/**
+ * `@kinema/webgl/element`: importing this module defines `<kinema-player>` (when there is a
+ * `customElements` registry: in Node it defines nothing and only re-exports). Everything else is
+ * {@link defineKinemaPlayer}, {@link mountPlayer} and their types, also exported by
+ * `@kinema/webgl` itself without the side effect.
+ * @example
+ * import '@kinema/webgl/element'; // <kinema-player src="./spin.js" autoplay loop controls></kinema-player>
+ * @module
+ */
+import { defineKinemaPlayer } from './player-element.js';
+
+export {
+  defineKinemaPlayer,
+  mountPlayer,
+  type KinemaProgram,
+  type KinemaProgramModule,
+  type MountPlayerOptions,
+  type KinemaPlayerElement,
+  type KinemaPlayerConstructor,
+} from './player-element.js';
+
+if (typeof customElements !== 'undefined' && typeof HTMLElement !== 'undefined') defineKinemaPlayer();
