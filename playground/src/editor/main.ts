@@ -8,6 +8,7 @@ import LZString from 'lz-string';
 import type { Example } from '../shared/examples.js';
 import type { FromRunner, PlotData, ProgramError, TransportState } from '../shared/protocol.js';
 import { decodeSharedProgram } from '../shared/share-code.js';
+import { embedSnippet } from './embed-snippet.js';
 import { createEditor } from './editor.js';
 import { createExportDialog } from './export-dialog.js';
 import { PlotPanel } from './plots.js';
@@ -53,6 +54,7 @@ const runBtn = el('button', { 'data-testid': 'run', title: 'Run (Ctrl/Cmd+Enter)
 const autorun = el('input', { type: 'checkbox', 'data-testid': 'autorun', id: 'autorun' });
 autorun.checked = readStorage('kinema:autorun') !== 'false';
 const shareBtn = el('button', { 'data-testid': 'share', title: 'Copy a link with this program and frame' }, 'Share');
+const embedBtn = el('button', { 'data-testid': 'embed', title: 'Copy an <iframe> snippet that plays this program on any page' }, 'Embed');
 const resetBtn = el('button', { 'data-testid': 'reset', title: 'Discard your edits of this example' }, 'Reset');
 const exportBtn = el('button', { 'data-testid': 'export-png', title: 'Save the current frame as PNG' }, 'Export PNG');
 const helpBtn = el('button', { 'data-testid': 'help', 'aria-expanded': 'false', title: 'Keyboard shortcuts' }, '?');
@@ -112,6 +114,7 @@ const header = el(
   toast,
   shareField,
   shareBtn,
+  embedBtn,
   resetBtn,
   exportBtn,
   el('a', { href: './docs/', target: '_blank', rel: 'noopener', class: 'docs-link', 'data-testid': 'docs-link', title: 'API reference, guide and recipes' }, 'Docs'),
@@ -678,6 +681,19 @@ shareBtn.addEventListener('click', async () => {
     showToast('Link copied');
   } catch {
     showToast('Link in the address bar');
+  }
+});
+
+embedBtn.addEventListener('click', async () => {
+  const snippet = embedSnippet(location.href, LZString.compressToEncodedURIComponent(editor.source()), { title: current ? `Kinema: ${current.title}` : 'Kinema program' });
+  shareField.value = snippet;
+  shareField.hidden = false;
+  shareField.select();
+  try {
+    await navigator.clipboard.writeText(snippet);
+    showToast('Embed snippet copied');
+  } catch {
+    showToast('Embed snippet in the field');
   }
 });
 
