@@ -37,7 +37,7 @@
  * `error`.
  * @module
  */
-import type { RunHandle } from '@kinema/core';
+import { reducedMotionFrames, type Action, type Frames, type RunHandle } from '@kinema/core';
 import type { FrameTime, Player, Stage } from './types.js';
 import { show } from './errors.js';
 import { createStage } from './stage.js';
@@ -101,6 +101,8 @@ export interface KinemaPlayerConstructor {
   readonly observedAttributes: readonly string[];
 }
 
+/** Where core's `onReducedMotion` keeps a stream's reduced form on its frames (`Symbol.for`, so shared). */
+const REDUCED_KEY = Symbol.for('kinema.reducedMotion');
 const DEFAULT_WIDTH = 640;
 const DEFAULT_HEIGHT = 400;
 const SLUG = /^[A-Za-z0-9][A-Za-z0-9_-]*$/;
@@ -482,21 +484,27 @@ function makeClass(): KinemaPlayerConstructor {
         this.#mounted?.player?.pause();
         this.#fail(new Error(`<kinema-player>: a frame of the program threw: ${asError(e).message}`, { cause: e }));
       };
+      const guarded = (actions: Frames<Action>): Frames<Action> => ({
+        length: actions.length,
+        at(i) {
+          const action = actions.at(i);
+          return () => {
+            try {
+              action();
+            } catch (e) {
+              guard(e);
+            }
+          };
+        },
+      });
       const time: FrameTime = {
         start(actions) {
-          return stage.time.start({
-            length: actions.length,
-            at(i) {
-              const action = actions.at(i);
-              return () => {
-                try {
-                  action();
-                } catch (e) {
-                  guard(e);
-                }
-              };
-            },
-          });
+          const frames = guarded(actions);
+          // The stream's own reduced form (core's onReducedMotion) travels on its frames under
+          // core's registry key; the guarded frames carry it on, guarded too.
+          const own = reducedMotionFrames(actions);
+          if (own) Object.defineProperty(frames, REDUCED_KEY, { value: () => guarded(own) });
+          return stage.time.start(frames);
         },
       };
       return new Proxy(stage, { get: (target, key) => (key === 'time' ? time : Reflect.get(target, key)) });
