@@ -14,10 +14,10 @@ import * as webgl from '@kinema/webgl';
 const src = fileURLToPath(new URL('../../../packages/webgl/src/', import.meta.url));
 
 describe('@kinema/webgl/element in Node', () => {
-  it('imports without defining anything, and re-exports what @kinema/webgl exports', () => {
+  it('imports without defining anything; the main entry does not carry the element', () => {
     expect(typeof (globalThis as { customElements?: unknown }).customElements).toBe('undefined');
-    expect(element.defineKinemaPlayer).toBe(webgl.defineKinemaPlayer);
-    expect(element.mountPlayer).toBe(webgl.mountPlayer);
+    expect(Object.keys(element).sort()).toEqual(['defineKinemaPlayer', 'mountPlayer']);
+    expect('mountPlayer' in webgl || 'defineKinemaPlayer' in webgl).toBe(false);
   });
 
   it('defineKinemaPlayer and mountPlayer fail with their name and the value', () => {
