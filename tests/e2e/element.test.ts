@@ -219,7 +219,7 @@ describe('the guide (docs/guide/embedding.md), run verbatim', () => {
     writeFileSync(join(app, 'all.js'), "import * as core from '@kinema/core';\nimport * as webgl from '@kinema/webgl';\nimport * as element from '@kinema/webgl/element';\nimport * as THREE from 'three';\nwindow.__entries = [Object.keys(core).length, Object.keys(webgl).length, Object.keys(element).length, THREE.REVISION];\n");
     writeFileSync(join(app, 'main.js'), `${snippet('vite-app/main.js')}import './all.js';\n`);
     const outDir = join(app, 'dist');
-    await build({ root: app, configFile: false, logLevel: 'warn', base: '/', build: { outDir, emptyOutDir: true, rolldownOptions: { checks: { bundlerTimings: false } } } });
+    await build({ root: app, configFile: false, logLevel: 'warn', base: '/', build: { outDir, emptyOutDir: true, chunkSizeWarningLimit: 4000, rolldownOptions: { checks: { bundlerTimings: false } } } });
     const js = readdirSync(join(outDir, 'assets')).filter((f) => f.endsWith('.js'));
     const text = js.map((f) => readFileSync(join(outDir, 'assets', f), 'utf8')).join('\n');
     // three.js's core module holds the warning once per copy bundled.
