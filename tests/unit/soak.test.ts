@@ -3,7 +3,7 @@
  * 2 × 10^5 frames per path, in a child `node --expose-gc` (vitest's workers have no `global.gc`).
  * The retained heap, sampled after forced full collections, must be flat: a least-squares slope of
  * at most `SLOPE_BOUND` (10^5 bytes per 10^5 frames, 1 byte per frame) on the generic path, the
- * fast paths (`sampleInto`, `createTimeline`) and the webgl `Player` on a fake clock. A leak of one
+ * fast paths (`sampleInto`, `createTimeline`, struct and combinator kernels, one-value applications) and the webgl `Player` on a fake clock. A leak of one
  * small object per frame retains at least 16 bytes per frame; the `leak` control path does exactly
  * that and must exceed the bound, so the measurement is shown to be able to fail.
  */
@@ -29,7 +29,7 @@ test('heap slope per 10^5 frames is flat on every path; a one-object-per-frame l
   const report = JSON.parse(r.stdout) as Report;
   expect(report.bound).toBe(100_000);
   const slopes = Object.fromEntries(report.results.map((x) => [x.path, Math.round(x.slope)]));
-  expect(Object.keys(slopes)).toEqual(['generic', 'sampleInto', 'timeline', 'player', 'leak']);
+  expect(Object.keys(slopes)).toEqual(['generic', 'sampleInto', 'timeline', 'player', 'structs', 'oneValue', 'scene', 'leak']);
   for (const x of report.results) {
     expect(x.frames).toBe(200_000);
     expect(x.samples.length).toBe(10);
