@@ -145,7 +145,9 @@ export async function measure(w: Workload, rounds: number, warmup: number, log: 
   for (const v of w.variants) {
     const h = await heapOf(v);
     const ms = h.ns / 1e6;
-    if (ms > SLOW_MS) {
+    // The reference loops are never slow: every round needs them (on a loaded machine a hand
+    // loop's first, unoptimised run can pass SLOW_MS).
+    if (ms > SLOW_MS && v.kind !== 'hand' && v.name !== w.ratioTo) {
       // Slow variants allocate per sample anyway: their first run's heap growth is reported.
       slow.add(v.name);
       heap.set(v.name, h);
