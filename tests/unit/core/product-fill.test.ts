@@ -17,6 +17,7 @@ import {
   linear,
   numberInterp,
   byteInterp,
+  oklabInterp,
   oklabInterpWith,
   oklchInterp,
   quatSlerp,
@@ -63,6 +64,7 @@ const flatLeaves: Spec[] = [
 ];
 const kernelLeaves: Spec[] = [
   leaf('quatSlerp', quatSlerp as unknown as Interp<unknown>, unitQuat, false),
+  leaf('oklab', oklabInterp as unknown as Interp<unknown>, rgba, false),
   leaf('oklabWith', oklabInterpWith() as unknown as Interp<unknown>, rgba, false),
   leaf('oklch', oklchInterp() as unknown as Interp<unknown>, rgba, false),
   leaf('byteColor', color4Interp(byteInterp) as unknown as Interp<unknown>, byteColor, false),

@@ -429,8 +429,8 @@ export function tupleInterp<const D extends readonly AnyInterp[]>(
  * Kernels: over flat fields a flat layout, the fields' components concatenated in
  * `Object.keys(dicts)` order (`{ pos: vec3Interp, scale: numberInterp }` is `[x, y, z, scale]`),
  * nested structs and tuples nesting the same way, so every generator gets a kernel; over flat
- * and kernel fields (`quatSlerp`, byte colours) a `linear` kernel (`prepareFill`); a field
- * with neither (`oklabInterp`, `integerInterp`, a user's) leaves the struct on the generic path.
+ * and kernel fields (`quatSlerp`, `oklabInterp`, byte colours) a `linear` kernel (`prepareFill`); a field
+ * with neither (`integerInterp`, `smoothInterp`, a user's) leaves the struct on the generic path.
  * @example
  * const I = structInterp({ pos: vec3Interp, alpha: numberInterp }); // an Interp<{ pos: Vec3; alpha: number }>
  * I.interp(0.5, { pos: [0, 0, 0], alpha: 0 }, { pos: [2, 2, 2], alpha: 1 }); // { pos: [1, 1, 1], alpha: 0.5 }
