@@ -7,6 +7,7 @@
  *
  * Usage: `node playground/scripts/types-ready.mjs [--warm] [--runs N]`
  */
+import { basename, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createServer } from 'vite';
 import puppeteer from 'puppeteer';
@@ -20,6 +21,8 @@ const server = await createServer({
   root,
   configFile: fileURLToPath(new URL('../vite.config.ts', import.meta.url)),
   logLevel: 'warn',
+  // A dependency cache of its own, so a cold measurement does not clear the dev server's.
+  cacheDir: resolve(root, 'node_modules', `.vite-types-ready-${basename(resolve(root, '..'))}`),
   optimizeDeps: warm ? {} : { force: true },
   server: { host: '127.0.0.1', port: 0 },
 });

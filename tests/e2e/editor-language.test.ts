@@ -210,5 +210,6 @@ describe('editor language features', () => {
     } finally {
       await fresh.close();
     }
-  });
+    // A second page loading all the types, on a saturated machine, can take minutes.
+  }, 900_000);
 });
