@@ -35,11 +35,19 @@ function reader(x: Stream<unknown>): Kernel | undefined {
   return (base, out, offset, stride) => f(base instanceof Float64Array ? Array.from(base) : base, out, offset, stride);
 }
 
-/** A scratch `Float64Array` of exactly `n` values, reused while `n` stays the same. */
+/**
+ * A scratch `Float64Array` of exactly `n` values, reused while `n` is one of the last two lengths
+ * asked for (a kernel shared by both halves of a `rock` or `seq` alternates two lengths).
+ */
 class Scratch {
   a = new Float64Array(0);
+  b = new Float64Array(0);
   of(n: number): Float64Array {
-    if (this.a.length !== n) this.a = new Float64Array(n);
+    if (this.a.length === n) return this.a;
+    if (this.b.length !== n) this.b = new Float64Array(n);
+    const t = this.a;
+    this.a = this.b;
+    this.b = t;
     return this.a;
   }
 }
