@@ -10,7 +10,8 @@
  * size and duration (parsed by mediabunny's `Input` in a page) are right and one decoded frame
  * (`CanvasSink`, WebCodecs) is within a mean absolute difference of {@link VIDEO_MAD} of the
  * deterministic frame; after an export the runner is back at its frame, play state and size;
- * Cancel mid-export downloads nothing and leaves the runner usable.
+ * Cancel mid-export downloads nothing and leaves the runner usable; a runner replaced mid-export
+ * (a program that navigates its frame) ends the export with a message and no download.
  */
 import { mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
@@ -35,11 +36,11 @@ const H = 100;
 const CHECK = 3;
 /**
  * Largest mean absolute difference (0–255, over R, G and B of every pixel) between a decoded video
- * frame and the exact frame: lossy 4:2:0 coding of thin coloured curves at this size measures
- * 2–5; a wrong frame of this clip (the curve one step further along) or a shifted image measures
- * well above 8.
+ * frame and the exact frame. Lossy 4:2:0 coding of this clip at 160 × 100 measured 0.82 (VP9) and
+ * 0.72 (H.264) in Debian Chromium 156 on SwiftShader; the bound leaves room for other encoders. The
+ * test also requires the frame two steps on to be further away than the frame asked for.
  */
-const VIDEO_MAD = 8;
+const VIDEO_MAD = 4;
 
 let browser: Browser;
 let page: Page;
@@ -218,6 +219,53 @@ function meanAbsDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {
   return sum / n;
 }
 
+/** Replaces the editor's whole document, as a paste does. */
+async function pasteProgram(source: string): Promise<void> {
+  await page.click('[data-testid="editor"] .cm-content');
+  await page.keyboard.down('Control');
+  await page.keyboard.press('KeyA');
+  await page.keyboard.up('Control');
+  await page.$eval(
+    '[data-testid="editor"] .cm-content',
+    (el, text) => {
+      const data = new DataTransfer();
+      data.setData('text/plain', text);
+      el.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
+    },
+    source,
+  );
+}
+
+/** A program whose frames from 3 on reload the runner's frame (a navigation, so the runner is replaced). */
+const NAVIGATES_AT_3 = `import { baseWith, linear, map, numberInterp, run, withTime } from '@kinema/core';
+import type { Stage } from '@kinema/webgl';
+import * as THREE from 'three';
+
+export default function (stage: Stage) {
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0x223344);
+  const camera = new THREE.OrthographicCamera(-2, 2, 1.25, -1.25, 0.1, 10);
+  camera.position.z = 5;
+  stage.show(scene, camera);
+  const k = linear(numberInterp, 0, 10);
+  return run(withTime(map(k, (v) => () => { if (v >= 3) location.reload(); }), stage.time), baseWith(10));
+}`;
+
+/** Counts download links clicked in the page from now on (the editor's only way to start a download). */
+async function countDownloadClicks(): Promise<void> {
+  await page.evaluate(() => {
+    const w = window as unknown as { __downloadClicks: number; __clickHooked?: boolean };
+    w.__downloadClicks = 0;
+    if (w.__clickHooked) return;
+    w.__clickHooked = true;
+    const click = HTMLAnchorElement.prototype.click;
+    HTMLAnchorElement.prototype.click = function (this: HTMLAnchorElement) {
+      if (this.hasAttribute('download')) w.__downloadClicks++;
+      click.call(this);
+    };
+  });
+}
+
 describe('export', () => {
   it('exports a clip as a zip of PNGs: the frame count and size, one frame equal to the deterministic URL, the runner restored', async () => {
     await gotoReady(page, `${base}index.html?example=${SLUG}&frame=4`);
@@ -270,6 +318,7 @@ describe('export', () => {
       expect(facts.codec).toMatch(format === 'webm' ? /^vp(09|8)/ : /^avc1/);
       const reference = PNG.sync.read(await deterministicFrame(SLUG, FROM + CHECK));
       const mad = meanAbsDiff(facts.rgba, reference.data);
+      console.info(`${format} (${facts.codec}): mean absolute difference of output frame ${CHECK} from the exact frame: ${mad.toFixed(2)}`);
       expect(mad, `mean absolute difference ${mad.toFixed(2)}`).toBeLessThan(VIDEO_MAD);
       // A neighbouring frame is further away: the decoded frame is the one asked for.
       const neighbour = PNG.sync.read(await deterministicFrame(SLUG, FROM + CHECK + 2));
@@ -289,21 +338,15 @@ describe('export', () => {
     expect(await page.$eval('[data-testid="export-start"]', (e) => (e as HTMLButtonElement).disabled)).toBe(true);
     await fillDialog('png-zip', 0, 400, 64, 40);
     const downloadsBefore = begun.length;
-    // Counts download links clicked in the page (the editor's only way to start a download).
-    await page.evaluate(() => {
-      const w = window as unknown as { __downloadClicks: number };
-      w.__downloadClicks = 0;
-      const click = HTMLAnchorElement.prototype.click;
-      HTMLAnchorElement.prototype.click = function (this: HTMLAnchorElement) {
-        if (this.hasAttribute('download')) w.__downloadClicks++;
-        click.call(this);
-      };
-    });
+    await countDownloadClicks();
     // Cancel as soon as the second frame arrived (in the page, so no frame more is asked for first).
     await page.$eval('[data-testid="export-dialog"]', (d) => {
-      d.addEventListener('export-progress', (e) => {
-        if ((e as CustomEvent<{ done: number }>).detail.done === 2) (document.querySelector('[data-testid="export-cancel"]') as HTMLButtonElement).click();
-      });
+      const cancelAt2 = (e: Event): void => {
+        if ((e as CustomEvent<{ done: number }>).detail.done !== 2) return;
+        d.removeEventListener('export-progress', cancelAt2);
+        (document.querySelector('[data-testid="export-cancel"]') as HTMLButtonElement).click();
+      };
+      d.addEventListener('export-progress', cancelAt2);
     });
     expect(await exportAndWait()).toMatch(/^cancelled: Export cancelled; nothing was saved/);
     expect(await page.$eval('[data-testid="export-progress"]', (e) => (e as HTMLProgressElement).value)).toBe(2);
@@ -319,5 +362,23 @@ describe('export', () => {
     await page.click('[data-testid="step-forward"]');
     await page.waitForFunction(() => (window as unknown as { __kinema: { state(): EditorState } }).__kinema.state().frame === 13, { timeout: EVENT_TIMEOUT, polling: 50 });
     expect(errors).toEqual([]);
+  });
+
+  it('ends with a clear message and no download when the runner is replaced mid-export (the program navigates at frame 3)', async () => {
+    // Back to frame 0 first: the pasted program is built at the current frame.
+    await page.keyboard.press('Home');
+    await page.waitForFunction(() => (window as unknown as { __kinema: { state(): EditorState } }).__kinema.state().frame === 0, { timeout: EVENT_TIMEOUT, polling: 50 });
+    await page.evaluate(() => delete document.documentElement.dataset.ready);
+    await pasteProgram(NAVIGATES_AT_3);
+    await page.waitForFunction(() => document.documentElement.dataset.ready === 'true', { timeout: EVENT_TIMEOUT, polling: 50 });
+    expect(await state()).toMatchObject({ frame: 0, playing: false });
+    const restarts = Number(await page.evaluate(() => document.documentElement.dataset.restarts ?? '0'));
+    const downloadsBefore = begun.length;
+    await countDownloadClicks();
+    await fillDialog('png-zip', 0, 6, 64, 40);
+    expect(await exportAndWait()).toMatch(/^failed: The runner was replaced during the export \(the program navigated its frame\); nothing was saved\.$/);
+    expect(Number(await page.evaluate(() => document.documentElement.dataset.restarts))).toBeGreaterThan(restarts);
+    expect(await page.evaluate(() => (window as unknown as { __downloadClicks: number }).__downloadClicks)).toBe(0);
+    expect(begun.length).toBe(downloadsBefore);
   });
 });

@@ -18,7 +18,7 @@ import { exampleBySlug } from '../shared/examples.js';
 import { decodeSharedProgram } from '../shared/share-code.js';
 import { LIMITS, TAG, isProtocolMessage, type FromRunnerBody, type LoadCommand, type LoadStep, type PlotData, type ProgramError, type ToRunner, type TransportState } from '../shared/protocol.js';
 import { ProgramFailure, evaluate, messageOf, setLoopLimit, toProgramError, transpile } from './evaluate.js';
-import { beginExport, dropExport, endExport, exportFrame, showAtSize } from './export-frames.js';
+import { beginExport, dropExport, endExport, exportFrame, exporting, showAtSize } from './export-frames.js';
 import { recordingCore, timelineOf } from './describe.js';
 import { Overlays } from './overlays.js';
 import { samplePlot } from './plots.js';
@@ -223,7 +223,9 @@ function transportState(): TransportState {
 
 let stateScheduled = false;
 function reportState(): void {
-  if (stateScheduled) return;
+  // An export seeks frame after frame: the editor keeps the state it had (its transport, and the
+  // frame a restart would bring back) until export-end puts the program back and reports.
+  if (stateScheduled || exporting()) return;
   stateScheduled = true;
   queueMicrotask(() => {
     stateScheduled = false;
