@@ -430,12 +430,15 @@ export function pageMarkup(root: string, snippet: Snippet): string {
   return '';
 }
 
+/** The custom element's API (`@kinema/webgl/element`): it needs `customElements`, so a page. */
+const ELEMENT_EXPORTS = new Set(['defineKinemaPlayer', 'mountPlayer', 'KinemaPlayerElement']);
+
 /** Globals of a page that Node does not have. */
 const BROWSER_GLOBALS = new Set(['document', 'window', 'customElements', 'HTMLElement', 'HTMLCanvasElement', 'navigator', 'location', 'localStorage', 'matchMedia']);
 
 /**
  * Whether a snippet needs a browser page to run: it uses a page global (`document`,
- * `customElements`, …), imports `@kinema/webgl/element` (the custom element), or imports a
+ * `customElements`, …), uses or imports `@kinema/webgl/element` (the custom element), or imports a
  * sibling block that does. Those run in Chromium (`tests/e2e/docs.test.ts`, same extraction and
  * checks); every other snippet runs in Node.
  */
@@ -454,7 +457,7 @@ export function needsBrowser(snippet: Snippet, all: readonly Snippet[], seen = n
         if (sib && needsBrowser(sib, all, seen)) found = true;
       }
     }
-    if (ts.isIdentifier(n) && BROWSER_GLOBALS.has(n.text)) {
+    if (ts.isIdentifier(n) && (BROWSER_GLOBALS.has(n.text) || ELEMENT_EXPORTS.has(n.text))) {
       const p = n.parent;
       const isName = (ts.isPropertyAccessExpression(p) && p.name === n) || (ts.isPropertyAssignment(p) && p.name === n) || ts.isPropertySignature(p) || (ts.isVariableDeclaration(p) && p.name === n) || ts.isParameter(p);
       if (!isName) found = true;
