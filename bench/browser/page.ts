@@ -13,8 +13,10 @@
  *   `tl.add(linear(vec3Interp, …), color, ['r', 'g', 'b'])` for colours.
  * - GSAP 3: one paused `gsap.timeline()` of `fromTo` tweens (`ease: 'none'`, the object's own
  *   properties), `timeline.seek(t)` per frame.
- * - anime.js 4: one `createTimeline({ autoplay: false })` of `add(target, { x: [from, to], … })`
- *   (`ease: 'linear'`, default `engine.precision` of 4 decimals), `timeline.seek(ms)` per frame.
+ * - anime.js 4: one `animate(target, { x: [from, to], …, ease: 'linear', autoplay: false })` per
+ *   target (default `engine.precision` of 4 decimals), `animation.seek(ms)` on each per frame at
+ *   its local time (the frame's time minus its start)
+ *   (a `createTimeline` of 10^4 children took minutes to build here).
  * - Motion 15: one `animate(object, { x: [from, to], … }, { duration, delay, ease: 'linear' })`
  *   per object (Motion animates plain JS objects this way), paused, and per frame `controls.time = t`
  *   on each, then `processFrame()` (Motion's way to run its frame loop now, from a loop of one's
@@ -32,7 +34,7 @@
  */
 import { createTimeline, linear, quatSlerpShortest, run, vec3Interp, withTime, type Quat, type Timeline, type Vec3 } from '@kinema/core';
 import { bindAttribute, bindInstanceMatrices, frameTime, seekActions, type FrameLoop, type Player } from '@kinema/webgl';
-import { createTimeline as animeTimeline } from 'animejs';
+import { animate } from 'animejs';
 import gsap from 'gsap';
 import { animate as motionAnimate, processFrame } from 'motion';
 import { BoxGeometry, BufferAttribute, Color, InstancedMesh, MeshBasicMaterial, Object3D } from 'three';
@@ -230,17 +232,23 @@ function gsapWorkload(kind: CaseName, n: number): Workload {
 
 function animeWorkload(kind: CaseName, n: number): Workload {
   const p = initial(peerTargets(kind, n));
-  const tl = animeTimeline({ autoplay: false });
-  for (const [target, from, to, start, duration] of p.tweens) {
+  // One paused animation per target, sought each frame (a timeline of 10^4+ children takes minutes
+  // to build: its \`add\` is not linear in the children).
+  const anims = p.tweens.map(([target, from, to, start, duration]) => {
     const props: Record<string, [number, number]> = {};
     for (const key of Object.keys(to)) props[key] = [from[key] as number, to[key] as number];
-    tl.add(target, { ...props, duration: duration * 1000, ease: 'linear' }, start * 1000);
-  }
+    return animate(target, { ...props, duration: duration * 1000, ease: 'linear', autoplay: false });
+  });
+  // Each animation is sought to its own local time (its start subtracted, as a stagger's delay).
+  const starts = Float64Array.from(p.tweens, ([, , , start]) => start);
   const seek = (t: number): void => {
-    tl.seek(t * 1000);
+    for (let i = 0; i < anims.length; i++) {
+      const local = t - (starts[i] as number);
+      (anims[i] as { seek(ms: number): unknown }).seek(local > 0 ? local * 1000 : 0);
+    }
     p.write();
   };
-  return { update: (k) => seek(timeOf(k)), at: seek, values: () => valuesOf(kind, p.scene), dispose: () => void tl.pause() };
+  return { update: (k) => seek(timeOf(k)), at: seek, values: () => valuesOf(kind, p.scene), dispose: () => anims.forEach((a) => void a.pause()) };
 }
 
 function motionWorkload(kind: CaseName, n: number): Workload {
@@ -308,18 +316,28 @@ const api = {
     return worst;
   },
   /**
-   * Runs `warm` frames, then `rounds` rounds of `frames` frames; returns the script time per frame
-   * of each round in ms (one `performance.now()` pair around each round's update calls).
+   * Runs `warm` frames (or fewer, once `budgetMs` has passed), then `rounds` rounds of `frames`
+   * frames (a round ends early once it has lasted `budgetMs`); returns the script time per frame of
+   * each round in ms (one `performance.now()` pair around each round's update calls, divided by the
+   * frames the round ran). The budget keeps the slow peers at N = 10^5 to seconds, not minutes.
    */
-  time(warm: number, rounds: number, frames: number): number[] {
+  time(warm: number, rounds: number, frames: number, budgetMs: number): number[] {
     const w = current as Workload;
     let k = 0;
-    for (; k < warm; k++) w.update(k);
+    const w0 = performance.now();
+    for (; k < warm && performance.now() - w0 < budgetMs; k++) w.update(k);
     const out: number[] = [];
     for (let r = 0; r < rounds; r++) {
       const t0 = performance.now();
-      for (let f = 0; f < frames; f++, k++) w.update(k);
-      out.push((performance.now() - t0) / frames);
+      let f = 0;
+      let t1 = t0;
+      while (f < frames) {
+        w.update(k++);
+        f++;
+        t1 = performance.now();
+        if (t1 - t0 >= budgetMs) break;
+      }
+      out.push((t1 - t0) / f);
     }
     return out;
   },

@@ -59,6 +59,8 @@ const CASES: CaseName[] = (arg('--cases')?.split(',') as CaseName[] | undefined)
 const LIBS: Lib[] = (arg('--libs')?.split(',') as Lib[] | undefined) ?? ['kinema', 'gsap', 'anime', 'motion'];
 const SIZES: number[] = arg('--sizes')?.split(',').map(Number) ?? [1_000, 10_000, 100_000];
 const ROUNDS = quick ? 3 : 7;
+/** Longest warm-up and longest round of one workload (ms): a round stops after the frame that passes it. */
+const BUDGET_MS = 400;
 
 /** Frames per timed round: enough that a round of the fastest library lasts well over the timer resolution. */
 function framesPerRound(n: number): number {
@@ -163,7 +165,7 @@ async function suite(page: Page, run: number): Promise<Row[]> {
         }
         const frames = framesPerRound(n);
         const before = await heapAfterGc(page);
-        const rounds = await call(page, 'time', Math.max(2 * frames, 30), ROUNDS, frames);
+        const rounds = await call(page, 'time', Math.max(2 * frames, 30), ROUNDS, frames, BUDGET_MS);
         const after = await heapAfterGc(page);
         rows.push({ run, case: kind, n, lib, setupMs, check, rounds, perFrameMs: stats(rounds), heap: { before, after } });
         process.stderr.write(`  ${kind} N=${n} ${lib}: ${stats(rounds).median.toFixed(4)} ms/frame${check ? ` (max diff ${check.maxDiff.toExponential(1)})` : ''}\n`);
@@ -268,7 +270,7 @@ async function main(): Promise<void> {
   const t0 = Date.now();
   await bundle();
   const { server, url } = await serve();
-  const browser = await puppeteer.launch({ headless: true, args: LAUNCH_ARGS });
+  const browser = await puppeteer.launch({ headless: true, args: LAUNCH_ARGS, protocolTimeout: 0 });
   try {
     const page = await browser.newPage();
     const errors: string[] = [];

@@ -128,8 +128,10 @@ function oklabAt(t: number, a: Rgba, b: Rgba, la: readonly number[], lb: readonl
 
 /**
  * Interpolates sRGB colours `[r, g, b, a]` (0..1) through OKLab, which keeps perceived
- * lightness even (no muddy midpoints); returns sRGB. `prepare` and `prepareInto` convert the
- * endpoints once; `interpInto`/`prepareInto` allocate nothing.
+ * lightness even (no muddy midpoints); returns sRGB. `prepare`, `prepareInto` and `prepareFill`
+ * convert the endpoints once; `interpInto`/`prepareInto` and the `prepareFill` kernel (so
+ * `linear(oklabInterp, a, b)` in `sampleInto`, `createTimeline` and `@kinema/webgl`'s `bindColor`)
+ * allocate nothing, and the kernel writes exactly what `interp` returns.
  *
  * Also a vector space in OKLab (values stay sRGB `Rgba`: `add(a, b)` is the sRGB colour of
  * `OKLab(a) + OKLab(b)`, alpha added; `zero` is `[0, 0, 0, 0]`, OKLab's origin; sRGB ↔ OKLab is

@@ -25,6 +25,12 @@
  * keyed store through a variable key; where a Content-Security-Policy forbids `new Function`, the
  * same loop with keyed stores is used. Other bindings go through their kernel or `point`.
  *
+ * Allocation: a seek allocates nothing for runs, tuple kernels (named stores generated per key
+ * set) and groups, with or without easings, as long as V8 inlines the easing into the run's loop;
+ * it does for a run of many bindings, but a plan of very short runs (bindings of different key
+ * sets interleaved one by one, some eased) can leave the easing call out of line, and each such
+ * call boxes its number (16 bytes per eased binding and seek). Add bindings grouped by key set.
+ *
  * Groups: `attach(group)` adds a {@link TimelineGroup} that writes itself with a loop of its own
  * (buffer bindings write typed arrays this way); it is sought at its place in the binding order,
  * and `remove` takes it out like any binding.
