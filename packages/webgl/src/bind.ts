@@ -16,7 +16,7 @@
  * @module
  */
 import { makeStream, type Action, type ActionStream, type Fill, type Quat, type Rgba, type Stream, type Vec3 } from '@kinema/core';
-import { SRGBColorSpace, type Color, type Euler, type Object3D, type Quaternion, type Vector3 } from 'three';
+import { ColorManagement, LinearSRGBColorSpace, SRGBColorSpace, type Color, type Euler, type Object3D, type Quaternion, type Vector3 } from 'three';
 import { checkStream, show } from './errors.js';
 
 interface FlatWrite {
@@ -185,8 +185,16 @@ export function bindColor(stream: Stream<Rgba | Color>, color: Color): ActionStr
     {
       accepts: (w) => w === 3 || w === 4,
       write: (b, w) => {
-        if (w === 4) color.setRGB(b[0] as number, b[1] as number, b[2] as number, SRGBColorSpace);
-        else {
+        if (w === 4) {
+          if (ColorManagement.enabled && ColorManagement.workingColorSpace === LinearSRGBColorSpace) {
+            // setRGB(r, g, b, SRGBColorSpace) into a linear-sRGB working space, written out with
+            // three.js's own SRGBToLinear: its call chain, when not inlined, boxes each number.
+            const r = b[0] as number, g = b[1] as number, bl = b[2] as number;
+            color.r = r < 0.04045 ? r * 0.0773993808 : Math.pow(r * 0.9478672986 + 0.0521327014, 2.4);
+            color.g = g < 0.04045 ? g * 0.0773993808 : Math.pow(g * 0.9478672986 + 0.0521327014, 2.4);
+            color.b = bl < 0.04045 ? bl * 0.0773993808 : Math.pow(bl * 0.9478672986 + 0.0521327014, 2.4);
+          } else color.setRGB(b[0] as number, b[1] as number, b[2] as number, SRGBColorSpace);
+        } else {
           color.r = b[0] as number;
           color.g = b[1] as number;
           color.b = b[2] as number;

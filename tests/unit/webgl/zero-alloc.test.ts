@@ -4,7 +4,10 @@
  * young generation makes 16 bytes per frame, one boxed number, collect at least once in 10^5
  * frames), one child per path so no path's compilation or garbage lands in another's window. After
  * forced full collections it counts the garbage collections during the frames (a
- * `PerformanceObserver` on `gc` entries) and the growth of `heapUsed`.
+ * `PerformanceObserver` on `gc` entries) and the growth of `heapUsed`. A window with collections
+ * is followed by up to two more (on a loaded machine the optimising compiler can finish after the
+ * warm-up, and code not yet optimised boxes numbers); a path that allocates per frame shows
+ * collections in every window, as the control does.
  *
  * Kinema's paths must show no collection and less than one byte per frame (what remains is the
  * compiler's own code and feedback, not garbage of the frames): the buffer bindings
