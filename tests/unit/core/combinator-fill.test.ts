@@ -4,7 +4,6 @@
  * (`frames(x, b).at(i)`, nested pairs flattened), for random expressions and bases of every
  * length (0, 1, 2 included); the kernels allocate nothing once warm on a base of one length.
  */
-import { getHeapStatistics } from 'node:v8';
 import { describe, expect, test } from 'vitest';
 import fc from 'fast-check';
 import {
@@ -124,17 +123,6 @@ describe('combinator kernels equal the generic path', () => {
   });
 });
 
-describe('allocation', () => {
-  test('a warm rock(ease(bezier)) kernel on a base of the same length allocates nothing per call', () => {
-    const x = rock(ease(bezier(vec3Interp, [0, 0, 0], [1, 2, 0], [2, -1, 1], [3, 0, 0]), easings.cubicInOut));
-    const b = typedBase(baseWith(255));
-    const out = new Float32Array(3 * b.length);
-    for (let i = 0; i < 5000; i++) sampleInto(x, b, out); // warm: unoptimised code boxes doubles
-    const before = getHeapStatistics().used_heap_size;
-    for (let i = 0; i < 5000; i++) sampleInto(x, b, out);
-    const after = getHeapStatistics().used_heap_size;
-    // Anything per call (a scratch array or a view: a typed array object is at least 64 bytes)
-    // would be ≥ 320 KB over 5000 calls, unless a scavenge ran in between.
-    expect(after - before).toBeLessThan(64 * 1024);
-  });
-});
+// Allocation of a warm composed kernel is measured in a fresh `node --expose-gc` process with a
+// GC count, where the optimising compiler's state is the path's own: `composedKernel` in
+// `tests/unit/webgl/alloc-probe.ts` (run by `zero-alloc.test.ts`).

@@ -5,7 +5,7 @@
  * read before and after (no collection in between, so the difference is what the frames
  * allocated). Prints one JSON report: per path the frames, the GC count and the bytes per frame.
  *
- * Paths: the buffer bindings (`bindInstanceMatrices`, `bindAttribute` for positions and colours)
+ * Paths: a composed kernel (`sampleInto` of `rock(ease(bezier))`); the buffer bindings (`bindInstanceMatrices`, `bindAttribute` for positions and colours)
  * through `createTimeline().seek`; a timeline of scalar runs, tuple runs, kernel and eased
  * bindings; `seekActions` frames; `bindColor(linear(oklabInterp, …))`, `bindPosition`,
  * `bindQuaternion` and `bindUniform` (a `Vector3` and a `Color` uniform) frame actions played in a
@@ -19,6 +19,7 @@ import {
   baseWith,
   bezier,
   createTimeline,
+  ease,
   easings,
   frames,
   linear,
@@ -26,6 +27,9 @@ import {
   oklabInterp,
   quatSlerp,
   quatSlerpShortest,
+  rock,
+  sampleInto,
+  typedBase,
   vec3Interp,
   type Action,
   type Frames,
@@ -170,7 +174,22 @@ function leakPath(): Path {
   };
 }
 
+/** A composed kernel: `sampleInto(rock(ease(bezier(…), e)), base, out)`, 256 values per frame. */
+function composedKernelPath(): Path {
+  const x = rock(ease(bezier(vec3Interp, [0, 0, 0], [1, 2, 0], [2, -1, 1], [3, 0, 0]), easings.cubicInOut));
+  const b = typedBase(baseWith(255));
+  const out = new Float32Array(3 * b.length);
+  return {
+    name: 'composedKernel',
+    frame: (i) => {
+      sampleInto(x, b, out);
+      sink[0] += out[i % out.length] as number;
+    },
+  };
+}
+
 const all: Record<string, () => Path> = {
+  composedKernel: composedKernelPath,
   instanceMatrices: instancesPath,
   attribute: attributePath,
   colorAttribute: colorAttributePath,

@@ -44,7 +44,7 @@ function probe(path: string): Result {
   return results[0] as Result;
 }
 
-const PATHS = ['instanceMatrices', 'attribute', 'colorAttribute', 'timeline', 'seekActions', 'bindColor(oklab)', 'bindPosition', 'bindQuaternion', 'bindUniform'];
+const PATHS = ['composedKernel', 'instanceMatrices', 'attribute', 'colorAttribute', 'timeline', 'seekActions', 'bindColor(oklab)', 'bindPosition', 'bindQuaternion', 'bindUniform'];
 
 describe('per-frame paths allocate nothing over 10^5 frames', () => {
   for (const path of PATHS) {
