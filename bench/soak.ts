@@ -66,8 +66,13 @@ export const SLOPE_BOUND = 100_000;
 export interface SoakResult {
   readonly path: string;
   readonly frames: number;
-  /** Retained-heap slope: bytes per 10^5 frames (least squares over the samples after the first). */
+  /**
+   * Retained-heap slope: bytes per 10^5 frames, the median of the successive slopes over the
+   * samples after the first ({@link trend}: a one-off step is not a trend).
+   */
   readonly slope: number;
+  /** The least-squares slope over the same samples, bytes per 10^5 frames (reported beside it). */
+  readonly leastSquares: number;
   /** `[frame, heapUsed]` after forced GCs. */
   readonly samples: readonly (readonly [number, number])[];
   /** A value computed from the frames, so no path is optimised away. */
@@ -299,6 +304,25 @@ export function slope(points: readonly (readonly [number, number])[]): number {
   return den === 0 ? 0 : num / den;
 }
 
+/**
+ * The trend of y over x that one-off steps do not move: the median of the slopes between
+ * successive points. A leak grows the heap in every interval, so every successive slope shows it;
+ * a step that happens once (optimised code or a lazily built cache arriving late, as on a loaded
+ * machine) changes one slope of the run, not the median.
+ */
+export function trend(points: readonly (readonly [number, number])[]): number {
+  const slopes: number[] = [];
+  for (let i = 1; i < points.length; i++) {
+    const [x0, y0] = points[i - 1] as readonly [number, number];
+    const [x1, y1] = points[i] as readonly [number, number];
+    if (x1 !== x0) slopes.push((y1 - y0) / (x1 - x0));
+  }
+  if (slopes.length === 0) return 0;
+  slopes.sort((a, b) => a - b);
+  const m = slopes.length >> 1;
+  return slopes.length % 2 === 1 ? (slopes[m] as number) : ((slopes[m - 1] as number) + (slopes[m] as number)) / 2;
+}
+
 function heapAfterGc(gc: () => void): number {
   gc();
   gc();
@@ -329,7 +353,8 @@ export function soakPath(make: () => Path, total: number, samples: number, gc: (
   return {
     path: path.name,
     frames: total,
-    slope: slope(steady) * 1e5,
+    slope: trend(steady) * 1e5,
+    leastSquares: slope(steady) * 1e5,
     samples: points,
     checksum,
     seconds: Number(process.hrtime.bigint() - t0) / 1e9,

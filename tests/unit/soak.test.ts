@@ -1,7 +1,9 @@
 /**
  * The shortened soak: `bench/soak.ts` (what `npm run soak` runs for 10^6 frames per path) for
  * 2 × 10^5 frames per path, in a child `node --expose-gc` (vitest's workers have no `global.gc`).
- * The retained heap, sampled after forced full collections, must be flat: a least-squares slope of
+ * The retained heap, sampled after forced full collections, must be flat: a slope (the median of
+ * the slopes between successive samples, so a one-off step such as late optimised code is not a
+ * trend) of
  * at most `SLOPE_BOUND` (10^5 bytes per 10^5 frames, 1 byte per frame) on the generic path, the
  * fast paths (`sampleInto`, `createTimeline`, struct and combinator kernels, one-value applications) and the webgl `Player` on a fake clock. A leak of one
  * small object per frame retains at least 16 bytes per frame; the `leak` control path does exactly
