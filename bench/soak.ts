@@ -1,7 +1,7 @@
 /**
  * `npm run soak`: long runs. Drives 10^6 frames of a looping scene through each path and
- * measures the heap after forced full collections at regular intervals; the slope of a linear
- * regression of those samples (bytes per 10^5 frames) must be flat.
+ * measures the heap after forced full collections at regular intervals; the slope of those samples
+ * (bytes per 10^5 frames, the median of successive slopes: {@link trend}) must be flat.
  *
  * Paths:
  * - `generic`: `frames(scene, base).at(i)` of a looping composed scene (`loopDropped`, `rock`,

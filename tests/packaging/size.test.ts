@@ -10,11 +10,11 @@ import { BUDGETS, CASES, measure, readmeFirstExample } from '../../scripts/size.
 
 /** Ceilings in gzipped bytes, per case. */
 const CEILINGS: Record<keyof typeof CASES, number> = {
-  'README first example': 8_000,
+  'README first example': 7_600,
   'a tween': 6_000,
-  everything: 52_000,
-  'everything of @kinema/webgl (three external)': 24_000,
-  'everything of @kinema/webgl (three and @kinema/core external)': 12_000,
+  everything: 49_500,
+  'everything of @kinema/webgl (three external)': 25_400,
+  'everything of @kinema/webgl (three and @kinema/core external)': 13_300,
 };
 
 describe('bundle sizes (min+gzip)', () => {
