@@ -213,8 +213,8 @@ const names = arg('--paths')?.split(',') ?? Object.keys(all);
 /**
  * One measured window of `framesToRun` frames: GC count and bytes per frame. On a loaded machine
  * the optimising compiler may finish after the warm-up, and code that is not optimised yet boxes
- * numbers, so a window that shows collections is followed by up to two more (steady state is what
- * is claimed); a path that allocates per frame shows collections in every window.
+ * numbers, so a window that shows collections or a byte per frame is followed by up to two more
+ * (steady state is what is claimed); a path that allocates per frame shows it in every window.
  */
 async function window(p: Path): Promise<{ gcs: number; bytesPerFrame: number }> {
   (gc as () => void)();
@@ -240,7 +240,7 @@ async function measure(make: () => Path): Promise<{ path: string; frames: number
   runFrames(p, 0, Math.max(3 * LOOP, 60_000));
   let w = await window(p);
   let windows = 1;
-  while (w.gcs > 0 && windows < 3) {
+  while ((w.gcs > 0 || w.bytesPerFrame >= 1) && windows < 3) {
     w = await window(p);
     windows++;
   }
