@@ -10,6 +10,7 @@ import { afterAll, beforeAll, beforeEach, describe, expect, inject, it } from 'v
 import type { Browser, Frame, Page } from 'puppeteer';
 import { canvasPixels, compareImages, gotoReady, launchBrowser, openPage, OUTPUT_DIR, pngSize, EVENT_TIMEOUT } from './helpers.js';
 import { exampleSlugs } from './examples.js';
+import { pasteProgram } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
 let browser: Browser;
@@ -69,23 +70,6 @@ async function clearFlags(target: Page): Promise<void> {
 /** Waits until the last load failed (the runner reported an error). */
 async function waitLoadError(target: Page): Promise<void> {
   await target.waitForFunction(() => document.documentElement.dataset.lastLoad === 'error', { timeout: EVENT_TIMEOUT, polling: 50 });
-}
-
-/** Replaces the whole document, as a paste does (no auto-indent, no bracket closing). */
-async function pasteProgram(target: Page, source: string): Promise<void> {
-  await target.click('[data-testid="editor"] .cm-content');
-  await target.keyboard.down('Control');
-  await target.keyboard.press('KeyA');
-  await target.keyboard.up('Control');
-  await target.$eval(
-    '[data-testid="editor"] .cm-content',
-    (el, text) => {
-      const data = new DataTransfer();
-      data.setData('text/plain', text);
-      el.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
-    },
-    source,
-  );
 }
 
 /** The editor's text, from its rendered lines (the test programs are short enough to be all rendered). */

@@ -20,6 +20,7 @@ import { PNG } from 'pngjs';
 import type { Browser, CDPSession, Frame, Page } from 'puppeteer';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { canvasPixels, compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, OUTPUT_DIR } from './helpers.js';
+import { pasteProgram } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
 const staticUrl = inject('staticUrl');
@@ -219,23 +220,6 @@ function meanAbsDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {
   return sum / n;
 }
 
-/** Replaces the editor's whole document, as a paste does. */
-async function pasteProgram(source: string): Promise<void> {
-  await page.click('[data-testid="editor"] .cm-content');
-  await page.keyboard.down('Control');
-  await page.keyboard.press('KeyA');
-  await page.keyboard.up('Control');
-  await page.$eval(
-    '[data-testid="editor"] .cm-content',
-    (el, text) => {
-      const data = new DataTransfer();
-      data.setData('text/plain', text);
-      el.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
-    },
-    source,
-  );
-}
-
 /** A program whose frames from 3 on reload the runner's frame (a navigation, so the runner is replaced). */
 const NAVIGATES_AT_3 = `import { baseWith, linear, map, numberInterp, run, withTime } from '@kinema/core';
 import type { Stage } from '@kinema/webgl';
@@ -369,7 +353,7 @@ describe('export', () => {
     await page.keyboard.press('Home');
     await page.waitForFunction(() => (window as unknown as { __kinema: { state(): EditorState } }).__kinema.state().frame === 0, { timeout: EVENT_TIMEOUT, polling: 50 });
     await page.evaluate(() => delete document.documentElement.dataset.ready);
-    await pasteProgram(NAVIGATES_AT_3);
+    await pasteProgram(page, NAVIGATES_AT_3);
     await page.waitForFunction(() => document.documentElement.dataset.ready === 'true', { timeout: EVENT_TIMEOUT, polling: 50 });
     expect(await state()).toMatchObject({ frame: 0, playing: false });
     const restarts = Number(await page.evaluate(() => document.documentElement.dataset.restarts ?? '0'));

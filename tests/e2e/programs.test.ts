@@ -9,6 +9,7 @@ import LZString from 'lz-string';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Page } from 'puppeteer';
 import { EVENT_TIMEOUT, gotoReady, launchBrowser, openPage } from './helpers.js';
+import { pasteProgram } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
 let browser: Browser;
@@ -65,22 +66,6 @@ async function andDrawn(target: Page, action: () => Promise<unknown>): Promise<v
   await waitReady(target);
 }
 
-/** Replaces the whole document, as a paste does. */
-async function paste(target: Page, source: string): Promise<void> {
-  await target.click('[data-testid="editor"] .cm-content');
-  await target.keyboard.down('Control');
-  await target.keyboard.press('KeyA');
-  await target.keyboard.up('Control');
-  await target.$eval(
-    '[data-testid="editor"] .cm-content',
-    (el, text) => {
-      const data = new DataTransfer();
-      data.setData('text/plain', text);
-      el.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
-    },
-    source,
-  );
-}
 function editorText(target: Page): Promise<string> {
   return target.$$eval('[data-testid="editor"] .cm-line', (lines) => lines.map((line) => line.textContent ?? '').join('\n'));
 }
@@ -131,7 +116,7 @@ describe('programs of your own', () => {
     await waitList(page, ['*Orbit']);
     expect(new URL(page.url()).searchParams.get('program')).toMatch(/^p[a-z0-9]+$/);
     expect(await editorText(page)).toContain('export default function program');
-    await andDrawn(page, () => paste(page, A));
+    await andDrawn(page, () => pasteProgram(page, A));
     expect(await storedSource(page, 'Orbit')).toBe(A);
 
     await reload(page);
@@ -145,7 +130,7 @@ describe('programs of your own', () => {
     await page.click('[data-testid="program-rename"]');
     await rename(page, 'Comet');
     await waitList(page, ['Orbit', '*Comet']);
-    await andDrawn(page, () => paste(page, B));
+    await andDrawn(page, () => pasteProgram(page, B));
     // Renaming to a title that is taken gives a unique one.
     await page.click('[data-testid="program-rename"]');
     await rename(page, 'orbit');
@@ -183,7 +168,7 @@ describe('programs of your own', () => {
     expect(await page.$eval(simple, (el) => el.getAttribute('data-edited'))).toBeNull();
     const original = await editorText(page);
     expect(original).toContain('Simple.hs');
-    await andDrawn(page, () => paste(page, C));
+    await andDrawn(page, () => pasteProgram(page, C));
     await page.waitForSelector(`${simple}[data-edited="true"] [data-testid="edited-mark"]`, { timeout: EVENT_TIMEOUT });
     // Programs of one's own are untouched by the example's edit.
     expect(await storedSource(page, 'Orbit')).toBe(A);
@@ -223,7 +208,7 @@ describe('programs of your own', () => {
     expect(await editorText(page)).toBe(A);
     expect(await page.$eval('[data-testid="program-save"]', (el) => el.textContent)).toBe('Save');
     // Edits of the unsaved program change no saved one.
-    await andDrawn(page, () => paste(page, B));
+    await andDrawn(page, () => pasteProgram(page, B));
     expect(await storedSource(page, 'Orbit')).toBe(A);
     await page.click('[data-testid="program-save"]');
     await waitList(page, ['Orbit', 'Scratch', '*Orbit (2)']);

@@ -7,6 +7,7 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Frame, Page } from 'puppeteer';
 import { EVENT_TIMEOUT, canvasPixels, compareImages, gotoReady, launchBrowser, openPage } from './helpers.js';
+import { pasteProgram } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
 let browser: Browser;
@@ -71,19 +72,7 @@ async function waitReadyAgain(target: Page): Promise<void> {
 /** Replaces the document as a paste does, then waits for the program to draw and its timeline to arrive. */
 async function load(target: Page, source: string, blocks: number): Promise<void> {
   await clearFlags(target);
-  await target.click('[data-testid="editor"] .cm-content');
-  await target.keyboard.down('Control');
-  await target.keyboard.press('KeyA');
-  await target.keyboard.up('Control');
-  await target.$eval(
-    '[data-testid="editor"] .cm-content',
-    (el, text) => {
-      const data = new DataTransfer();
-      data.setData('text/plain', text);
-      el.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
-    },
-    source,
-  );
+  await pasteProgram(target, source);
   await waitReadyAgain(target);
   await target.waitForFunction((n: number) => document.querySelector('[data-testid="timeline"]')?.getAttribute('data-blocks') === String(n), { timeout: EVENT_TIMEOUT, polling: 50 }, blocks);
 }
