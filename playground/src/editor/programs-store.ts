@@ -271,11 +271,12 @@ export class ProgramStore {
   update(id: string, source: string): SaveResult {
     const p = this.get(id);
     if (!p) return { ok: false, reason: `No program ${id}.` };
-    if (p.source === source) return OK;
     this.replace({ ...p, source, updated: this.now() });
     let result = this.check(source);
     if (result.ok) result = this.trySet(PROGRAM_PREFIX + id, source);
-    // The index carries `updated`; a failure there loses nothing (the source is written).
+    // The index carries `updated`; a failure there loses nothing (the source is written). It is
+    // written even for an unchanged source: a program whose create failed half way is in no stored
+    // index yet, and a successful update must leave it reloadable.
     if (result.ok) this.writeIndex();
     return result;
   }
