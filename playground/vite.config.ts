@@ -14,6 +14,7 @@ import { build, defaultClientConditions, defineConfig, type Connect, type Plugin
 import { editorCsp, runnerCsp } from './csp.ts';
 import { docsSite } from './docs-plugin.ts';
 import { editorTypes } from './editor-types.ts';
+import { apiSummaryModule } from './api-summary.ts';
 import { exampleModules } from './examples-modules.ts';
 
 const root = fileURLToPath(new URL('.', import.meta.url));
@@ -138,5 +139,5 @@ export default defineConfig({
       },
     },
   },
-  plugins: [contentSecurityPolicy(), classicRunner(), docsSite(), editorTypes(resolve(root, '..')), exampleModules(root)],
+  plugins: [contentSecurityPolicy(), classicRunner(), docsSite(), editorTypes(resolve(root, '..')), exampleModules(root), apiSummaryModule(resolve(root, '..'))],
 });

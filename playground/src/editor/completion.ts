@@ -3,11 +3,18 @@
  * are not imported yet (choosing one adds the import, merged into an existing
  * `import { … } from '@kinema/core'`, in the same transaction, so one undo takes both back).
  * Each option shows its type; its info panel shows the declaration, TSDoc and the import it adds.
- * While the types load, the list says "loading types…" (Enter still inserts a newline) and is
- * replaced by the real options as soon as they are ready.
+ * While the types load, the list offers Kinema's exports from the API summary
+ * (`reference-fallback.ts`, marked "types loading"), or says "loading types…" until that has
+ * loaded (Enter still inserts a newline), and is replaced by the real options as soon as they
+ * are ready. Each item's info links to its reference entry in the docs (`doc-links.ts`).
+ *
+ * Enter accepts the item the list shows: also while the list waits for its update after a
+ * keystroke (CodeMirror then shows the previous list disabled and would insert a newline), and
+ * also in the first moments after it opened.
  * @module
  */
 import {
+  acceptCompletion,
   autocompletion,
   closeCompletion,
   completionStatus,
@@ -20,10 +27,12 @@ import {
   type CompletionResult,
   type CompletionSource,
 } from '@codemirror/autocomplete';
-import { Prec, type Extension } from '@codemirror/state';
+import { Prec, StateField, type Extension } from '@codemirror/state';
 import { EditorView, keymap, ViewPlugin } from '@codemirror/view';
 import type { CompletionDetails, CompletionOption } from './language.js';
 import { LOADING_TYPES, type LanguageClient } from './language-client.js';
+import { appendReference, referenceLink, selfLinked, loadApiIndex, resolveReference } from './doc-links.js';
+import { apiSummaryNow, entryDetail, importChanges, loadApiSummary, type ApiEntry, type ApiSummary } from './reference-fallback.js';
 
 /** The placeholder option shown while the types load. */
 const loadingOption: Completion = {
@@ -134,19 +143,135 @@ function toCompletion(client: LanguageClient, option: CompletionOption, pos: num
     const worker = await client.ready;
     const ask = { label: option.label, ...(option.source === undefined ? {} : { source: option.source }), ...(option.data === undefined ? {} : { data: option.data }) };
     const details = await worker.completionDetails({ path: client.path, pos, option: ask });
-    return details ? renderCompletionInfo(details, option) : null;
+    if (!details) return null;
+    const dom = renderCompletionInfo(details, option);
+    if (details.reference !== undefined) dom.dataset['reference'] = details.reference;
+    return dom;
+  };
+  const linkedInfo = async (): Promise<Node | null> => {
+    const dom = await info();
+    const key = option.reference;
+    if (dom instanceof HTMLElement && (dom.dataset['reference'] ?? key) !== undefined) await appendReference(dom, (dom.dataset['reference'] ?? key) as string);
+    return dom;
   };
   const c: Completion = {
     label: option.label,
     boost: Math.max(-99, -Number(option.sortText) || 0),
-    info,
+    info: linkedInfo,
     ...(type === undefined ? {} : { type }),
     ...(option.detail === undefined ? (option.module === undefined ? {} : { detail: option.module }) : { detail: option.detail }),
   };
   if (option.module !== undefined) {
     c.apply = (view, completion, from, to) => void applyAutoImport(client, view, completion, option, from, to);
   }
+  selfLinked.add(c);
   return c;
+}
+
+/** The section of the items offered from the API summary while the types load. */
+const FALLBACK_SECTION = { name: 'Kinema exports (types loading)', rank: 0 };
+
+/** Items offered from the API summary (replaced by the worker's once it is ready). */
+const fallbackItems = new WeakSet<Completion>();
+
+/** The info panel of a summary item: declaration, a "types loading" note, TSDoc, tags, the import, the link. */
+export function renderFallbackInfo(entry: ApiEntry, imported: boolean): HTMLElement {
+  const dom = renderCompletionInfo(
+    { signature: entry.signature, documentation: entry.doc, tags: entry.tags, changes: [], actions: [] },
+    { label: entry.name, kind: entry.kind, sortText: '', ...(imported ? {} : { module: entry.module }) },
+  );
+  const note = document.createElement('div');
+  note.className = 'kinema-fallback-note';
+  note.dataset['testid'] = 'fallback-note';
+  note.textContent = 'types loading — showing the reference';
+  dom.insertBefore(note, dom.children[1] ?? null);
+  void loadApiIndex().then((index) => {
+    const ref = index && resolveReference(`${entry.module}:${entry.name}`, index);
+    if (ref) dom.append(referenceLink(ref.key, ref.url));
+  });
+  return dom;
+}
+
+/** The summary's exports as completion items for `source` (an item not imported yet adds its import). */
+function fallbackOptions(summary: ApiSummary, source: string): Completion[] {
+  const out: Completion[] = [];
+  for (const entries of summary.values()) {
+    for (const entry of entries) {
+      const imported = importChanges(source, entry.name, entry.module).length === 0;
+      const type = iconType(entry.kind);
+      const c: Completion = {
+        label: entry.name,
+        detail: entryDetail(entry),
+        section: FALLBACK_SECTION,
+        info: () => renderFallbackInfo(entry, imported),
+        ...(type === undefined ? {} : { type }),
+        apply: (view, completion, from, to) => {
+          const imports = importChanges(view.state.doc.toString(), entry.name, entry.module).filter((ch) => ch.to <= from || ch.from >= to);
+          const changes = view.state.changes([...imports, { from, to, insert: entry.name }]);
+          view.dispatch({ changes, selection: { anchor: changes.mapPos(to, 1) }, userEvent: 'input.complete', annotations: pickedCompletion.of(completion), scrollIntoView: true });
+        },
+      };
+      fallbackItems.add(c);
+      selfLinked.add(c);
+      out.push(c);
+    }
+  }
+  return out;
+}
+
+/**
+ * The option of the list the user sees: the selected one, and while the list waits for its update
+ * after a keystroke (CodeMirror shows it disabled, `selectedCompletion` is `null`), the one it
+ * showed selected.
+ */
+const shownOption = StateField.define<Completion | null>({
+  create: () => null,
+  update(value, tr) {
+    const selected = selectedCompletion(tr.state);
+    if (selected) return selected;
+    return completionStatus(tr.state) === 'pending' ? value : null;
+  },
+});
+
+/** Whether `word` matches `label` as CodeMirror's filter does (its characters in order, any case). */
+function matches(label: string, word: string): boolean {
+  const l = label.toLowerCase();
+  let i = 0;
+  for (const ch of word.toLowerCase()) {
+    i = l.indexOf(ch, i);
+    if (i < 0) return false;
+    i++;
+  }
+  return true;
+}
+
+/** Accepts `completion` over the word before the cursor (as CodeMirror would with its own range). */
+function acceptShown(view: EditorView, completion: Completion): boolean {
+  const head = view.state.selection.main.head;
+  const line = view.state.doc.lineAt(head);
+  const before = /[\w$]*$/.exec(line.text.slice(0, head - line.from))?.[0] ?? '';
+  if (!matches(completion.label, before)) return false;
+  const from = head - before.length;
+  closeCompletion(view);
+  if (typeof completion.apply === 'function') completion.apply(view, completion, from, head);
+  else {
+    const insert = completion.apply ?? completion.label;
+    view.dispatch({ changes: { from, to: head, insert }, selection: { anchor: from + insert.length }, userEvent: 'input.complete', annotations: pickedCompletion.of(completion), scrollIntoView: true });
+  }
+  return true;
+}
+
+/** Enter: a newline on the placeholder, else the item shown (see the module's doc). */
+function enter(view: EditorView): boolean {
+  const selected = selectedCompletion(view.state);
+  if (selected === loadingOption) {
+    closeCompletion(view);
+    return false;
+  }
+  if (selected) return acceptCompletion(view) || acceptShown(view, selected);
+  const shown = view.state.field(shownOption, false);
+  if (shown && shown !== loadingOption && completionStatus(view.state) === 'pending') return acceptShown(view, shown);
+  return false;
 }
 
 /**
@@ -159,7 +284,12 @@ export function kinemaCompletion(client: LanguageClient, wrap: (source: Completi
     const afterDot = ctx.state.sliceDoc(ctx.pos - 1, ctx.pos) === '.';
     if (!word && !afterDot && !ctx.explicit) return null;
     const from = word?.from ?? ctx.pos;
-    if (!client.isReady()) return { from, options: [loadingOption], filter: false };
+    if (!client.isReady()) {
+      // Kinema's exports from the summary (a member after `.` needs the types).
+      const summary = apiSummaryNow();
+      if (!summary || afterDot || !word) return { from, options: [loadingOption], filter: false };
+      return { from, options: fallbackOptions(summary, ctx.state.doc.toString()), validFor: /^[\w$]*$/ };
+    }
     const worker = await client.ready;
     const list = await worker.completions({ path: client.path, pos: ctx.pos, explicit: ctx.explicit });
     if (!list || ctx.aborted) return null;
@@ -172,9 +302,14 @@ export function kinemaCompletion(client: LanguageClient, wrap: (source: Completi
   };
   const whenReady = ViewPlugin.define((view) => {
     let live = true;
+    const showing = (): boolean => completionStatus(view.state) !== null && currentCompletions(view.state).some((c) => c === loadingOption || fallbackItems.has(c));
+    void loadApiSummary().then(() => {
+      // A "loading types…" list still open becomes the summary's.
+      if (live && !client.isReady() && completionStatus(view.state) !== null && currentCompletions(view.state).includes(loadingOption)) startCompletion(view);
+    });
     void client.ready.then(() => {
-      // A "loading types…" list still open becomes the real one.
-      if (live && completionStatus(view.state) !== null && currentCompletions(view.state).includes(loadingOption)) startCompletion(view);
+      // A "loading types…" or summary list still open becomes the real one.
+      if (live && showing()) startCompletion(view);
     });
     return {
       destroy() {
@@ -186,17 +321,11 @@ export function kinemaCompletion(client: LanguageClient, wrap: (source: Completi
     // Before autocompletion's own keymap (same precedence, earlier wins), which would accept it.
     Prec.highest(
       keymap.of([
-        {
-          // Enter on the placeholder is a newline, not a completion.
-          key: 'Enter',
-          run: (view) => {
-            if (selectedCompletion(view.state) === loadingOption) closeCompletion(view);
-            return false;
-          },
-        },
+        { key: 'Enter', run: enter },
       ]),
     ),
     autocompletion({ override: [wrap(source)], icons: true }),
+    shownOption,
     whenReady,
   ];
 }

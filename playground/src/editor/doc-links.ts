@@ -3,7 +3,10 @@
  * site's entry of the symbol (`docs/`, served by `docs-plugin.ts`), through the site's
  * `api-index.json` (`"@kinema/core:linear"` → `"functions/_kinema_core.linear.html#linear"`).
  *
- * Which entry: a hover resolves through TypeScript's definition of the hovered symbol (a file of
+ * Which entry: the TypeScript worker names it when it can (`reference` of a hover or of a completion
+ * item: the declaring package and, for a member, its class or interface, e.g.
+ * `"@kinema/core:Timeline.add"`); an entry the index lacks falls back to its owner's page. Else a
+ * hover resolves through TypeScript's definition of the hovered symbol (a file of
  * `@kinema/core` or `@kinema/webgl` in the worker's virtual file system names the package), then
  * the symbol's name as the quick info shows it (`Stage.show` for a member, `linear` for an
  * export), falling back to the name of its type's declaration (a local `Stream` links to
@@ -72,6 +75,23 @@ export function hoverReference(info: Pick<HoverInfo, 'quickInfo' | 'typeDef'>, i
   return null;
 }
 
+/**
+ * The index entry of a reference key: the key itself, else (for a member the site does not list)
+ * its owner's page (`"@kinema/webgl:Player.seek"` → `"@kinema/webgl:Player"`), else `null`.
+ */
+export function resolveReference(key: string, index: ApiIndex): { key: string; url: string } | null {
+  const url = index[key];
+  if (url) return { key, url };
+  const dot = key.lastIndexOf('.');
+  const colon = key.indexOf(':');
+  if (dot > colon && colon > 0) {
+    const owner = key.slice(0, dot);
+    const ownerUrl = index[owner];
+    if (ownerUrl) return { key: owner, url: ownerUrl };
+  }
+  return null;
+}
+
 /** A "Reference" link to an index entry, opening the docs in a new tab. */
 export function referenceLink(key: string, url: string): HTMLAnchorElement {
   const a = document.createElement('a');
@@ -87,9 +107,9 @@ export function referenceLink(key: string, url: string): HTMLAnchorElement {
 }
 
 /** Appends the hovered symbol's reference link to a tooltip (when the index knows it). */
-export function appendHoverReference(dom: HTMLElement, info: HoverInfo): void {
+export function appendHoverReference(dom: HTMLElement, info: HoverInfo & { readonly reference?: string }): void {
   void loadApiIndex().then((index) => {
-    const ref = index && hoverReference(info, index);
+    const ref = index && ((info.reference === undefined ? null : resolveReference(info.reference, index)) ?? hoverReference(info, index));
     if (ref) dom.append(referenceLink(ref.key, ref.url));
   });
 }
@@ -130,20 +150,33 @@ type Info = NonNullable<Completion['info']>;
 function linkedInfo(own: Completion['info'], key: string): Info {
   return async (completion: Completion) => {
     const index = await loadApiIndex();
-    const url = index?.[key];
+    const ref = index && resolveReference(key, index);
     let base: Node | null = null;
     if (typeof own === 'string') base = document.createTextNode(own);
     else if (typeof own === 'function') {
       const r = await own(completion);
       base = r === null ? null : 'dom' in r ? r.dom : r;
     }
-    if (!url) return base;
+    if (!ref) return base;
     const box = document.createElement('div');
     box.className = 'doc-link-info';
     if (base) box.append(base);
-    box.append(referenceLink(key, url));
+    box.append(referenceLink(ref.key, ref.url));
     return box;
   };
+}
+
+/**
+ * Completions that draw their own reference link (the worker named their symbol), which
+ * {@link withReferenceLinks} leaves alone.
+ */
+export const selfLinked = new WeakSet<Completion>();
+
+/** Appends the reference link of `key` (see {@link resolveReference}) to `dom` once the index is loaded. */
+export async function appendReference(dom: HTMLElement, key: string): Promise<void> {
+  const index = await loadApiIndex();
+  const ref = index && resolveReference(key, index);
+  if (ref) dom.append(referenceLink(ref.key, ref.url));
 }
 
 /** Wraps a completion source: items of `@kinema/*` symbols get a "Reference" link in their info. */
@@ -155,6 +188,7 @@ export function withReferenceLinks(source: CompletionSource): CompletionSource {
     const text = context.state.doc.toString();
     const before = context.state.sliceDoc(Math.max(0, context.pos - 200), context.pos);
     const options = result.options.map((o) => {
+      if (selfLinked.has(o)) return o;
       const key = completionKey(o, text, before);
       return key ? { ...o, info: linkedInfo(o.info, key) } : o;
     });

@@ -3,3 +3,9 @@ declare module 'virtual:kinema-editor-types' {
   const files: Readonly<Record<string, string>>;
   export default files;
 }
+
+/** Kinema's exports with their declarations and TSDoc (`playground/api-summary.ts`). */
+declare module 'virtual:kinema-api-summary' {
+  const entries: readonly import('../../api-summary.ts').ApiEntry[];
+  export default entries;
+}

@@ -10,7 +10,7 @@ import fc from 'fast-check';
 import type { VirtualTypeScriptEnvironment } from '@typescript/vfs';
 import { editorTypeFiles } from '../../editor-types.js';
 import { environment, PROGRAM_PATH } from './ts-env.js';
-import { completionDetails, completions, definition, diagnostics, quickFixes, signatureHelp, type TextChange } from './language.js';
+import { completionDetails, completions, definition, diagnostics, quickFixes, referenceAt, signatureHelp, type TextChange } from './language.js';
 
 const repo = fileURLToPath(new URL('../../..', import.meta.url));
 let env: VirtualTypeScriptEnvironment;
@@ -144,5 +144,43 @@ describe('go to definition', () => {
     const def = definition(env, PROGRAM_PATH, code.lastIndexOf('local'));
     expect(def).toMatchObject({ file: PROGRAM_PATH, from: code.indexOf('local'), to: code.indexOf('local') + 5 });
     expect(def?.text).toBeUndefined();
+  });
+});
+
+describe('reference keys', () => {
+  it('names the package, and the owner of a member', () => {
+    const code = "import { createTimeline, linear } from '@kinema/core';\nimport type { Player } from '@kinema/webgl';\nconst tl = createTimeline();\ntl.add;\nlinear;\ndeclare const p: Player;\np.seek;\nconst local = 1;\nlocal;\n";
+    setProgram(code);
+    const at = (word: string, from = 0) => code.indexOf(word, from) + 1;
+    expect(referenceAt(env, PROGRAM_PATH, at('add'))).toBe('@kinema/core:Timeline.add');
+    expect(referenceAt(env, PROGRAM_PATH, at('linear;'))).toBe('@kinema/core:linear');
+    expect(referenceAt(env, PROGRAM_PATH, at('createTimeline()'))).toBe('@kinema/core:createTimeline');
+    expect(referenceAt(env, PROGRAM_PATH, at('seek'))).toBe('@kinema/webgl:Player.seek');
+    expect(referenceAt(env, PROGRAM_PATH, at('local;'))).toBeNull();
+  });
+
+  it('completion items carry it: members, auto-imports, and their details', () => {
+    const code = "import { createTimeline } from '@kinema/core';\nconst tl = createTimeline();\ntl.se";
+    setProgram(code);
+    const list = completions(env, PROGRAM_PATH, code.length, false);
+    expect(list?.options.find((o) => o.label === 'seek')?.reference).toBe('@kinema/core:Timeline.seek');
+    expect(completionDetails(env, PROGRAM_PATH, code.length, { label: 'seek' })?.reference).toBe('@kinema/core:Timeline.seek');
+    const code2 = 'const c = createSta';
+    setProgram(code2);
+    const option = completions(env, PROGRAM_PATH, code2.length, false)?.options.find((o) => o.label === 'createStage');
+    expect(option?.reference).toBe('@kinema/webgl:createStage');
+    expect(option && completionDetails(env, PROGRAM_PATH, code2.length, option)?.reference).toBe('@kinema/webgl:createStage');
+  });
+
+  it('property: every auto-import option of a prefix links to its own module and name', () => {
+    fc.assert(
+      fc.property(fc.constantFrom('lin', 'bas', 'seq', 'spr', 'key', 'creat', 'bind'), (prefix) => {
+        const code = `const v = ${prefix}`;
+        setProgram(code);
+        const options = completions(env, PROGRAM_PATH, code.length, false)?.options ?? [];
+        return options.filter((o) => o.module !== undefined && o.detail !== undefined).every((o) => o.reference === `${o.module}:${o.label}`);
+      }),
+      { numRuns: 7 },
+    );
   });
 });

@@ -10,7 +10,9 @@
  *   `import { … } from '<module>'` when there is one;
  * - quick fixes of an unresolved name Kinema exports include "Add import from '<module>'",
  *   whose changes make the diagnostic go away;
- * - a definition in a library file carries that file's text and the span inside it.
+ * - a definition in a library file carries that file's text and the span inside it;
+ * - a reference key (`"@kinema/core:linear"`, `"@kinema/core:Timeline.add"`) names the package
+ *   whose file declares the symbol, and, for a member of a class or interface, its owner.
  *
  * The main thread imports only the types of this module.
  * @module
@@ -41,6 +43,8 @@ export interface CompletionOption {
   /** What {@link completionDetails} needs to find the entry again. */
   readonly source?: string;
   readonly data?: ts.CompletionEntryData;
+  /** The docs' reference key of the symbol when a Kinema package declares it (see {@link referenceKey}). */
+  readonly reference?: string;
 }
 
 /** The completion options at a position. */
@@ -62,6 +66,8 @@ export interface CompletionDetails {
   readonly changes: readonly TextChange[];
   /** What the code actions say, e.g. `Add import from "@kinema/core"`. */
   readonly actions: readonly string[];
+  /** The docs' reference key of the symbol when a Kinema package declares it. */
+  readonly reference?: string;
 }
 
 /** One signature of a signature-help answer, split so the active parameter can be marked. */
@@ -210,7 +216,9 @@ export function completions(env: VirtualTypeScriptEnvironment, path: string, pos
     .slice(0, DETAIL_LIMIT);
   for (const { o, i } of ranked) {
     const details = env.languageService.getCompletionEntryDetails(path, pos, o.label, formatOptions, o.source, preferences, o.data);
-    if (details) options[i] = { ...o, detail: shortType(o.label, text(details.displayParts)) };
+    if (!details) continue;
+    const reference = o.module !== undefined ? `${o.module}:${o.label}` : entryReference(env, path, pos, o);
+    options[i] = { ...o, detail: shortType(o.label, text(details.displayParts)), ...(reference === null ? {} : { reference }) };
   }
   return { from, options, incomplete: info.isIncomplete === true || options.some((o) => o.module !== undefined) };
 }
@@ -225,12 +233,15 @@ export function completionDetails(
   const d = env.languageService.getCompletionEntryDetails(path, pos, option.label, formatOptions, option.source, preferences, option.data);
   if (!d) return null;
   const actions = d.codeActions ?? [];
+  const module = option.data?.moduleSpecifier;
+  const reference = module !== undefined && AUTO_IMPORT_MODULES.includes(module) ? `${module}:${option.label}` : entryReference(env, path, pos, option);
   return {
     signature: text(d.displayParts),
     documentation: text(d.documentation),
     tags: (d.tags ?? []).map((t) => ({ name: t.name, text: tagText(t) })),
     changes: actions.flatMap((a) => changesIn(path, a.changes)),
     actions: actions.map((a) => a.description),
+    ...(reference === null ? {} : { reference }),
   };
 }
 
@@ -303,4 +314,65 @@ export function definition(env: VirtualTypeScriptEnvironment, path: string, pos:
   const body = file?.getFullText() ?? env.sys.readFile(def.fileName);
   if (body === undefined) return null;
   return { file: def.fileName, title: titleOf(def.fileName), from, to, text: body, name: def.name };
+}
+
+/** The Kinema package a virtual file belongs to (`/node_modules/@kinema/core/src/…` → `@kinema/core`). */
+function packageOf(fileName: string): string | null {
+  const m = /\/@kinema\/(core|webgl)\//.exec(fileName);
+  return m ? `@kinema/${m[1]}` : null;
+}
+
+/** The name of a declaration's owner when it is a member of a named class or interface. */
+function ownerName(decl: ts.Declaration): string | null {
+  const parent = decl.parent as ts.Node | undefined;
+  if (parent && (ts.isClassDeclaration(parent) || ts.isInterfaceDeclaration(parent)) && parent.name) return parent.name.text;
+  return null;
+}
+
+/**
+ * The docs' reference key of a symbol: `"<package>:<name>"` for a top-level declaration of a
+ * Kinema package, `"<package>:<Owner>.<member>"` for a member of one of its classes or
+ * interfaces, `null` for anything else (the program's own names, three.js, the DOM). Aliases
+ * (imports) are followed to what they name.
+ */
+export function referenceKey(checker: ts.TypeChecker, symbol: ts.Symbol): string | null {
+  const target = symbol.flags & ts.SymbolFlags.Alias ? checker.getAliasedSymbol(symbol) : symbol;
+  const decl = target.valueDeclaration ?? target.declarations?.[0];
+  if (!decl) return null;
+  const pkg = packageOf(decl.getSourceFile().fileName);
+  if (!pkg) return null;
+  const owner = ownerName(decl);
+  const name = target.getName();
+  return owner ? `${pkg}:${owner}.${name}` : `${pkg}:${name}`;
+}
+
+function entryReference(env: VirtualTypeScriptEnvironment, path: string, pos: number, option: Pick<CompletionOption, 'label' | 'source' | 'data'>): string | null {
+  const checker = env.languageService.getProgram()?.getTypeChecker();
+  const symbol = env.languageService.getCompletionEntrySymbol(path, pos, option.label, option.source);
+  return checker && symbol ? referenceKey(checker, symbol) : null;
+}
+
+/** The innermost identifier (or private name) of `file` that contains `pos`, if any. */
+function identifierAt(file: ts.SourceFile, pos: number): ts.Node | null {
+  let found: ts.Node | null = null;
+  const visit = (node: ts.Node): void => {
+    if (pos < node.getStart(file) || pos >= node.getEnd()) return;
+    if (ts.isIdentifier(node) || ts.isPrivateIdentifier(node)) found = node;
+    node.forEachChild(visit);
+  };
+  file.forEachChild(visit);
+  return found;
+}
+
+/** The reference key (see {@link referenceKey}) of the name at `pos` of `path`, or `null`. */
+export function referenceAt(env: VirtualTypeScriptEnvironment, path: string, pos: number): string | null {
+  const program = env.languageService.getProgram();
+  const file = program?.getSourceFile(path);
+  if (!program || !file) return null;
+  const node = identifierAt(file, pos);
+  if (!node) return null;
+  const checker = program.getTypeChecker();
+  // An object literal's shorthand property names the local, not the property.
+  const symbol = ts.isShorthandPropertyAssignment(node.parent) ? checker.getShorthandAssignmentValueSymbol(node.parent) : checker.getSymbolAtLocation(node);
+  return symbol ? referenceKey(checker, symbol) : null;
 }

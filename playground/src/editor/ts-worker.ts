@@ -20,6 +20,13 @@ const env = (): VirtualTypeScriptEnvironment | undefined => base.getEnv() as Vir
 /** What the worker answers: `@valtown/codemirror-ts`'s shape plus the features of `language.ts`. */
 export const api = {
   ...base,
+  /** `@valtown/codemirror-ts`'s hover, with the docs' reference key of the hovered symbol. */
+  getHover: (a: { path: string; pos: number }) => {
+    const info = base.getHover(a);
+    const e = env();
+    const reference = info && e ? language.referenceAt(e, a.path, a.pos) : null;
+    return info && reference !== null ? { ...info, reference } : info;
+  },
   completions: (a: { path: string; pos: number; explicit: boolean }) => {
     const e = env();
     return e ? language.completions(e, a.path, a.pos, a.explicit) : null;
