@@ -15,6 +15,7 @@ import { editorCsp, runnerCsp } from './csp.ts';
 import { docsSite } from './docs-plugin.ts';
 import { editorTypes } from './editor-types.ts';
 import { apiSummaryModule } from './api-summary.ts';
+import { devStatic } from './dev-static.ts';
 import { exampleModules } from './examples-modules.ts';
 
 const root = fileURLToPath(new URL('.', import.meta.url));
@@ -139,5 +140,6 @@ export default defineConfig({
       },
     },
   },
-  plugins: [contentSecurityPolicy(), classicRunner(), docsSite(), editorTypes(resolve(root, '..')), exampleModules(root), apiSummaryModule(resolve(root, '..'))],
+  // KINEMA_DEV_STATIC=0 serves TypeScript through the dependency optimiser instead (to compare).
+  plugins: [...(process.env['KINEMA_DEV_STATIC'] === '0' ? [] : [devStatic(resolve(root, '..'))]), contentSecurityPolicy(), classicRunner(), docsSite(), editorTypes(resolve(root, '..')), exampleModules(root), apiSummaryModule(resolve(root, '..'))],
 });

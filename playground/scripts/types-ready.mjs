@@ -5,7 +5,12 @@
  * `document.documentElement.dataset.types === "ready"`, with the number of requests the page
  * and its worker made.
  *
- * Usage: `node playground/scripts/types-ready.mjs [--warm] [--runs N]`
+ * With `--verbose`: the slowest requests, and the worker's own timings (when it started, when
+ * TypeScript and its other modules had loaded and run, how long building the environment took).
+ * `KINEMA_DEV_STATIC=0` measures the dev server without `dev-static.ts` (TypeScript through the
+ * dependency optimiser), to compare.
+ *
+ * Usage: `node playground/scripts/types-ready.mjs [--warm] [--runs N] [--verbose]`
  */
 import { basename, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -49,8 +54,11 @@ try {
     const loaded = Date.now() - t0;
     await page.waitForFunction(() => document.documentElement.dataset.types === 'ready', { timeout: 600_000, polling: 50 });
     const ready = Date.now() - t0;
+    const timing = await page.waitForFunction(() => document.documentElement.dataset.typesTiming, { timeout: 600_000, polling: 50 }).then((h) => h.jsonValue());
     console.log(`run ${i + 1}: page load ${(loaded / 1000).toFixed(1)} s, types ready ${(ready / 1000).toFixed(1)} s, ${requests} page requests (worker requests not counted by puppeteer)`);
     if (process.argv.includes('--verbose')) {
+      const t = JSON.parse(timing);
+      console.log(`  worker started ${(t.workerStart / 1000).toFixed(1)} s, its modules (TypeScript) evaluated ${(t.evaluated / 1000).toFixed(1)} s, environment built in ${(t.environment / 1000).toFixed(1)} s, ready ${(t.ready / 1000).toFixed(1)} s (page clock)`);
       for (const x of slow.sort((a, b) => b.end - b.start - (a.end - a.start)).slice(0, 8)) console.log(`  ${(x.start / 1000).toFixed(1)}–${(x.end / 1000).toFixed(1)} s  ${x.url}`);
       console.log(`  last request finished at ${(Math.max(...slow.map((x) => x.end)) / 1000).toFixed(1)} s`);
     }

@@ -67,15 +67,20 @@ describe('editor language features', () => {
     expect(info).toContain('function linear');
     expect(info).toContain("Adds import { linear } from '@kinema/core'");
     expect(info.length, 'the TSDoc is shown').toBeGreaterThan(200);
+    // The auto-import item links to its reference entry.
+    await page.waitForSelector('.cm-completionInfo [data-testid="doc-link"]', { timeout: EVENT_TIMEOUT });
+    expect(await page.$eval('.cm-completionInfo [data-testid="doc-link"]', (e) => [(e as HTMLElement).dataset.key, (e as HTMLAnchorElement).href])).toEqual([
+      '@kinema/core:linear',
+      `${base}docs/functions/_kinema_core.linear.html#linear`,
+    ]);
 
     await page.keyboard.press('Enter');
     await waitText(page, "import { baseWith, linear } from '@kinema/core';\n\nexport const b = baseWith(10);\nexport const s = linear");
   });
 
-  // Skipped: in the full suite, Enter pressed right after the webgl completion shows inserts a
-  // newline instead of accepting it (the list is still pending its update); the core case above
-  // waits for the info panel first and passes. Open defect of the completion, not of the test.
-  it.skip('adds a separate import for an export of @kinema/webgl', async () => {
+  // Enter right after the item shows: also while the list waits for its update after the last
+  // keystroke (CodeMirror shows it disabled then), Enter accepts the item shown.
+  it('adds a separate import for an export of @kinema/webgl', async () => {
     const head = "import { baseWith } from '@kinema/core';\n\nexport const c = ";
     await pasteProgram(page, head);
     await waitText(page, head);
@@ -87,6 +92,35 @@ describe('editor language features', () => {
     );
     await page.keyboard.press('Enter');
     await waitText(page, "import { baseWith } from '@kinema/core';\nimport { createStage } from '@kinema/webgl';\n\nexport const c = createStage");
+  });
+
+  it('links completion items and hovers of members to their reference entries', async () => {
+    const head = "import { createTimeline } from '@kinema/core';\n\nconst tl = createTimeline();\ntl.add;\nexport const x = tl.";
+    await pasteProgram(page, head);
+    await waitText(page, head);
+    await cursorToEnd(page);
+    await page.keyboard.type('see');
+    await page.waitForFunction(
+      () => Array.from(document.querySelectorAll('.cm-tooltip-autocomplete li[aria-selected] .cm-completionLabel')).some((e) => e.textContent === 'seek'),
+      { timeout: EVENT_TIMEOUT, polling: 50 },
+    );
+    const member = await page.waitForSelector('.cm-completionInfo [data-testid="doc-link"]', { timeout: EVENT_TIMEOUT });
+    expect(await member!.evaluate((e) => [(e as HTMLElement).dataset.key, (e as HTMLAnchorElement).href])).toEqual([
+      '@kinema/core:Timeline.seek',
+      `${base}docs/interfaces/_kinema_core.Timeline.html#seek`,
+    ]);
+    await page.keyboard.press('Escape');
+    await page.waitForFunction(() => document.querySelector('.cm-tooltip-autocomplete') === null, { timeout: EVENT_TIMEOUT, polling: 50 });
+
+    const at = await wordPoint(page, 4, 'add');
+    await page.mouse.move(at.x, at.y);
+    const hover = await page.waitForSelector('.cm-tooltip-hover [data-testid="doc-link"]', { timeout: EVENT_TIMEOUT });
+    expect(await hover!.evaluate((e) => [(e as HTMLElement).dataset.key, (e as HTMLAnchorElement).href])).toEqual([
+      '@kinema/core:Timeline.add',
+      `${base}docs/interfaces/_kinema_core.Timeline.html#add`,
+    ]);
+    await page.mouse.move(5, 5);
+    await page.waitForFunction(() => document.querySelector('.cm-tooltip-hover') === null, { timeout: EVENT_TIMEOUT, polling: 50 });
   });
 
   it('shows parameter help inside a call, with the argument being typed highlighted', async () => {
@@ -168,50 +202,77 @@ describe('editor language features', () => {
     await page.waitForFunction(() => document.querySelector('[data-testid="source-view"]') === null, { timeout: EVENT_TIMEOUT, polling: 50 });
   });
 
-  // Skipped: in the full suite the deferred-types page never showed the filled-in hover within the
-  // event timeout (200 s); the loading state itself is shown. Open defect, see playground/README.
-  it.skip('says "loading types…" in hover and completion before the types are loaded, then shows the type', async () => {
+  it('answers hover and completion from the API summary before the types are loaded, then shows the type', async () => {
     const fresh = await browser.newPage();
     try {
       await fresh.setViewport({ width: 1400, height: 1000, deviceScaleFactor: 1 });
       await fresh.evaluateOnNewDocument(() => localStorage.setItem('kinema:autorun', 'false'));
       // `types=defer`: the TypeScript worker waits for `__kinema.loadTypes()`.
       await gotoReady(fresh, `${base}index.html?example=simple&frame=0&types=defer`);
-      const program = "import { linear, numberInterp } from '@kinema/core';\n\nexport const s = linear(numberInterp, 0, 1);\nexport const t = ";
+      const program = "import { linear, numberInterp } from '@kinema/core';\n\nexport const s = linear(numberInterp, 0, 1);\nexport const ratio = 2;\nexport const t = ";
       await clearFlags(fresh);
       await pasteProgram(fresh, program);
       await waitText(fresh, program);
       expect(await fresh.evaluate(() => document.documentElement.dataset.types)).toBeUndefined();
 
+      // Completion offers Kinema's exports from the summary, marked as such, with type, docs and link;
+      // choosing one adds its import.
       await cursorToEnd(fresh);
-      await fresh.keyboard.type('lin');
-      await fresh.waitForFunction(() => document.querySelector('.cm-tooltip-autocomplete .cm-completionLabel')?.textContent === 'loading types…', {
-        timeout: EVENT_TIMEOUT,
-        polling: 50,
-      });
-      await fresh.keyboard.press('Escape');
-      await fresh.waitForFunction(() => document.querySelector('.cm-tooltip-autocomplete') === null, { timeout: EVENT_TIMEOUT, polling: 50 });
+      await fresh.keyboard.type('createSta');
+      await fresh.waitForFunction(
+        () => Array.from(document.querySelectorAll('.cm-tooltip-autocomplete li[aria-selected] .cm-completionLabel')).some((e) => e.textContent === 'createStage'),
+        { timeout: EVENT_TIMEOUT, polling: 50 },
+      );
+      expect(await fresh.$eval('.cm-tooltip-autocomplete completion-section', (e) => e.textContent)).toBe('Kinema exports (types loading)');
+      expect(await fresh.$eval('.cm-tooltip-autocomplete li[aria-selected] .cm-completionDetail', (e) => e.textContent)).toBe('(canvas: HTMLCanvasElement, options?: StageOptions): Stage');
+      await fresh.waitForSelector('.cm-completionInfo [data-testid="doc-link"]', { timeout: EVENT_TIMEOUT });
+      const info = await fresh.$eval('.cm-completionInfo', (e) => ({ text: (e as HTMLElement).innerText, key: (e.querySelector('[data-testid="doc-link"]') as HTMLElement).dataset.key }));
+      expect(info.text).toContain('function createStage(canvas: HTMLCanvasElement');
+      expect(info.text).toContain('types loading — showing the reference');
+      expect(info.text).toContain("Adds import { createStage } from '@kinema/webgl'");
+      expect(info.key).toBe('@kinema/webgl:createStage');
+      await fresh.keyboard.press('Enter');
+      const withStage = program.replace("'@kinema/core';\n", "'@kinema/core';\nimport { createStage } from '@kinema/webgl';\n") + 'createStage';
+      await waitText(fresh, withStage);
+      expect(await fresh.evaluate(() => document.documentElement.dataset.types)).toBeUndefined();
 
-      const at = await wordPoint(fresh, 3, 'linear');
-      await fresh.mouse.move(at.x, at.y);
+      // Hover over an imported export shows its declaration and docs from the summary; over a
+      // local name, "loading types…".
+      const local = await wordPoint(fresh, 5, 'ratio');
+      await fresh.mouse.move(local.x, local.y);
       await fresh.waitForFunction(() => document.querySelector('.cm-tooltip-hover [data-testid="hover-loading"]')?.textContent === 'loading types…', {
         timeout: EVENT_TIMEOUT,
         polling: 50,
       });
+      await fresh.mouse.move(5, 5);
+      await fresh.waitForFunction(() => document.querySelector('.cm-tooltip-hover') === null, { timeout: EVENT_TIMEOUT, polling: 50 });
+      const at = await wordPoint(fresh, 4, 'linear');
+      await fresh.mouse.move(at.x, at.y);
+      await fresh.waitForFunction(() => /^function linear<A>\(I: Interp<A>/.test(document.querySelector('.cm-tooltip-hover [data-testid="hover-fallback"]')?.textContent ?? ''), {
+        timeout: EVENT_TIMEOUT,
+        polling: 50,
+      });
+      expect(await fresh.$eval('.cm-tooltip-hover', (e) => (e as HTMLElement).innerText)).toContain('types loading — showing the reference');
+      await fresh.waitForSelector('.cm-tooltip-hover [data-testid="hover-fallback"] [data-testid="doc-link"][data-key="@kinema/core:linear"]', { timeout: EVENT_TIMEOUT });
       await fresh.evaluate(() => (window as unknown as { __kinema: { loadTypes(): void } }).__kinema.loadTypes());
       await waitTypes(fresh);
       // The same tooltip fills in with the type (an imported name's quick info: `(alias) linear<number>(…)`).
       await fresh.waitForFunction(() => /linear<number>\(I: Interp<number>/.test(document.querySelector('.cm-tooltip-hover')?.textContent ?? ''), { timeout: EVENT_TIMEOUT, polling: 100 });
-      expect(await fresh.$('.cm-tooltip-hover [data-testid="hover-loading"]')).toBeNull();
+      expect(await fresh.$('.cm-tooltip-hover [data-testid="hover-fallback"]')).toBeNull();
+      await fresh.waitForSelector('.cm-tooltip-hover [data-testid="doc-link"][data-key="@kinema/core:linear"]', { timeout: EVENT_TIMEOUT });
 
       // Completion works from then on.
       await cursorToEnd(fresh);
-      await fresh.keyboard.type('linea');
+      await fresh.keyboard.type(' + 1;');
+      await fresh.keyboard.press('Enter');
+      await fresh.keyboard.type('export const u = linea');
       await fresh.waitForFunction(() => Array.from(document.querySelectorAll('.cm-tooltip-autocomplete .cm-completionLabel')).some((e) => e.textContent === 'linear'), {
         timeout: EVENT_TIMEOUT,
         polling: 50,
       });
       expect(await completionLabels(fresh)).not.toContain('loading types…');
+      // The worker's list: no summary section any more.
+      expect(await fresh.$$eval('.cm-tooltip-autocomplete completion-section', (els) => els.map((e) => e.textContent))).not.toContain('Kinema exports (types loading)');
     } finally {
       await fresh.close();
     }

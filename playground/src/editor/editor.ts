@@ -3,8 +3,9 @@
  * completion with auto-imports (`completion.ts`), hover (`hover.ts`), parameter help
  * (`signature.ts`), diagnostics with quick fixes (`quick-fix.ts`) and go to definition
  * (`definition.ts`); a second lint source shows the runner's errors at their line (an error
- * without a line is shown in the error panel only). The worker starts at once; until its types
- * are loaded, hover and completion say "loading types…".
+ * without a line is shown in the error panel only). The worker starts with the page
+ * (`ts-boot.ts`); until its types are loaded, hover and completion answer from the summary of
+ * Kinema's exports (`reference-fallback.ts`), else say "loading types…".
  * @module
  */
 import { basicSetup } from 'codemirror';
@@ -19,6 +20,7 @@ import * as Comlink from 'comlink';
 import type { ProgramError } from '../shared/protocol.js';
 import type { KinemaWorkerApi } from './ts-worker.js';
 import type { LanguageClient, LanguageWorker } from './language-client.js';
+import { typesWorker } from './ts-boot.js';
 import { kinemaCompletion } from './completion.js';
 import { kinemaHover } from './hover.js';
 import { kinemaSignatureHelp } from './signature.js';
@@ -134,15 +136,15 @@ function renderHover(info: HoverInfo): { dom: HTMLElement } {
 /** Makes the editor in `parent`. */
 export function createEditor(parent: HTMLElement, initial: string, callbacks: EditorCallbacks, options: EditorOptions = {}): CodeEditor {
   let typesOk = false;
-  // The worker (TypeScript and all declarations, several MB, one module) starts at once: it loads
-  // and parses on its own thread while the page and the runner start. Until its types are loaded
-  // the features say "loading types…".
+  // The worker (TypeScript and all declarations, several MB, one module) starts with the page
+  // (`ts-boot.ts`): it loads and parses on its own thread while the page and the runner start.
+  // Until its types are loaded, hover and completion answer from the API summary
+  // (`reference-fallback.ts`) or say "loading types…".
   let startWorker: () => void = () => undefined;
   const started = new Promise<LanguageWorker>((resolve) => {
     startWorker = () => {
       startWorker = () => undefined;
-      const inner = new Worker(new URL('./ts-worker.ts', import.meta.url), { type: 'module' });
-      resolve(Comlink.wrap<KinemaWorkerApi>(inner));
+      resolve(Comlink.wrap<KinemaWorkerApi>(typesWorker()));
     };
   });
   let markReady: (w: LanguageWorker) => void = () => undefined;
@@ -215,6 +217,11 @@ export function createEditor(parent: HTMLElement, initial: string, callbacks: Ed
     await sent;
     view.dispatch({ effects: relintEffect.of(null) });
     forceLinting(view);
+    // For playground/scripts/types-ready.mjs: where the time went, in ms since navigation.
+    void w.timings().then((t) => {
+      const at = (epoch: number): number => Math.round(epoch - performance.timeOrigin);
+      document.documentElement.dataset['typesTiming'] = JSON.stringify({ workerStart: at(t.workerStart), evaluated: at(t.evaluated), environment: Math.round(t.environmentMs), ready: Math.round(performance.now()) });
+    });
     document.documentElement.dataset['types'] = 'ready';
   })();
 

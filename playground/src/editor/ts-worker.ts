@@ -14,7 +14,15 @@ import files from 'virtual:kinema-editor-types';
 import * as language from './language.js';
 import { environment } from './ts-env.js';
 
-const base = createWorker(async () => environment(files));
+/** When this module ran (its imports, TypeScript among them, loaded and evaluated), epoch ms. */
+const evaluatedAt = performance.timeOrigin + performance.now();
+let environmentMs = 0;
+const base = createWorker(async () => {
+  const t0 = performance.now();
+  const e = environment(files);
+  environmentMs = performance.now() - t0;
+  return e;
+});
 const env = (): VirtualTypeScriptEnvironment | undefined => base.getEnv() as VirtualTypeScriptEnvironment | undefined;
 
 /** What the worker answers: `@valtown/codemirror-ts`'s shape plus the features of `language.ts`. */
@@ -47,6 +55,8 @@ export const api = {
     const e = env();
     return e ? language.quickFixes(e, a.path, a.from, a.to, a.code) : [];
   },
+  /** Where the start-up time went: worker start and module evaluation (epoch ms), building the environment (ms). */
+  timings: () => ({ workerStart: performance.timeOrigin, evaluated: evaluatedAt, environmentMs }),
   definition: (a: { path: string; pos: number }) => {
     const e = env();
     return e ? language.definition(e, a.path, a.pos) : null;
