@@ -85,11 +85,15 @@ describe('editor language features', () => {
     await pasteProgram(page, head);
     await waitText(page, head);
     await cursorToEnd(page);
-    await page.keyboard.type('createStag');
+    await page.keyboard.type('createSta');
     await page.waitForFunction(
       () => Array.from(document.querySelectorAll('.cm-tooltip-autocomplete li[aria-selected] .cm-completionLabel')).some((e) => e.textContent === 'createStage'),
       { timeout: EVENT_TIMEOUT, polling: 50 },
     );
+    // One more letter and Enter at once: the list re-queries the worker for `createStag` (it is
+    // incomplete), so Enter arrives while it waits, or just after it updated; either way it
+    // accepts the item shown.
+    await page.keyboard.type('g');
     await page.keyboard.press('Enter');
     await waitText(page, "import { baseWith } from '@kinema/core';\nimport { createStage } from '@kinema/webgl';\n\nexport const c = createStage");
   });
