@@ -4,7 +4,8 @@
  */
 import { describe, expect, test } from 'vitest';
 import type { Completion } from '@codemirror/autocomplete';
-import { completionKey, hoverReference, kinemaImports, packageOfFile, quickInfoName, type ApiIndex } from './doc-links.js';
+import fc from 'fast-check';
+import { completionKey, hoverReference, kinemaImports, packageOfFile, quickInfoName, resolveReference, type ApiIndex } from './doc-links.js';
 
 const index: ApiIndex = {
   '@kinema/core:linear': 'functions/_kinema_core.linear.html#linear',
@@ -66,5 +67,26 @@ describe('completion', () => {
     expect(completionKey(option('linear'), program, 'THREE.')).toBeNull();
     expect(completionKey(option('sample', 'auto-import from @kinema/core'), program, 'sam')).toBe('@kinema/core:sample');
     expect(completionKey(option('console'), program, 'cons')).toBeNull();
+  });
+});
+
+describe('reference keys from the worker', () => {
+  test("a key the index has is its entry; a member it lacks falls back to its owner's page; else nothing", () => {
+    expect(resolveReference('@kinema/webgl:Stage.show', index)).toEqual({ key: '@kinema/webgl:Stage.show', url: 'interfaces/_kinema_webgl.Stage.html#show' });
+    expect(resolveReference('@kinema/webgl:Stage.dispose', index)).toEqual({ key: '@kinema/webgl:Stage', url: 'interfaces/_kinema_webgl.Stage.html' });
+    expect(resolveReference('@kinema/core:nothing', index)).toBeNull();
+    expect(resolveReference('@kinema/core:Nothing.at', index)).toBeNull();
+  });
+
+  test('property: a resolved key is the key itself or its owner, and its URL is the index entry', () => {
+    const keys = Object.keys(index);
+    fc.assert(
+      fc.property(fc.constantFrom(...keys), fc.option(fc.stringMatching(/^[a-z][A-Za-z]{0,8}$/), { nil: undefined }), (key, member) => {
+        const asked = member === undefined ? key : `${key}.${member}`;
+        const r = resolveReference(asked, index);
+        if (r === null) return asked.split('.').length > 1 && index[asked.slice(0, asked.lastIndexOf('.'))] === undefined;
+        return (r.key === asked || asked.startsWith(`${r.key}.`)) && index[r.key] === r.url;
+      }),
+    );
   });
 });
