@@ -2,8 +2,9 @@
  * Programs of the user's own on the editor page (playground/src/editor/programs.ts): New,
  * Rename, Duplicate and Delete (with Undo) persist across a reload; an edited gallery example is
  * marked and Reset brings its original back; a new program never overwrites an example's edit;
- * a share link opens as an unsaved program of its own with its title, and Save keeps it as a new
- * program without touching the saved one it came from.
+ * a share link opens as an unsaved program of its own with its title (kept as a draft until
+ * saved or discarded), and Save keeps it as a new program without touching the saved one it came
+ * from.
  */
 import LZString from 'lz-string';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
@@ -221,13 +222,17 @@ describe('programs of your own', () => {
     expect(await storedSource(page, 'Orbit')).toBe(A);
     expect(await storedSource(page, 'Orbit (2)')).toBe(B);
 
-    // A link without a title: the program's meta.title names it; not saved, it is gone after a reload.
+    // A link without a title: the program's meta.title names it; not saved, it stays as an
+    // unsaved draft (a reload keeps it) until it is discarded.
     const titled = program('0x331155', 'Linked');
     await gotoReady(page, `${base}index.html?from=link2#code=${LZString.compressToEncodedURIComponent(titled)}&frame=3`);
     await waitList(page, ['*Linked [unsaved]', 'Orbit', 'Scratch', 'Orbit (2)']);
     expect(await page.$eval('[data-testid="frame-readout"]', (el) => el.textContent)).toBe('3');
     await gotoReady(page, `${base}index.html`);
-    await waitList(page, ['Orbit', 'Scratch', '*Orbit (2)']);
+    await waitList(page, ['*Linked [unsaved]', 'Orbit', 'Scratch', 'Orbit (2)']);
+    expect(await editorText(page)).toBe(titled);
+    await andDrawn(page, () => page.click('[data-testid="program-delete"]'));
+    await waitList(page, ['*Orbit', 'Scratch', 'Orbit (2)']);
     expect(errors).toEqual([]);
   });
 

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { readSizes } from './layout.js';
+import { readFullTimeline, readSizes } from './layout.js';
 
 describe('readSizes (kinema:layout)', () => {
   it('reads version 1 and falls back to the defaults for anything else', () => {
@@ -27,5 +27,15 @@ describe('readSizes (kinema:layout)', () => {
         }
       }),
     );
+  });
+
+  it('reads the full-size view\'s timeline strip choice: shown unless stored as false', () => {
+    expect(readFullTimeline(null)).toBe(true);
+    expect(readFullTimeline('{"version":1,"fullTimeline":false}')).toBe(false);
+    expect(readFullTimeline('{"version":1,"fullTimeline":true}')).toBe(true);
+    expect(readFullTimeline('not json')).toBe(true);
+    fc.assert(fc.property(fc.oneof(fc.string(), fc.json()), (text) => {
+      expect(typeof readFullTimeline(text)).toBe('boolean');
+    }));
   });
 });

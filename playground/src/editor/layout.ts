@@ -9,8 +9,10 @@
  *   values fall back to the defaults.
  * - The runner's canvas keeps its 640 × 400 drawing buffer (screenshots and exports do not depend
  *   on the layout); the iframe is scaled to fit its pane (`--canvas-scale`), keeping the aspect.
- * - Full size: the canvas fills the window with the transport under it; Escape or the button
- *   leaves.
+ * - Full size: the canvas fills the window with the transport and the timeline strip under it
+ *   (the strip, when given, stays usable: seeking, playhead; its toggle in the transport bar hides
+ *   it and the canvas takes its room; the choice is kept in `kinema:layout` as `fullTimeline`);
+ *   Escape or the button leaves.
  * @module
  */
 import './layout.css';
@@ -27,6 +29,8 @@ export interface LayoutParts {
   readonly transportBar: HTMLElement;
   /** The first element of the output part of the side column (the split goes before it). */
   readonly below: HTMLElement;
+  /** The timeline panel, kept under the transport in the full-size view. */
+  readonly timeline?: HTMLElement;
   readSetting(key: string): string | null;
   writeSetting(key: string, value: string | null): void;
 }
@@ -51,8 +55,10 @@ export type Tab = 'code' | 'canvas' | 'output';
 /** What {@link installLayout} returns. */
 export interface Layout {
   /** Sizes now, the full-size flag, the tab, the canvas scale (tests read this). */
-  state(): { sizes: PaneSizes; full: boolean; tab: Tab; phone: boolean; scale: number };
+  state(): { sizes: PaneSizes; full: boolean; tab: Tab; phone: boolean; scale: number; fullTimeline: boolean };
   setFull(full: boolean): void;
+  /** Shows or hides the timeline strip of the full-size view. */
+  setFullTimeline(shown: boolean): void;
   setTab(tab: Tab): void;
 }
 
@@ -80,6 +86,17 @@ export function readSizes(text: string | null): PaneSizes {
   return sizes;
 }
 
+/** Whether the full-size view shows the timeline strip (stored `fullTimeline`; shown unless `false`). */
+export function readFullTimeline(text: string | null): boolean {
+  if (text === null) return true;
+  try {
+    const v = JSON.parse(text) as Record<string, unknown>;
+    return !(typeof v === 'object' && v !== null && v['fullTimeline'] === false);
+  } catch {
+    return true;
+  }
+}
+
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string, string> = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
@@ -89,8 +106,9 @@ function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string,
 
 /** Arranges the page; call once after the elements are in the document. */
 export function installLayout(parts: LayoutParts): Layout {
-  const { main, gallery, editorHost, side, runnerBox, transportBar, below } = parts;
+  const { main, gallery, editorHost, side, runnerBox, transportBar, below, timeline } = parts;
   const sizes = readSizes(parts.readSetting(LAYOUT_KEY));
+  let fullTimeline = readFullTimeline(parts.readSetting(LAYOUT_KEY));
   let full = false;
   let tab: Tab = 'code';
   let scale = 1;
@@ -98,7 +116,7 @@ export function installLayout(parts: LayoutParts): Layout {
 
   main.classList.add('kin-layout');
 
-  const save = (): void => parts.writeSetting(LAYOUT_KEY, JSON.stringify({ version: 1, ...sizes }));
+  const save = (): void => parts.writeSetting(LAYOUT_KEY, JSON.stringify({ version: 1, ...sizes, fullTimeline }));
 
   /** The largest the side column may be now (the editor keeps at least 240 px). */
   const sideMax = (): number => Math.max(LIMITS.side[0], window.innerWidth - gallery.getBoundingClientRect().width - 12 - 240);
@@ -116,7 +134,9 @@ export function installLayout(parts: LayoutParts): Layout {
     let h: number;
     if (full) {
       w = window.innerWidth - 16;
-      h = window.innerHeight - transportBar.getBoundingClientRect().height - 24;
+      // The timeline strip (when shown) keeps its height under the transport; the canvas gets the rest.
+      const strip = timeline && fullTimeline ? timeline.getBoundingClientRect().height + 8 : 0;
+      h = window.innerHeight - transportBar.getBoundingClientRect().height - strip - 24;
     } else {
       const style = getComputedStyle(side);
       w = side.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
@@ -239,7 +259,23 @@ export function installLayout(parts: LayoutParts): Layout {
   };
   fullBtn.append(fullIcon(false));
   fullBtn.addEventListener('click', () => setFull(!full));
+  // In the full-size view: show or hide the timeline strip under the transport.
+  const stripBtn = el('button', { 'data-testid': 'fullsize-timeline', class: 'kin-strip-btn', title: 'Show or hide the timeline under the canvas', 'aria-pressed': String(fullTimeline) }, 'Timeline');
+  stripBtn.hidden = true;
+  stripBtn.addEventListener('click', () => setFullTimeline(!fullTimeline));
+  if (timeline) {
+    timeline.dataset['fullsize'] = 'strip';
+    transportBar.append(stripBtn);
+  }
   transportBar.append(fullBtn);
+  function setFullTimeline(v: boolean): void {
+    fullTimeline = v;
+    stripBtn.setAttribute('aria-pressed', String(v));
+    side.classList.toggle('kin-full-no-timeline', !v);
+    save();
+    fit();
+  }
+  side.classList.toggle('kin-full-no-timeline', !fullTimeline);
   function setFull(v: boolean): void {
     if (full === v) return;
     full = v;
@@ -248,6 +284,7 @@ export function installLayout(parts: LayoutParts): Layout {
     fullBtn.setAttribute('aria-pressed', String(full));
     fullBtn.replaceChildren(fullIcon(full));
     fullBtn.title = full ? 'Leave full size (Escape)' : 'Full-size canvas (Escape leaves)';
+    stripBtn.hidden = !full || !timeline;
     fit();
   }
   document.addEventListener(
@@ -297,13 +334,16 @@ export function installLayout(parts: LayoutParts): Layout {
   setTab('canvas');
 
   new ResizeObserver(() => fit()).observe(side);
+  // A new program's timeline may have more or fewer rows: the full-size canvas refits to the rest.
+  if (timeline) new ResizeObserver(() => (full ? fit() : undefined)).observe(timeline);
   window.addEventListener('resize', () => apply());
   phoneQuery.addEventListener('change', () => apply());
   apply();
 
   return {
-    state: () => ({ sizes: { ...sizes }, full, tab, phone: phoneQuery.matches, scale }),
+    state: () => ({ sizes: { ...sizes }, full, tab, phone: phoneQuery.matches, scale, fullTimeline }),
     setFull,
+    setFullTimeline,
     setTab,
   };
 }

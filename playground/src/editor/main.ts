@@ -226,7 +226,7 @@ const side = el(
 
 app.append(header, helpPanel, el('main', {}, gallery, editorHost, side));
 // Resizable panes, the full-size canvas and the phone tabs (layout.ts); the sizes are remembered.
-const layout = installLayout({ main: app.querySelector('main') as HTMLElement, gallery, editorHost, side, runnerBox, transportBar, below: errorPanel, readSetting: readStorage, writeSetting: writeStorage });
+const layout = installLayout({ main: app.querySelector('main') as HTMLElement, gallery, editorHost, side, runnerBox, transportBar, below: errorPanel, timeline: timelinePanel.root, readSetting: readStorage, writeSetting: writeStorage });
 
 // ---------------------------------------------------------------- state
 

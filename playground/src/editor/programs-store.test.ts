@@ -70,6 +70,38 @@ describe('ProgramStore', () => {
     expect(open(s).list().map((p) => p.title)).toEqual(['Fast spin', 'Spin (2)', 'Fast spin (copy)']);
   });
 
+  it('keeps unsaved drafts apart: stored and reloaded as drafts, titles not made unique until kept', () => {
+    const s = new MemoryStorage();
+    const a = open(s);
+    const saved = a.create('Orbit', 'one').program;
+    const d1 = a.createDraft('Orbit', 'two').program;
+    const d2 = a.createDraft('  Orbit ', 'three').program;
+    expect([d1.title, d2.title, d1.draft, saved.draft]).toEqual(['Orbit', 'Orbit', true, false]);
+    expect(a.update(d1.id, 'two!')).toEqual({ ok: true });
+    expect(a.rename(d2.id, 'Orbit').title).toBe('Orbit');
+    const b = open(s);
+    expect(b.list().map((p) => [p.title, p.source, p.draft])).toEqual([
+      ['Orbit', 'one', false],
+      ['Orbit', 'two!', true],
+      ['Orbit', 'three', true],
+    ]);
+    expect(JSON.parse(s.getItem(PROGRAMS_KEY) as string).programs.map((p: { draft?: boolean }) => p.draft)).toEqual([undefined, true, true]);
+    // Keep: a saved program with a unique title, at the end; keeping it again does nothing.
+    const kept = b.keep(d1.id);
+    expect(kept?.program).toMatchObject({ id: d1.id, title: 'Orbit (2)', source: 'two!', draft: false });
+    expect(b.keep(d1.id)).toBeUndefined();
+    expect(b.keep(saved.id)).toBeUndefined();
+    expect(open(s).list().map((p) => [p.title, p.draft])).toEqual([
+      ['Orbit', false],
+      ['Orbit', true],
+      ['Orbit (2)', false],
+    ]);
+    // Discarding a draft is a remove (restore undoes it, still a draft).
+    const gone = b.remove(d2.id);
+    b.restore(gone!.program, gone!.index);
+    expect(open(s).get(d2.id)?.draft).toBe(true);
+  });
+
   it('keeps an edited example only while it differs from the original', () => {
     const s = new MemoryStorage();
     const a = open(s);
@@ -179,6 +211,8 @@ describe('ProgramStore', () => {
     | { kind: 'rename'; at: number; title: string }
     | { kind: 'duplicate'; at: number }
     | { kind: 'remove'; at: number }
+    | { kind: 'draft'; title: string; source: string }
+    | { kind: 'keep'; at: number }
     | { kind: 'edit'; slug: string; source: string };
   const op: fc.Arbitrary<Op> = fc.oneof(
     fc.record({ kind: fc.constant('create' as const), title: fc.string({ maxLength: 8 }), source: fc.string({ maxLength: 20 }) }),
@@ -186,6 +220,8 @@ describe('ProgramStore', () => {
     fc.record({ kind: fc.constant('rename' as const), at: fc.nat(9), title: fc.constantFrom('A', 'a', 'A (2)', ' b ', 'Untitled', '') }),
     fc.record({ kind: fc.constant('duplicate' as const), at: fc.nat(9) }),
     fc.record({ kind: fc.constant('remove' as const), at: fc.nat(9) }),
+    fc.record({ kind: fc.constant('draft' as const), title: fc.constantFrom('A', 'a', 'Shared', ''), source: fc.string({ maxLength: 20 }) }),
+    fc.record({ kind: fc.constant('keep' as const), at: fc.nat(9) }),
     fc.record({ kind: fc.constant('edit' as const), slug: fc.constantFrom('simple', 'scene'), source: fc.constantFrom('orig', 'x', 'y') }),
   );
 
@@ -198,17 +234,19 @@ describe('ProgramStore', () => {
           const list = a.list();
           const target = list.length ? list[('at' in o ? o.at : 0) % list.length] : undefined;
           if (o.kind === 'create') expect(a.create(o.title, o.source).result.ok).toBe(true);
+          else if (o.kind === 'draft') expect(a.createDraft(o.title, o.source).result.ok).toBe(true);
+          else if (target && o.kind === 'keep') a.keep(target.id);
           else if (o.kind === 'edit') a.setEdited(o.slug, o.source, 'orig');
           else if (target && o.kind === 'update') a.update(target.id, o.source);
           else if (target && o.kind === 'rename') a.rename(target.id, o.title);
           else if (target && o.kind === 'duplicate') a.duplicate(target.id);
           else if (target && o.kind === 'remove') a.remove(target.id);
-          const titles = a.list().map((p) => p.title.toLowerCase());
+          const titles = a.list().filter((p) => !p.draft).map((p) => p.title.toLowerCase());
           expect(new Set(titles).size).toBe(titles.length);
         }
         const b = open(s);
         expect(b.notices).toEqual([]);
-        expect(b.list().map((p) => [p.id, p.title, p.source])).toEqual(a.list().map((p) => [p.id, p.title, p.source]));
+        expect(b.list().map((p) => [p.id, p.title, p.source, p.draft])).toEqual(a.list().map((p) => [p.id, p.title, p.source, p.draft]));
         for (const slug of ['simple', 'scene']) expect(b.edited(slug)).toBe(a.edited(slug));
       }),
       { numRuns: 200 },
@@ -227,9 +265,12 @@ describe('ProgramStore', () => {
         for (const o of ops) {
           const list = a.list();
           const target = list.length ? list[('at' in o ? o.at : 0) % list.length] : undefined;
-          if (o.kind === 'create') {
-            const { program, result } = a.create(o.title, o.source);
+          if (o.kind === 'create' || o.kind === 'draft') {
+            const { program, result } = o.kind === 'create' ? a.create(o.title, o.source) : a.createDraft(o.title, o.source);
             if (result.ok) saved.set(program.id, o.source);
+          } else if (target && o.kind === 'keep') {
+            const k = a.keep(target.id);
+            if (k?.result.ok) saved.set(target.id, k.program.source);
           } else if (target && o.kind === 'update') {
             if (a.update(target.id, o.source).ok) saved.set(target.id, o.source);
           } else if (target && o.kind === 'duplicate') {
@@ -245,7 +286,7 @@ describe('ProgramStore', () => {
         s.failWrites = () => false;
         const b = open(s);
         for (const [id, source] of saved) expect(b.get(id)?.source, id).toBe(source);
-        const titles = b.list().map((p) => p.title.toLowerCase());
+        const titles = b.list().filter((p) => !p.draft).map((p) => p.title.toLowerCase());
         expect(new Set(titles).size).toBe(titles.length);
       }),
       { numRuns: 200 },

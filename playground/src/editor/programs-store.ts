@@ -3,8 +3,10 @@
  * localStorage. Schema, version {@link STORE_VERSION}:
  *
  * - `kinema:programs`: the index, JSON
- *   `{ "version": 1, "programs": [{ "id": "p…", "title": "…", "created": ms, "updated": ms }] }`
- *   in list order;
+ *   `{ "version": 1, "programs": [{ "id": "p…", "title": "…", "created": ms, "updated": ms, "draft"?: true }] }`
+ *   in list order; `draft: true` marks an unsaved draft (a shared program opened from a link and
+ *   not saved yet: kept, edits included, until it is saved or discarded; a reader that ignores
+ *   the field sees it as a program);
  * - `kinema:program:<id>`: the source text of one program (plain text, not JSON);
  * - `kinema:code:<slug>`: the user's edited copy of the gallery example `<slug>` (plain text;
  *   absent when the example is unedited);
@@ -19,8 +21,10 @@
  *   rebuilt from the source keys. A write that fails (storage full, disabled) changes nothing
  *   stored, keeps the program in memory for this session, and is reported as `{ ok: false }`.
  * - Never crash: every storage access is guarded; without storage the store works in memory.
- * - Never overwrite: {@link ProgramStore.create} always makes a new id, and titles are made
- *   unique ({@link ProgramStore.uniqueTitle}).
+ * - Never overwrite: {@link ProgramStore.create} and {@link ProgramStore.createDraft} always make
+ *   a new id, and the titles of saved programs are made unique ({@link ProgramStore.uniqueTitle});
+ *   drafts keep the title they came with until {@link ProgramStore.keep} saves them (then it is
+ *   made unique among the saved ones).
  * - An edited example is stored only while it differs from the original.
  * @module
  */
@@ -57,6 +61,8 @@ export interface ProgramInfo {
   readonly created: number;
   /** Last change of its source or title, ms since the epoch. */
   readonly updated: number;
+  /** An unsaved draft (a shared program not saved yet), not a saved program. */
+  readonly draft: boolean;
 }
 
 /** A program with its source. */
@@ -179,12 +185,12 @@ export class ProgramStore {
       seen.add(e.id);
       const o = e as unknown as Record<string, unknown>;
       const created = finiteOr(o['created'], t);
-      this.programs.push({ id: e.id, title: cleanTitle(e.title) || 'Untitled', created, updated: finiteOr(o['updated'], created), source });
+      this.programs.push({ id: e.id, title: cleanTitle(e.title) || 'Untitled', created, updated: finiteOr(o['updated'], created), source, draft: o['draft'] === true });
     }
     const recovered = [...sources.keys()].filter((id) => !seen.has(id) && /^[A-Za-z0-9_-]{1,64}$/.test(id)).sort();
     for (const id of recovered) {
       const source = sources.get(id) as string;
-      this.programs.push({ id, title: this.uniqueTitle(sourceTitle(source) ?? 'Recovered program'), created: t, updated: t, source });
+      this.programs.push({ id, title: this.uniqueTitle(sourceTitle(source) ?? 'Recovered program'), created: t, updated: t, source, draft: false });
     }
     if (recovered.length > 0) {
       this.notices.push(`${recovered.length} saved program${recovered.length === 1 ? ' was' : 's were'} missing from the list and recovered.`);
@@ -217,7 +223,7 @@ export class ProgramStore {
   }
 
   private writeIndex(): SaveResult {
-    const index = { version: STORE_VERSION, programs: this.programs.map(({ id, title, created, updated }) => ({ id, title, created, updated })) };
+    const index = { version: STORE_VERSION, programs: this.programs.map(({ id, title, created, updated, draft }) => (draft ? { id, title, created, updated, draft } : { id, title, created, updated })) };
     return this.trySet(PROGRAMS_KEY, JSON.stringify(index));
   }
 
@@ -231,10 +237,10 @@ export class ProgramStore {
     return this.programs.find((p) => p.id === id);
   }
 
-  /** `title`, or `title (2)`, `title (3)`, … : the first that no program has (`except` aside). */
+  /** `title`, or `title (2)`, `title (3)`, … : the first that no saved program has (`except` and drafts aside). */
   uniqueTitle(title: string, except?: string): string {
     const base = cleanTitle(title) || 'Untitled';
-    const taken = new Set(this.programs.filter((p) => p.id !== except).map((p) => p.title.toLowerCase()));
+    const taken = new Set(this.programs.filter((p) => p.id !== except && !p.draft).map((p) => p.title.toLowerCase()));
     if (!taken.has(base.toLowerCase())) return base;
     const stem = base.replace(/ \(\d+\)$/, '');
     for (let n = 2; ; n++) {
@@ -251,10 +257,22 @@ export class ProgramStore {
 
   /** Adds a new program (a new id, a unique title) at the end of the list. */
   create(title: string, source: string): { program: Program; result: SaveResult } {
+    return this.add(this.uniqueTitle(title), source, false);
+  }
+
+  /**
+   * Adds an unsaved draft (a shared program opened from a link) at the end of the list: a new id,
+   * the title cleaned (not made unique: it is not a saved program yet). Stored like a program.
+   */
+  createDraft(title: string, source: string): { program: Program; result: SaveResult } {
+    return this.add(cleanTitle(title) || 'Shared program', source, true);
+  }
+
+  private add(title: string, source: string, draft: boolean): { program: Program; result: SaveResult } {
     let id = this.newId();
     while (this.get(id) || !/^[A-Za-z0-9_-]{1,64}$/.test(id)) id = `p${Math.random().toString(36).slice(2, 12)}`;
     const t = this.now();
-    const program: Program = { id, title: this.uniqueTitle(title), created: t, updated: t, source };
+    const program: Program = { id, title, created: t, updated: t, source, draft };
     this.programs.push(program);
     let result = this.check(source);
     if (result.ok) result = this.trySet(PROGRAM_PREFIX + id, source);
@@ -281,13 +299,31 @@ export class ProgramStore {
     return result;
   }
 
-  /** Renames a program (the title is cleaned and made unique); returns the title given. */
+  /** Renames a program (the title is cleaned and, for a saved program, made unique); returns the title given. */
   rename(id: string, title: string): { title: string; result: SaveResult } {
     const p = this.get(id);
     if (!p) return { title, result: { ok: false, reason: `No program ${id}.` } };
-    const t = this.uniqueTitle(title, id);
+    const t = p.draft ? cleanTitle(title) || p.title : this.uniqueTitle(title, id);
     this.replace({ ...p, title: t, updated: this.now() });
     return { title: t, result: this.writeIndex() };
+  }
+
+  /**
+   * Saves a draft as a program of the user's own: same id and source, its title made unique
+   * among the saved programs, moved to the end of the list (the newest saved program).
+   */
+  keep(id: string): { program: Program; result: SaveResult } | undefined {
+    const i = this.programs.findIndex((p) => p.id === id);
+    const p = this.programs[i];
+    if (!p || !p.draft) return undefined;
+    this.programs.splice(i, 1);
+    const program: Program = { ...p, title: this.uniqueTitle(p.title), draft: false, updated: this.now() };
+    this.programs.push(program);
+    // Source first (a draft whose create failed half way may not be stored yet), then the index.
+    let result = this.check(program.source);
+    if (result.ok) result = this.trySet(PROGRAM_PREFIX + id, program.source);
+    if (result.ok) result = this.writeIndex();
+    return { program, result };
   }
 
   /** Makes a copy of a program: "<title> (copy)", after the original. */

@@ -1,11 +1,15 @@
 /**
  * What the editor has open, and the list of it: the user's own programs (New, Duplicate, Rename,
- * Delete with undo), a shared program opened from a link (unsaved until Save), and the gallery
- * examples, each marked when the user has an edited copy of it (Reset goes back to the original).
+ * Delete with undo), shared programs opened from links (unsaved drafts until Save), and the
+ * gallery examples, each marked when the user has an edited copy of it (Reset goes back to the
+ * original).
  *
  * Laws: an edit changes only the open item (its own program, its example's edited copy, or the
- * unsaved shared program); New, Duplicate and Save always make a new program with a title no other
- * program has; a share link never replaces a saved program. Storage: `programs-store.ts`.
+ * open draft); New, Duplicate and Save always make a program with a title no other saved program
+ * has; a share link never replaces a saved program nor another draft: every link opened makes a
+ * draft of its own (or opens the unedited draft of the same program and title it made before),
+ * stored like a program (edits included) until Save keeps it or Discard (with Undo) drops it, so
+ * opening a second link, an example or reloading loses nothing. Storage: `programs-store.ts`.
  * @module
  */
 import { examples, exampleBySlug, type Example } from '../shared/examples.js';
@@ -15,7 +19,7 @@ import { ProgramStore, cleanTitle, sourceTitle, type Program, type SaveResult } 
 export type Opened =
   | { readonly kind: 'example'; readonly example: Example }
   | { readonly kind: 'program'; readonly id: string }
-  | { readonly kind: 'draft' };
+  | { readonly kind: 'draft'; readonly id: string };
 
 /** How to open something. */
 export interface OpenOptions {
@@ -83,8 +87,6 @@ function plainText(md: string): string {
 /** The programs pane and what is open. */
 export class Programs {
   private opened: Opened | null = null;
-  /** The shared program of a link, until it is saved (stays in the list when another item is opened). */
-  private draft: { source: string; title: string } | null = null;
   private deleted: { program: Program; index: number } | null = null;
   private renaming = false;
   private problem: string | null = null;
@@ -117,8 +119,7 @@ export class Programs {
     const o = this.opened;
     if (!o) return 'Kinema';
     if (o.kind === 'example') return o.example.title;
-    if (o.kind === 'draft') return this.draft?.title ?? 'Shared program';
-    return this.store.get(o.id)?.title ?? 'Untitled';
+    return this.store.get(o.id)?.title ?? (o.kind === 'draft' ? 'Shared program' : 'Untitled');
   }
 
   /** The title a share link carries (own and shared programs; an example's comes from its source). */
@@ -141,10 +142,9 @@ export class Programs {
       const wasEdited = this.store.edited(o.example.slug) !== null;
       this.report(this.store.setEdited(o.example.slug, source, o.example.source));
       if (wasEdited !== (this.store.edited(o.example.slug) !== null)) this.render();
-    } else if (o.kind === 'program') {
+    } else {
+      // An own program or a draft: saved as it is typed.
       this.report(this.store.update(o.id, source));
-    } else if (this.draft) {
-      this.draft.source = source;
     }
   }
 
@@ -180,11 +180,11 @@ export class Programs {
     this.finishOpen(example, opts);
   }
 
-  /** Opens one of the user's programs; `false` when there is no such program. */
+  /** Opens one of the user's programs or drafts; `false` when there is no such program. */
   openProgram(id: string, opts: OpenOptions): boolean {
     const p = this.store.get(id);
     if (!p) return false;
-    this.opened = { kind: 'program', id };
+    this.opened = p.draft ? { kind: 'draft', id } : { kind: 'program', id };
     this.setSource(p.source);
     this.host.writeSetting(LAST_KEY, `program:${id}`);
     if (opts.pushUrl) this.url(`?program=${encodeURIComponent(id)}`);
@@ -193,16 +193,28 @@ export class Programs {
   }
 
   /**
-   * Opens a shared program (from a link) as a program of its own, not saved yet: its title is
-   * the link's `title`, else the program's `meta.title`, else "Shared program".
+   * Opens a shared program (from a link) as a draft of its own, not saved yet: its title is the
+   * link's `title`, else the program's `meta.title`, else "Shared program". A draft with the same
+   * title and the very same source (unedited, e.g. the same link opened again) is reused instead
+   * of a copy. The address bar then names the draft (`?program=<id>`), so a reload reopens it.
    */
   openShared(source: string, linkTitle: string | null, opts: Omit<OpenOptions, 'pushUrl'>): void {
     const title = cleanTitle(linkTitle ?? '') || sourceTitle(source) || 'Shared program';
-    this.draft = { source, title };
-    this.opened = { kind: 'draft' };
+    const same = this.store.list().find((p) => p.draft && p.title === title && p.source === source);
+    let id: string;
+    if (same) id = same.id;
+    else {
+      const { program, result } = this.store.createDraft(title, source);
+      this.report(result);
+      id = program.id;
+    }
+    this.deleted = null;
+    this.opened = { kind: 'draft', id };
     this.setSource(source);
+    this.host.writeSetting(LAST_KEY, `program:${id}`);
+    this.url(`?program=${encodeURIComponent(id)}`);
     this.finishOpen(null, { ...opts, pushUrl: false });
-    this.host.toast(`Opened “${title}” from a link: Save keeps it`);
+    this.host.toast(same ? `Opened your unsaved “${title}” again` : `Opened “${title}” from a link: Save keeps it (it stays as an unsaved draft until then)`);
   }
 
   /** Opens what the page was asked for, else what was open last, else the first example. */
@@ -258,12 +270,15 @@ export class Programs {
     this.host.toast(`Duplicated as “${program.title}”`);
   }
 
-  /** Save (a shared program): a new program, never replacing one. */
+  /** Save (a draft): it becomes a program of the user's own with a title no saved program has, never replacing one. */
   saveDraft(): void {
-    if (this.opened?.kind !== 'draft' || !this.draft) return;
-    const { program, result } = this.store.create(this.draft.title, this.host.source());
+    const o = this.opened;
+    if (o?.kind !== 'draft') return;
+    this.report(this.store.update(o.id, this.host.source()));
+    const kept = this.store.keep(o.id);
+    if (!kept) return;
+    const { program, result } = kept;
     this.report(result);
-    this.draft = null;
     this.opened = { kind: 'program', id: program.id };
     this.host.writeSetting(LAST_KEY, `program:${program.id}`);
     this.url(`?program=${encodeURIComponent(program.id)}`);
@@ -287,27 +302,27 @@ export class Programs {
     this.renaming = false;
     const o = this.opened;
     if (value !== null && cleanTitle(value) !== '') {
-      if (o?.kind === 'program') {
+      if (o?.kind === 'program' || o?.kind === 'draft') {
         const { result } = this.store.rename(o.id, value);
         this.report(result);
-      } else if (o?.kind === 'draft' && this.draft) {
-        this.draft.title = cleanTitle(value);
       }
       document.title = `${this.title()} · Kinema playground`;
     }
     this.render();
   }
 
-  /** Delete: the open program goes (Undo brings it back); the next one, or the first example, opens. */
+  /** Delete (Discard, for a draft): the open program goes (Undo brings it back); the next one, or the first example, opens. */
   deleteCurrent(): void {
     const o = this.opened;
-    if (o?.kind !== 'program') return;
+    if (o?.kind !== 'program' && o?.kind !== 'draft') return;
+    const at = this.listed().findIndex((p) => p.id === o.id);
     const gone = this.store.remove(o.id);
     if (!gone) return;
     this.report(gone.result);
     this.deleted = { program: gone.program, index: gone.index };
-    const list = this.store.list();
-    const next = list[Math.min(gone.index, list.length - 1)];
+    // The item now in its place in the list (or the last one) opens.
+    const list = this.listed();
+    const next = list[Math.min(Math.max(0, at), list.length - 1)];
     if (next) this.openProgram(next.id, { frame: 0, playing: true, pushUrl: true });
     else {
       const ex = examples[0];
@@ -324,6 +339,12 @@ export class Programs {
     this.openProgram(d.program.id, { frame: 0, playing: true, pushUrl: true });
   }
 
+  /** The list as shown: unsaved drafts first, then the saved programs, each in store order. */
+  private listed(): Program[] {
+    const all = this.store.list();
+    return [...all.filter((p) => p.draft), ...all.filter((p) => !p.draft)];
+  }
+
   /** Draws the programs list and the gallery. */
   render(): void {
     const o = this.opened;
@@ -338,7 +359,7 @@ export class Programs {
     section.append(el('div', { class: 'p-head' }, el('h2', {}, 'My programs'), newBtn));
 
     const list = el('ul', { class: 'p-list' });
-    const item = (id: string | null, title: string, active: boolean, mark: string | null): HTMLLIElement => {
+    const item = (id: string, title: string, active: boolean, mark: string | null): HTMLLIElement => {
       const li = el('li', {});
       if (active && this.renaming) {
         const input = el('input', { type: 'text', 'data-testid': 'program-title-input', 'aria-label': 'Program title', maxlength: '120', class: 'p-rename' });
@@ -364,22 +385,21 @@ export class Programs {
         return li;
       }
       const b = el('button', { 'data-testid': 'program-item', class: active ? 'active' : '', title }, el('span', { class: 'g-title' }, title));
-      if (id !== null) b.dataset['id'] = id;
-      else b.dataset['draft'] = 'true';
-      if (mark) b.append(el('span', { class: 'g-mark', 'data-testid': 'program-mark' }, mark));
+      b.dataset['id'] = id;
+      if (mark) {
+        b.dataset['draft'] = 'true';
+        b.append(el('span', { class: 'g-mark', 'data-testid': 'program-mark', title: 'A shared program not saved yet: Save keeps it, Discard drops it' }, mark));
+      }
       if (active) b.setAttribute('aria-current', 'true');
-      b.addEventListener('click', () => {
-        if (id !== null) this.openProgram(id, { frame: 0, playing: true, pushUrl: true });
-        else if (this.draft) this.openShared(this.draft.source, this.draft.title, { frame: 0, playing: true });
-      });
+      b.addEventListener('click', () => this.openProgram(id, { frame: 0, playing: true, pushUrl: true }));
       b.addEventListener('dblclick', () => {
         if (active) this.startRename();
       });
       li.append(b);
       return li;
     };
-    if (this.draft) list.append(item(null, this.draft.title, o?.kind === 'draft', 'unsaved'));
-    for (const p of this.store.list()) list.append(item(p.id, p.title, o?.kind === 'program' && o.id === p.id, null));
+    // Unsaved drafts first (oldest first), then the saved programs.
+    for (const p of this.listed()) list.append(item(p.id, p.title, o !== null && o.kind !== 'example' && o.id === p.id, p.draft ? 'unsaved' : null));
     if (list.childElementCount === 0) list.append(el('li', { class: 'p-empty muted' }, 'None yet: New starts one, Duplicate copies what is open.'));
     section.append(list);
 
@@ -394,7 +414,8 @@ export class Programs {
     if (o?.kind === 'draft') tool('program-save', 'Save', 'Keep this shared program as a program of your own (Ctrl/Cmd+S)', true, () => this.saveDraft());
     tool('program-duplicate', 'Duplicate', 'A new program with this text', o !== null, () => this.duplicate());
     tool('program-rename', 'Rename', 'Rename this program', own || o?.kind === 'draft', () => this.startRename());
-    tool('program-delete', 'Delete', 'Delete this program (can be undone)', own, () => this.deleteCurrent());
+    if (o?.kind === 'draft') tool('program-delete', 'Discard', 'Discard this unsaved shared program (can be undone)', true, () => this.deleteCurrent());
+    else tool('program-delete', 'Delete', 'Delete this program (can be undone)', own, () => this.deleteCurrent());
     section.append(tools);
 
     if (this.deleted) {
@@ -405,7 +426,7 @@ export class Programs {
         this.deleted = null;
         this.render();
       });
-      section.append(el('div', { class: 'p-undo', role: 'status', 'data-testid': 'program-deleted' }, `Deleted “${this.deleted.program.title}”. `, undo, dismiss));
+      section.append(el('div', { class: 'p-undo', role: 'status', 'data-testid': 'program-deleted' }, `${this.deleted.program.draft ? 'Discarded' : 'Deleted'} “${this.deleted.program.title}”. `, undo, dismiss));
     }
     if (this.problem) section.append(el('div', { class: 'p-problem', role: 'alert', 'data-testid': 'programs-notice' }, this.problem));
     root.append(section);

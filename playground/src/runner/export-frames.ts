@@ -11,6 +11,11 @@
  * - `begin` pauses the program and remembers its frame and play state; `end` puts back the
  *   stage's size, the camera's projection, that frame and that play state. A session belongs to
  *   one live program: a new load ends it (the new program starts at the stage's size).
+ * - What the user sees does not change during a session: `begin` covers the canvas with a still
+ *   copy of the frame on screen (a 2-D canvas of the same CSS box, `data-export-still`), so the
+ *   frames sought and drawn at the export size into the drawing buffer are never shown stretched
+ *   into the canvas's box; `end` (or a new load) removes it. The canvas's CSS box never changes.
+ *   `<html data-exporting="true">` while a session is open.
  * @module
  */
 import type { Player, Stage } from '@kinema/webgl';
@@ -39,6 +44,8 @@ interface Session {
   /** The drawing buffer's size now. */
   width: number;
   height: number;
+  /** The still over the canvas while the session runs, or `null`. */
+  still: HTMLCanvasElement | null;
 }
 
 let session: Session | null = null;
@@ -48,13 +55,70 @@ function frameOf(p: Player): number {
   return typeof f === 'number' && Number.isSafeInteger(f) && f >= 0 ? f : 0;
 }
 
-/** Starts an export of `target` (ending any earlier session first). */
-export function beginExport(target: ExportTarget): void {
+/**
+ * A 2-D canvas showing the stage's frame as it is on screen, placed exactly over the stage's
+ * canvas (same offsets and CSS size); `null` when the canvas is not in a document.
+ */
+function coverWithStill(stage: Stage): HTMLCanvasElement | null {
+  const canvas = stage.renderer.domElement;
+  const parent = canvas.parentElement;
+  if (!parent) return null;
+  // Drawn and read in one task: the drawing buffer holds this frame (no preserveDrawingBuffer needed).
+  stage.renderer.setRenderTarget(null);
+  stage.render();
+  const gl = stage.renderer.getContext();
+  const width = gl.drawingBufferWidth;
+  const height = gl.drawingBufferHeight;
+  if (width < 1 || height < 1) return null;
+  const raw = new Uint8Array(width * height * 4);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+  const still = document.createElement('canvas');
+  still.width = width;
+  still.height = height;
+  const ctx = still.getContext('2d');
+  if (!ctx) return null;
+  const image = ctx.createImageData(width, height);
+  const row = width * 4;
+  for (let y = 0; y < height; y++) {
+    const from = (height - 1 - y) * row;
+    const to = y * row;
+    for (let i = 0; i < row; i += 4) {
+      const a = raw[from + i + 3] as number;
+      // The drawing buffer is premultiplied; ImageData is not.
+      const k = a === 0 || a === 255 ? 1 : 255 / a;
+      image.data[to + i] = Math.min(255, Math.round((raw[from + i] as number) * k));
+      image.data[to + i + 1] = Math.min(255, Math.round((raw[from + i + 1] as number) * k));
+      image.data[to + i + 2] = Math.min(255, Math.round((raw[from + i + 2] as number) * k));
+      image.data[to + i + 3] = a;
+    }
+  }
+  ctx.putImageData(image, 0, 0);
+  still.dataset['exportStill'] = 'true';
+  still.setAttribute('aria-hidden', 'true');
+  still.style.cssText = `position: absolute; display: block; left: ${canvas.offsetLeft}px; top: ${canvas.offsetTop}px; width: ${canvas.clientWidth}px; height: ${canvas.clientHeight}px; pointer-events: none;`;
+  canvas.after(still);
+  return still;
+}
+
+/**
+ * Starts an export of `target` (ending any earlier session first). With `cover` (the editor's
+ * range export) the canvas is covered by a still of what it shows until the session ends.
+ */
+export function beginExport(target: ExportTarget, cover = true): void {
   if (session) endExport();
   const p = target.player;
   const playing = p?.playing === true;
   p?.pause();
-  session = { target, frame: p ? frameOf(p) : 0, playing, projection: null, width: target.stage.width, height: target.stage.height };
+  const still = cover ? coverWithStill(target.stage) : null;
+  session = { target, frame: p ? frameOf(p) : 0, playing, projection: null, width: target.stage.width, height: target.stage.height, still };
+  document.documentElement.dataset['exporting'] = 'true';
+}
+
+/** Removes the still of `s` and the exporting flag. */
+function uncover(s: Session): void {
+  s.still?.remove();
+  s.still = null;
+  delete document.documentElement.dataset['exporting'];
 }
 
 /** Puts the projection of `s`'s camera back as it was. */
@@ -100,7 +164,7 @@ function resize(s: Session, width: number, height: number): void {
  * `width × height`; `read` then reads the drawing buffer. Starts a session if none is open.
  */
 export function exportFrame<T>(target: ExportTarget, frame: number, width: number, height: number, read: (stage: Stage) => T): T {
-  if (!session || session.target !== target) beginExport(target);
+  if (!session || session.target !== target) beginExport(target, false);
   const s = session as Session;
   resize(s, width, height);
   const p = target.player;
@@ -118,12 +182,17 @@ export function endExport(): void {
   const p = s.target.player;
   if (p && p.length > 0) p.seek(s.frame);
   else s.target.stage.render();
+  // The canvas shows the frame again: the still goes.
+  uncover(s);
   if (s.playing) p?.play();
 }
 
 /** Forgets the session without touching the program (it is being replaced by a new load). */
 export function dropExport(target: ExportTarget): void {
-  if (session?.target === target) session = null;
+  if (session?.target === target) {
+    uncover(session);
+    session = null;
+  }
 }
 
 /** Whether an export session is open (for the runner's state checks and tests). */
@@ -138,5 +207,6 @@ export function exporting(): boolean {
 export function showAtSize(target: ExportTarget, frame: number, width: number, height: number): void {
   exportFrame(target, frame, width, height, (stage) => stage.render());
   // The page now shows the export size: it stays so (no session to end).
+  if (session) uncover(session);
   session = null;
 }

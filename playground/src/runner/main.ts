@@ -51,6 +51,22 @@ let stageWidth = fitBuffer ? Math.max(1, window.innerWidth) : WIDTH;
 let stageHeight = fitBuffer ? Math.max(1, window.innerHeight) : HEIGHT;
 if (fitBuffer) document.documentElement.classList.add('fit');
 const stageEl = document.getElementById('stage') as HTMLDivElement;
+/**
+ * Reduced motion (as `<kinema-player>` honours it): a standalone runner (an embed, or a page to
+ * watch) under `prefers-reduced-motion: reduce` does not autoplay, and its stage time plays the
+ * program's own reduced form (core's `onReducedMotion`) if it has one, else a still frame (the
+ * `frame=` given, else the end of a finite run, frame 0 of an infinite one); a Play button over
+ * the canvas starts it. The editor's runner opts out: its transport is motion the user asked for.
+ */
+const reducedMotion = standalone && typeof window.matchMedia === 'function' && window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+/** A standalone runner's `frame=<k>` (the still frame under reduced motion), or `null`. */
+const standaloneFrame = ((): number | null => {
+  const text = urlHash.get('frame') ?? urlParams.get('frame');
+  const k = Number(text ?? 'NaN');
+  return standalone && text !== null && Number.isFinite(k) && k >= 0 ? Math.min(Math.floor(k), Number.MAX_SAFE_INTEGER) : null;
+})();
+/** Where core's `onReducedMotion` keeps a stream's reduced form on its frames (`Symbol.for`, so shared). */
+const REDUCED_KEY = Symbol.for('kinema.reducedMotion');
 
 /** The channel to the editor, handed over once by its `connect` message. */
 let port: MessagePort | null = null;
@@ -402,9 +418,18 @@ function load(cmd: LoadCommand): boolean {
       width: stageWidth,
       height: stageHeight,
       pixelRatio: 1,
-      // reducedMotion: false: the editor's transport is user-initiated motion, and `frame=k` must
-      // show frame k (the stage's default would honour prefers-reduced-motion by showing the end).
-      time: { fps, autoplay: false, repeat: cmd.repeat, speed: cmd.speed, hidden: 'pause', reducedMotion: false },
+      // reducedMotion: the editor's transport is user-initiated motion, and `frame=k` must show
+      // frame k there (the stage's default would honour prefers-reduced-motion by showing the end);
+      // a standalone runner honours it (see `reducedMotion`), holding `frame=k` when given.
+      time: {
+        fps,
+        autoplay: false,
+        repeat: cmd.repeat,
+        speed: cmd.speed,
+        hidden: 'pause',
+        reducedMotion,
+        ...(reducedMotion && standaloneFrame !== null ? { reducedMotionFrame: standaloneFrame } : {}),
+      },
       print,
       plot: registerPlot,
     });
@@ -419,23 +444,29 @@ function load(cmd: LoadCommand): boolean {
     // that throws after the program went live is reported with its line and pauses the player
     // (window.onerror would only see "Script error." for frames run by the bundled player).
     const realStage = stage;
+    const guarded = (actions: Frames<Action>): Frames<Action> => ({
+      length: actions.length,
+      at(i) {
+        const action = actions.at(i);
+        return () => {
+          try {
+            action();
+          } catch (err) {
+            if (!isLive()) throw err;
+            reportRuntimeError(err);
+          }
+        };
+      },
+    });
     const time: FrameTime = {
       start(actions) {
         runActions = actions;
-        return realStage.time.start({
-          length: actions.length,
-          at(i) {
-            const action = actions.at(i);
-            return () => {
-              try {
-                action();
-              } catch (err) {
-                if (!isLive()) throw err;
-                reportRuntimeError(err);
-              }
-            };
-          },
-        });
+        const frames = guarded(actions);
+        // The stream's own reduced form (core's onReducedMotion) travels on its frames under core's
+        // registry key: the guarded frames carry it on, guarded too.
+        const own = core.reducedMotionFrames(actions);
+        if (own) Object.defineProperty(frames, REDUCED_KEY, { value: () => guarded(own) });
+        return realStage.time.start(frames);
       },
     };
     const programStage = new Proxy(realStage, {
@@ -712,7 +743,8 @@ if (!standalone) {
   const frameText = urlHash.get('frame') ?? urlParams.get('frame');
   const frame = Number(frameText ?? '0');
   const play = urlParams.get('play');
-  const playing = play === null ? frameText === null : play === '1';
+  // Under reduced motion nothing starts by itself (the Play button starts it).
+  const playing = !reducedMotion && (play === null ? frameText === null : play === '1');
   const start = (source: string): void => {
     if (load({ type: 'load', id: 1, source, frame: Number.isFinite(frame) ? frame : 0, playing, speed: 1, repeat: true, loopLimitMs: 0 }) && live) {
       // &width=<w>&height=<h>: the frame drawn at that size exactly as an export draws it.
@@ -734,6 +766,30 @@ if (!standalone) {
     else start(example.source);
   }
   if (fitBuffer) window.addEventListener('resize', fitToWindow);
+  if (reducedMotion && live) addPlayButton(live);
+}
+
+/** The Play / Pause button over a standalone runner's canvas under reduced motion. */
+function addPlayButton(l: Live): void {
+  const p = l.player;
+  if (!p) return;
+  const button = document.createElement('button');
+  button.type = 'button';
+  button.setAttribute('data-testid', 'runner-play');
+  button.className = 'runner-play';
+  const sync = (): void => {
+    button.textContent = p.playing ? '❚❚ Pause' : '▶ Play';
+    button.setAttribute('aria-pressed', String(p.playing));
+    button.setAttribute('aria-label', p.playing ? 'Pause' : 'Play (reduced motion: the program does not start by itself)');
+  };
+  button.addEventListener('click', () => {
+    if (p.playing) p.pause();
+    else p.play();
+    sync();
+  });
+  p.on('end', sync);
+  sync();
+  document.body.append(button);
 }
 
 /** Resizes the live stage's drawing buffer (and a perspective camera's aspect) to the window. */
