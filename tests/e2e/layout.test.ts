@@ -128,8 +128,9 @@ describe('layout', () => {
     expect(big.width).toBeGreaterThan(small.width);
     expect(inside(big, vp.width, vp.height)).toBe(true);
     expect(inside(await box(page, '.transport'), vp.width, vp.height)).toBe(true);
-    // It fills the window in one direction (aspect kept).
-    expect(Math.max(big.width / vp.width, big.height / vp.height)).toBeGreaterThan(0.85);
+    // It fills the window in one direction (aspect kept), less the transport and timeline strip under it.
+    const strip = (await box(page, '.transport')).height + (await box(page, '[data-testid="timeline"]')).height;
+    expect(Math.max(big.width / vp.width, (big.height + strip) / vp.height)).toBeGreaterThan(0.85);
     // The editor is covered: the element at the canvas centre is the runner.
     expect(await page.evaluate((x: number, y: number) => document.elementFromPoint(x, y)?.getAttribute('data-testid'), big.x + big.width / 2, big.y + big.height / 2)).toBe('runner');
     await keep(page, 'full');
