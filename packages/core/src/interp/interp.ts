@@ -309,7 +309,7 @@ export type VecInterp<V> = Interp<V> & VectorSpace<V> & Metric<V>;
  * @example
  * vec2Interp.distance([0, 0], [3, 4]); // 5
  */
-export const vec2Interp: VecInterp<Vec2> = vecInterp<Vec2>(2);
+export const vec2Interp: VecInterp<Vec2> = /* @__PURE__ */ vecInterp<Vec2>(2);
 /**
  * Componentwise linear interpolation of `[x, y, z]` (the paper's `Vertex3` instance); also the
  * vector space ℝ³ and the Euclidean metric.
@@ -317,14 +317,14 @@ export const vec2Interp: VecInterp<Vec2> = vecInterp<Vec2>(2);
  * vec3Interp.interp(0.5, [0, 0, 0], [2, 4, 6]); // [1, 2, 3]
  * vec3Interp.add([1, 2, 3], vec3Interp.scale(2, [1, 1, 1])); // [3, 4, 5]
  */
-export const vec3Interp: VecInterp<Vec3> = vecInterp<Vec3>(3);
+export const vec3Interp: VecInterp<Vec3> = /* @__PURE__ */ vecInterp<Vec3>(3);
 /**
  * Componentwise linear interpolation of `[x, y, z, w]`; also the vector space ℝ⁴ and the
  * Euclidean metric.
  * @example
  * vec4Interp.sub([1, 1, 1, 1], [0, 1, 2, 3]); // [1, 0, -1, -2]
  */
-export const vec4Interp: VecInterp<Vec4> = vecInterp<Vec4>(4);
+export const vec4Interp: VecInterp<Vec4> = /* @__PURE__ */ vecInterp<Vec4>(4);
 
 /** An RGBA colour of components `C` (the paper's `Color4 a`). */
 export type Color4<C> = readonly [C, C, C, C];

@@ -434,7 +434,7 @@ function copyInto(out: NumericArray | number[], offset: number, c: Rgba): void {
 }
 
 /** sRGB componentwise (as `color4Interp(numberInterp)`): vector space and Euclidean metric. */
-const srgbStructure = color4Interp(numberInterp) as unknown as VectorSpace<Rgba> & Metric<Rgba>;
+const srgbStructure = /* @__PURE__ */ color4Interp(numberInterp) as unknown as VectorSpace<Rgba> & Metric<Rgba>;
 
 function structureOf(space: Space): Partial<VectorSpace<Rgba>> & Metric<Rgba> {
   const src: VectorSpace<Rgba> & Metric<Rgba> = space === SRGB ? srgbStructure : oklabInterp;

@@ -42,6 +42,7 @@ import type { Easing } from '../stream/ease.js';
 import { linearCoefficientsOf } from '../stream/fill.js';
 import { kernelOf, markKernel, type BaseLike, type Kernel } from '../stream/kernel.js';
 import { checkStream, pointwise, type Fill, type NumericArray, type Stream } from '../stream/stream.js';
+import { markClip, clipNormalizer } from './clip-mark.js';
 
 /**
  * A pointwise stream over seconds with an exact duration and named times (labels). Build one with
@@ -64,11 +65,9 @@ export interface Placed<A> {
   readonly start: number;
 }
 
-const clips = new WeakSet<object>();
-
 /** `true` when `x` is a {@link Clip} made by this module. */
 export function isClip(x: unknown): x is Clip<unknown> {
-  return typeof x === 'object' && x !== null && clips.has(x);
+  return clipNormalizer(x) !== undefined;
 }
 
 function checkClip(fn: string, name: string, c: unknown): asserts c is Clip<unknown> {
@@ -80,14 +79,14 @@ function checkSeconds(fn: string, name: string, s: unknown): asserts s is number
   if (s < 0) throw new RangeError(`${fn}: ${name} must be >= 0 seconds, got ${show(s)}`);
 }
 
-const NO_LABELS: Readonly<Record<string, number>> = Object.freeze({});
+const NO_LABELS: Readonly<Record<string, number>> = /* @__PURE__ */ Object.freeze({});
 
 /** Brands a time function as a clip (for this folder's modules; not exported from the package). */
 export function rawClip<A>(point: (t: number) => A, duration: number, labels: Readonly<Record<string, number>>, fill: { fill?: Fill; width?: number }): Clip<A> {
   const s = pointwise(point, fill) as Stream<A> & { duration: number; labels: Readonly<Record<string, number>>; point: (t: number) => A };
   s.duration = duration;
   s.labels = labels;
-  clips.add(s);
+  markClip(s, normalized);
   return s;
 }
 

@@ -101,22 +101,22 @@ const elasticSlope = (t: number): number => {
 /** bounceOut's slope at 1 (its last parabola), = the in-form's slope at 0. */
 const BOUNCE_SLOPE = 2 * 7.5625 * (1 - 2.625 / 2.75);
 
-const quad = inOf('quad', (t) => t * t, 0, 2);
-const cubic = inOf('cubic', (t) => t * t * t, 0, 3);
-const quart = inOf('quart', (t) => t * t * t * t, 0, 4);
-const quint = inOf('quint', (t) => t * t * t * t * t, 0, 5);
-const sine = inOf('sine', (t) => 1 - Math.cos((t * Math.PI) / 2), 0, Math.PI / 2);
-const expo = inOf('expo', (t) => (t === 0 ? 0 : 2 ** (10 * t - 10)), 10 * Math.LN2 * 2 ** -10, 10 * Math.LN2);
+const quad = /* @__PURE__ */ inOf('quad', (t) => t * t, 0, 2);
+const cubic = /* @__PURE__ */ inOf('cubic', (t) => t * t * t, 0, 3);
+const quart = /* @__PURE__ */ inOf('quart', (t) => t * t * t * t, 0, 4);
+const quint = /* @__PURE__ */ inOf('quint', (t) => t * t * t * t * t, 0, 5);
+const sine = /* @__PURE__ */ inOf('sine', (t) => 1 - Math.cos((t * Math.PI) / 2), 0, Math.PI / 2);
+const expo = /* @__PURE__ */ inOf('expo', (t) => (t === 0 ? 0 : 2 ** (10 * t - 10)), 10 * Math.LN2 * 2 ** -10, 10 * Math.LN2);
 // circ's tangent at 1 is vertical: the end value is held beyond it.
-const circ = inOf('circ', (t) => 1 - Math.sqrt(1 - t * t), 0, Infinity);
-const back = inOf('back', (t) => C3 * t * t * t - C1 * t * t, 0, 3 * C3 - 2 * C1);
-const elastic = inOf(
+const circ = /* @__PURE__ */ inOf('circ', (t) => 1 - Math.sqrt(1 - t * t), 0, Infinity);
+const back = /* @__PURE__ */ inOf('back', (t) => C3 * t * t * t - C1 * t * t, 0, 3 * C3 - 2 * C1);
+const elastic = /* @__PURE__ */ inOf(
   'elastic',
   (t) => (t === 0 ? 0 : t === 1 ? 1 : -(2 ** (10 * t - 10)) * Math.sin((t * 10 - 10.75) * W)),
-  elasticSlope(0),
-  elasticSlope(1),
+  /* @__PURE__ */ elasticSlope(0),
+  /* @__PURE__ */ elasticSlope(1),
 );
-const bounce = inOf('bounce', (t) => 1 - bounceOut(1 - t), BOUNCE_SLOPE, 0);
+const bounce = /* @__PURE__ */ inOf('bounce', (t) => 1 - bounceOut(1 - t), BOUNCE_SLOPE, 0);
 
 /**
  * The usual easing set (Penner's, as in CSS and every tweening library), each in/out/inOut.

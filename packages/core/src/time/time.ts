@@ -12,7 +12,7 @@
 import { checkFinite, checkFunction, checkOptions, checkSize, show } from '../errors.js';
 import { describeAs } from '../stream/described.js';
 import { constantValue } from '../stream/generators.js';
-import { par, zip, map } from '../stream/combinators.js';
+import { par } from '../stream/combinators.js';
 import { checkBase, checkFrames, checkStream, type Base, type Frames, type Stream } from '../stream/stream.js';
 import type { Action, ActionStream, RunHandle, Sequence, Time } from './types.js';
 
@@ -44,11 +44,19 @@ function resolve<H extends RunHandle>(fn: string, seq: Sequence<H>, base: Base):
     if (!isTime(c.value)) throw new TypeError(`${fn}: the time must be a Time or a stream of Times, got constant(${show(c.value)})`);
     return { time: c.value, frames: actionFrames(fn, seq.actions, base) };
   }
-  const zipped = zip(seq.actions, t).frames(base);
-  if (zipped.length === 0) throw new RangeError(`${fn}: the time stream has no frames on this base, so there is no time to run on`);
-  const time = zipped.at(0)[1];
+  // The frames of `zip(actions, t)`, read directly (so `run` does not bring in the combinators):
+  // both applied to the base once, as long as the shorter, the time read from frame 0 (a
+  // reduced-motion form of the actions' frames is not carried, as through `zip`).
+  const af = seq.actions.frames(base);
+  checkFrames(fn, af);
+  const tf = t.frames(base);
+  checkFrames(fn, tf);
+  const length = Math.min(af.length, tf.length);
+  if (length === 0) throw new RangeError(`${fn}: the time stream has no frames on this base, so there is no time to run on`);
+  af.at(0);
+  const time = tf.at(0);
   if (!isTime(time)) throw new TypeError(`${fn}: the time stream must yield Times, got ${show(time)}`);
-  return { time, frames: actionFrames(fn, map(zip(seq.actions, t), (p) => p[0]), base) };
+  return { time, frames: new ActionFrames(fn, { length, at: (i) => af.at(i) }) };
 }
 
 /** The frames of an action stream, each checked to be a function when it is read. */
@@ -142,7 +150,7 @@ function settledHandle(): RunHandle {
  * @example
  * run(withTime(map(linear(integerInterp, 0, 10), (v) => () => console.log(v * v)), instantaneous), baseWith(10));
  */
-export const instantaneous: Time<RunHandle> = {
+export const instantaneous: Time<RunHandle> = /* @__PURE__ */ describeAs({
   start(actions) {
     if (actions.length === Infinity) {
       throw new RangeError('instantaneous: the stream is infinite, so running it at once would never return');
@@ -151,8 +159,7 @@ export const instantaneous: Time<RunHandle> = {
     for (let i = 0; i < actions.length; i++) actions.at(i)();
     return settledHandle();
   },
-};
-describeAs(instantaneous, () => ({ kind: 'instantaneous' }));
+}, () => ({ kind: 'instantaneous' }));
 
 /** A timer service (`setTimeout`/`clearTimeout`); inject a fake one in tests. */
 export interface Scheduler {

@@ -42,7 +42,8 @@ import type { Easing } from '../stream/ease.js';
 import { linearCoefficientsOf } from '../stream/fill.js';
 import { kernelOf, type Kernel } from '../stream/kernel.js';
 import { checkStream, type Fill, type Stream } from '../stream/stream.js';
-import { isClip, normalized } from '../motion/clips.js';
+import { clipNormalizer } from '../motion/clip-mark.js';
+import type { Clip } from '../motion/clips.js';
 
 /** Timing of one binding (see {@link Timeline.add}). */
 export interface BindingOptions {
@@ -333,8 +334,9 @@ export function createTimeline(): Timeline {
     checkOptions('Timeline.add', options);
     if (slots.length >= MAX_SIZE) throw new RangeError(`Timeline.add: a timeline holds at most MAX_SIZE (${MAX_SIZE}) bindings`);
     // A clip (seconds) binds as its normalized stream, lasting its duration unless told otherwise.
-    const asClip = isClip(stream) ? stream : null;
-    const s = (asClip ? normalized(asClip) : stream) as Stream<number | ArrayLike<number>>;
+    const normalize = clipNormalizer(stream) as ((c: Clip<unknown>) => Stream<unknown>) | undefined;
+    const asClip = normalize ? (stream as unknown as Clip<unknown>) : null;
+    const s = (asClip && normalize ? normalize(asClip) : stream) as Stream<number | ArrayLike<number>>;
     if (typeof target !== 'object' || target === null) {
       throw new TypeError(`Timeline.add: target must be an object, got ${show(target)}`);
     }
