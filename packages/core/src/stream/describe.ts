@@ -4,9 +4,10 @@
  * it shows in), and `formatDescription` prints it as indented text.
  *
  * How it costs nothing when unused: combinators build nodes that keep their kind and inputs
- * (`stream/node.ts`); generators and the clip, keyframe and timeline builders register a lazy
- * thunk when they are called (`stream/described.ts`). Nothing is evaluated until `describe` runs,
- * and nothing runs per frame.
+ * (`stream/node.ts`); generators and the clip and keyframe builders register a lazy thunk when
+ * they are called (`stream/described.ts`); a timeline keeps its bindings, described by
+ * `timelineDescriber` in `timeline/timeline.ts`, which only `describe` imports. Nothing is
+ * evaluated until `describe` runs, and nothing runs per frame.
  *
  * Laws (property-tested in `tests/unit/core/describe.test.ts`):
  * - the tree follows the construction: `describe(seq(x, y)).children` are `describe(x)` and
@@ -27,6 +28,7 @@ import { checkInteger, checkOptions, show } from '../errors.js';
 import { annotationOf, describerOf, setAnnotation, type DescribedChild, type DescribedSpec, type SourceLocation } from './described.js';
 import { easings } from './ease.js';
 import { Kind, Node } from './node.js';
+import { timelineDescriber } from '../timeline/timeline.js';
 import { checkBase, type Base, type Stream } from './stream.js';
 
 export type { SourceLocation } from './described.js';
@@ -89,13 +91,18 @@ const NAMES: Record<number, string> = {
 
 let easingNames: Map<unknown, string> | undefined;
 
+/** How `x` describes itself: its registered thunk, or a timeline's own description. */
+function specOf(x: object): (() => DescribedSpec) | undefined {
+  return describerOf(x) ?? timelineDescriber(x);
+}
+
 /** The name of an easing or function: `'quadIn'`, `'steps(4, jump-end)'`, a function's own name, or `'ƒ'`. */
 function functionName(f: unknown): string {
   easingNames ??= new Map(Object.entries(easings).map(([k, v]) => [v, k]));
   const known = easingNames.get(f);
   if (known !== undefined) return known;
   if (typeof f === 'function' || (typeof f === 'object' && f !== null)) {
-    const spec = describerOf(f as object);
+    const spec = specOf(f as object);
     if (spec) return descriptionLabel(finish(spec(), [], undefined, undefined, undefined, undefined));
   }
   return typeof f === 'function' && f.name ? f.name : 'ƒ';
@@ -202,7 +209,7 @@ function truncated(): Description {
 function build(x: unknown, base: Base | undefined, at: number | undefined, limit: Range | undefined, depth: number, budget: Budget): Description {
   if (budget.left <= 0 || depth >= budget.maxDepth) return truncated();
   budget.left--;
-  const spec = typeof x === 'object' && x !== null ? describerOf(x)?.() : typeof x === 'function' ? describerOf(x)?.() : undefined;
+  const spec = typeof x === 'object' && x !== null ? specOf(x)?.() : typeof x === 'function' ? specOf(x)?.() : undefined;
   if (x instanceof Node && (spec === undefined || spec.structural === true)) return node(x, spec?.kind, spec?.params, base, at, limit, depth, budget);
   if (spec !== undefined) return leaf(x as object, spec, base, at, limit, depth, budget);
   if (isSequence(x)) {
@@ -404,7 +411,7 @@ function formatValue(v: unknown, depth = 0): string {
   if (typeof v === 'boolean' || v === null || v === undefined) return String(v);
   if (typeof v === 'function') return functionName(v);
   if (typeof v !== 'object') return typeof v;
-  const spec = describerOf(v);
+  const spec = specOf(v);
   if (spec) return descriptionLabel(finish(spec(), [], undefined, undefined, undefined, undefined));
   if (isStream(v)) return 'stream';
   if (depth >= 2) return Array.isArray(v) || ArrayBuffer.isView(v) ? '[…]' : '{…}';

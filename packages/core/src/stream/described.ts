@@ -1,8 +1,10 @@
 /**
  * What a stream knows of how it was built, for `describe` (`stream/describe.ts`): generators and
- * the clip, keyframe and timeline builders register a lazy thunk (a closure over their arguments)
- * with {@link describeAs}; the thunk runs only when the stream is described. Combinators need no
- * thunk: their nodes keep their kind and inputs already (`stream/node.ts`).
+ * the clip and keyframe builders register a lazy thunk (a closure over their arguments) with
+ * {@link describeAs}; the thunk runs only when the stream is described. Combinators need no
+ * thunk: their nodes keep their kind and inputs already (`stream/node.ts`); nor do timelines,
+ * whose description `describe` asks `timeline.ts` for (so a program that never describes a
+ * timeline does not carry that code).
  *
  * Laws: registering costs one closure and one `WeakMap` entry when the stream is built, nothing per
  * frame, and never changes a frame; an unregistered stream describes itself as `{ kind: 'stream' }`.

@@ -59,12 +59,18 @@ export function linearFill<A>(I: Interp<A>, a: A, b: A): FillExtras {
     const k = I.prepareFill(a, b);
     return { fill: k.fill, width: k.width };
   }
-  if (!I.flat) return {};
-  const { V, w } = flatten(I, [a, b]);
+  const flat = I.flat;
+  if (!flat) return {};
+  // The two points' layouts side by side (not `flatten`, so a program whose only generator is
+  // `linear` does not carry it).
+  const w = flat.size;
+  const P = new Float64Array(2 * w);
+  flat.write(a, P, 0);
+  flat.write(b, P, w);
   const C = new Float64Array(3 * w);
   for (let k = 0; k < w; k++) {
-    const x = V[2 * k] as number;
-    const y = V[2 * k + 1] as number;
+    const x = P[k] as number;
+    const y = P[w + k] as number;
     C[3 * k] = x;
     C[3 * k + 1] = y;
     C[3 * k + 2] = y - x;

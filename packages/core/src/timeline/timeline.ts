@@ -37,7 +37,7 @@
  * @module
  */
 import { MAX_SIZE, checkFinite, checkFunction, checkOptions, show } from '../errors.js';
-import { describeAs } from '../stream/described.js';
+import type { DescribedSpec } from '../stream/described.js';
 import type { Easing } from '../stream/ease.js';
 import { linearCoefficientsOf } from '../stream/fill.js';
 import { kernelOf, type Kernel } from '../stream/kernel.js';
@@ -532,8 +532,24 @@ export function createTimeline(): Timeline {
       return slots.length;
     },
   };
-  // Described over seconds: each binding shows its stream from its start to its end.
-  return describeAs(tl, () => ({
+  timelines.set(tl, slots);
+  return tl;
+}
+
+/** The bindings of each timeline, for {@link timelineDescriber} (what `describe` shows). */
+const timelines = new WeakMap<object, readonly (Slot | GroupSlot)[]>();
+
+/**
+ * How a timeline made by {@link createTimeline} describes itself, for `describe`
+ * (`stream/describe.ts`), else `undefined`. It lives here rather than in a thunk registered by
+ * each timeline, so a program that never describes pays nothing for it. Described over seconds:
+ * each binding shows its stream from its start to its end.
+ */
+export function timelineDescriber(x: object): (() => DescribedSpec) | undefined {
+  const slots = timelines.get(x);
+  if (slots === undefined) return undefined;
+  const tl = x as Timeline;
+  return () => ({
     kind: 'timeline',
     params: { bindings: slots.length },
     duration: tl.duration,
@@ -548,7 +564,7 @@ export function createTimeline(): Timeline {
         }),
       window: [sl.start, sl.end] as const,
     })),
-  }));
+  });
 }
 
 /** The stream each binding was added with (for `describe`). */
