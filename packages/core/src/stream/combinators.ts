@@ -36,12 +36,12 @@
  * per combinator on its path whatever `i` is.
  * @module
  */
-import { checkFunction, checkInteger } from '../errors.js';
+import { checkFunction, checkInteger, show } from '../errors.js';
 import type { Action } from '../time/types.js';
 import { describeAs } from './described.js';
-import { Kind, Node } from './node.js';
+import { F, Kind, Node, Small, finite, make, pair, throwing, type Op } from './node.js';
 import { reverseFill, seqFill, withFill, zipFill } from './combinator-fill.js';
-import { asInfinite, checkBase, checkStream, type Base, type FiniteStream, type InfiniteStream, type Stream } from './stream.js';
+import { asInfinite, checkBase, checkStream, type Base, type FiniteStream, type Frames, type InfiniteStream, type Stream } from './stream.js';
 
 /**
  * Pairs the frames of two streams, truncating to the shorter (the paper's pairing combinator).
@@ -54,7 +54,7 @@ export function zip<A, B>(x: Stream<A>, y: Stream<B>): Stream<readonly [A, B]>;
 export function zip<A, B>(x: Stream<A>, y: Stream<B>): Stream<readonly [A, B]> {
   checkStream('zip', 'x', x);
   checkStream('zip', 'y', y);
-  return withFill(new Node<readonly [A, B]>(Kind.Zip, x.infinite && y.infinite, x, y, undefined, 0, !!x.point && !!y.point), zipFill(x, y));
+  return withFill(new Node<readonly [A, B]>(Kind.Zip, ZIP, x.infinite && y.infinite, x, y, undefined, 0, !!x.point && !!y.point), zipFill(x, y));
 }
 
 /**
@@ -68,7 +68,7 @@ export function map<A, B>(x: Stream<A>, f: (a: A) => B): Stream<B>;
 export function map<A, B>(x: Stream<A>, f: (a: A) => B): Stream<B> {
   checkStream('map', 'x', x);
   checkFunction('map', 'f', f);
-  return new Node<B>(Kind.Map, x.infinite, x, undefined, f, 0, !!x.point);
+  return new Node<B>(Kind.Map, MAP, x.infinite, x, undefined, f, 0, !!x.point);
 }
 
 /**
@@ -82,7 +82,7 @@ export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A>;
 export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A> {
   checkStream('withBase', 'x', x);
   checkFunction('withBase', 'f', f);
-  return new Node<A>(Kind.WithBase, x.infinite, x, undefined, f, 0, false);
+  return new Node<A>(Kind.WithBase, WITH_BASE, x.infinite, x, undefined, f, 0, false);
 }
 
 /**
@@ -94,7 +94,7 @@ export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A> {
 export function repeat<A>(x: FiniteStream<A>, n: number): Stream<A> {
   checkStream('repeat', 'x', x);
   checkInteger('repeat', 'n', n, 0);
-  return new Node<A>(Kind.Repeat, x.infinite && n > 0, x, undefined, undefined, n, false);
+  return new Node<A>(Kind.Repeat, REPEAT, x.infinite && n > 0, x, undefined, undefined, n, false);
 }
 
 /**
@@ -107,7 +107,7 @@ export function repeatDropped<A>(x: FiniteStream<A>, n: number): Stream<A> {
   checkStream('repeatDropped', 'x', x);
   checkInteger('repeatDropped', 'n', n, 0);
   refuseInfinite('repeatDropped', x);
-  return new Node<A>(Kind.RepeatDropped, false, x, undefined, undefined, n, false);
+  return new Node<A>(Kind.RepeatDropped, REPEAT_DROPPED, false, x, undefined, undefined, n, false);
 }
 
 /**
@@ -117,7 +117,7 @@ export function repeatDropped<A>(x: FiniteStream<A>, n: number): Stream<A> {
  */
 export function loop<A>(x: Stream<A>): InfiniteStream<A> {
   checkStream('loop', 'x', x);
-  return asInfinite(new Node<A>(Kind.Loop, true, x, undefined, undefined, 0, false));
+  return asInfinite(new Node<A>(Kind.Loop, LOOP, true, x, undefined, undefined, 0, false));
 }
 
 /**
@@ -130,7 +130,7 @@ export function loop<A>(x: Stream<A>): InfiniteStream<A> {
 export function loopDropped<A>(x: FiniteStream<A>): InfiniteStream<A> {
   checkStream('loopDropped', 'x', x);
   refuseInfinite('loopDropped', x);
-  return asInfinite(new Node<A>(Kind.LoopDropped, true, x, undefined, undefined, 0, false));
+  return asInfinite(new Node<A>(Kind.LoopDropped, LOOP_DROPPED, true, x, undefined, undefined, 0, false));
 }
 
 /** Splits a base riffle-wise: even positions, then odd positions (`unriffle`). The base is checked as `frames` checks it. */
@@ -159,7 +159,7 @@ export function seq<A>(x: FiniteStream<A>, y: Stream<A>): Stream<A> {
   if (x.infinite) {
     throw new TypeError('seq: the first argument is infinite (constant, loop or built from one), so the second would never be reached');
   }
-  return withFill(new Node<A>(Kind.Seq, false, x, y, undefined, 0, false), seqFill(x, y));
+  return withFill(new Node<A>(Kind.Seq, SEQ, false, x, y, undefined, 0, false), seqFill(x, y));
 }
 
 /**
@@ -170,7 +170,7 @@ export function seq<A>(x: FiniteStream<A>, y: Stream<A>): Stream<A> {
 export function reverse<A>(x: FiniteStream<A>): Stream<A> {
   checkStream('reverse', 'x', x);
   refuseInfinite('reverse', x);
-  return withFill(new Node<A>(Kind.Reverse, false, x, undefined, undefined, 0, false), reverseFill(x));
+  return withFill(new Node<A>(Kind.Reverse, REVERSE, false, x, undefined, undefined, 0, false), reverseFill(x));
 }
 
 /**
@@ -202,7 +202,7 @@ export function par(s1: Stream<Action>, s2: Stream<Action>): Stream<Action>;
 export function par(s1: Stream<Action>, s2: Stream<Action>): Stream<Action> {
   checkStream('par', 's1', s1);
   checkStream('par', 's2', s2);
-  return new Node<Action>(Kind.Par, s1.infinite && s2.infinite, s1, s2, undefined, 0, false);
+  return new Node<Action>(Kind.Par, PAR, s1.infinite && s2.infinite, s1, s2, undefined, 0, false);
 }
 
 function refuseInfinite(fn: string, x: Stream<unknown>): void {
@@ -210,3 +210,166 @@ function refuseInfinite(fn: string, x: Stream<unknown>): void {
     throw new RangeError(`${fn}: the stream is infinite (constant, loop or built from one), so it has no last frame`);
   }
 }
+
+// ---------------------------------------------------------------------------------------------
+// What each combinator adds to the shared machinery of `node.ts` (see its module notes): how its
+// frames come from its inputs', and the frames it reads through while nesting is shallow. Each
+// is reachable only from its combinator, so a bundle carries only the kinds it uses.
+
+type Fn = ((v: never, w: never) => unknown) | undefined;
+
+class MapFrames extends Small {
+  private readonly f: (v: unknown) => unknown;
+  constructor(length: number, a: Frames<unknown>, d: number, _b: Frames<unknown> | undefined, _n: number, fn: Fn) {
+    super(length, a, d);
+    this.f = fn as (v: unknown) => unknown;
+  }
+  at(i: number): unknown {
+    return this.f(this.a.at(i));
+  }
+}
+
+class ZipFrames extends Small {
+  private readonly b: Frames<unknown>;
+  constructor(length: number, a: Frames<unknown>, d: number, b: Frames<unknown> | undefined) {
+    super(length, a, d);
+    this.b = b as Frames<unknown>;
+  }
+  at(i: number): unknown {
+    return [this.a.at(i), this.b.at(i)] as const;
+  }
+}
+
+class SeqFrames extends Small {
+  private readonly b: Frames<unknown>;
+  private readonly n: number;
+  constructor(length: number, a: Frames<unknown>, d: number, b: Frames<unknown> | undefined, n: number) {
+    super(length, a, d);
+    this.b = b as Frames<unknown>;
+    this.n = n;
+  }
+  at(i: number): unknown {
+    return i < this.n ? this.a.at(i) : this.b.at(i - this.n);
+  }
+}
+
+class ReverseFrames extends Small {
+  private readonly last: number;
+  constructor(length: number, a: Frames<unknown>, d: number, _b: Frames<unknown> | undefined, last: number) {
+    super(length, a, d);
+    this.last = last;
+  }
+  at(i: number): unknown {
+    return this.a.at(this.last - i);
+  }
+}
+
+/** Frames of `repeat`, `repeatDropped`, `loop` and `loopDropped`: the input's, modulo a period. */
+class ModFrames extends Small {
+  private readonly period: number;
+  constructor(length: number, a: Frames<unknown>, d: number, _b: Frames<unknown> | undefined, period: number) {
+    super(length, a, d);
+    this.period = period;
+  }
+  at(i: number): unknown {
+    return this.a.at(i % this.period);
+  }
+}
+
+class ParFrames extends Small {
+  private readonly b: Frames<unknown>;
+  constructor(length: number, a: Frames<unknown>, d: number, b: Frames<unknown> | undefined) {
+    super(length, a, d);
+    this.b = b as Frames<unknown>;
+  }
+  at(i: number): unknown {
+    return tie(this.a.at(i) as Action, this.b.at(i) as Action);
+  }
+}
+
+function tie(a: () => void, b: () => void): () => void {
+  // par of streams that are not actions: a clear error when the frame is read, not "a is not a function" when it runs.
+  if (typeof a !== 'function') throw new TypeError(`par: a frame of s1 is ${show(a)}, not an action (a function)`);
+  if (typeof b !== 'function') throw new TypeError(`par: a frame of s2 is ${show(b)}, not an action (a function)`);
+  return () => {
+    a();
+    b();
+  };
+}
+
+/** The two halves of each action made by {@link deepTie}. */
+const tieParts = new WeakMap<object, readonly [() => void, () => void]>();
+
+/**
+ * `a` then `b`, as one action that runs nested ties of its own kind with an explicit stack (a
+ * `par` nested 10^5 deep gives an action of 10^5 + 1 parts, run without recursion).
+ */
+function deepTie(a: () => void, b: () => void): () => void {
+  const run = (): void => {
+    const stack: (() => void)[] = [run];
+    while (stack.length > 0) {
+      const f = stack.pop() as () => void;
+      const parts = tieParts.get(f);
+      if (parts) stack.push(parts[1], parts[0]);
+      else f();
+    }
+  };
+  tieParts.set(run, [a, b]);
+  return run;
+}
+
+function emptyAt(fn: string): (i: number) => never {
+  return (i) => {
+    throw new RangeError(`${fn}: the stream has no frames, got index ${show(i)}`);
+  };
+}
+
+function emptyPass(fn: string, length: number): (i: number) => never {
+  return () => {
+    throw new RangeError(`${fn}: one pass of the stream has ${length} frame(s) on this base, so there is nothing to cycle`);
+  };
+}
+
+const MAP: Op = { one: (x, _b, r) => make(F.Map, MapFrames, r.length, r, undefined, 0, x.fn) };
+
+const ZIP: Op = { two: (_x, a, r) => make(F.Pair, ZipFrames, Math.min(a.length, r.length), a, r, 0, pair) };
+
+const PAR: Op = { two: (_x, a, r) => make(F.Pair, ParFrames, Math.min(a.length, r.length), a, r, 0, deepTie as Fn) };
+
+const SEQ: Op = { two: (_x, a, r) => make(F.Seq, SeqFrames, a.length + r.length, a, r, a.length, undefined) };
+
+const REVERSE: Op = { one: (_x, b, r) => make(F.Reverse, ReverseFrames, finite('reverse', r, b).length, r, undefined, r.length - 1, undefined) };
+
+const WITH_BASE: Op = {
+  base: (x, b) => {
+    const b2 = (x.fn as (b: Base) => Base)(b);
+    checkBase('withBase', b2);
+    return b2;
+  },
+};
+
+const REPEAT: Op = {
+  one: (x, _b, r) => (r.length === Infinity ? r : make(F.Mod, ModFrames, x.n * r.length, r, undefined, r.length, undefined)),
+  pre: (x) => (x.n === 0 ? throwing(0, emptyAt('repeat')) : undefined),
+};
+
+const REPEAT_DROPPED: Op = {
+  one: (x, b, r) => {
+    const m = Math.max(0, finite('repeatDropped', r, b).length - 1);
+    return make(F.Mod, ModFrames, x.n * m, r, undefined, m, undefined);
+  },
+};
+
+const LOOP: Op = {
+  one: (_x, _b, r) => {
+    const L = r.length;
+    return L === Infinity ? r : L === 0 ? throwing(Infinity, emptyPass('loop', 0)) : make(F.Mod, ModFrames, Infinity, r, undefined, L, undefined);
+  },
+};
+
+const LOOP_DROPPED: Op = {
+  one: (_x, b, r) => {
+    const L = finite('loopDropped', r, b).length;
+    return L <= 1 ? throwing(Infinity, emptyPass('loopDropped', L)) : make(F.Mod, ModFrames, Infinity, r, undefined, L - 1, undefined);
+  },
+};

@@ -29,10 +29,15 @@
  *   about log2(n) + 1 of them for a base of `n` values, since each `seq` halves its base).
  * - A frame is computed on each access; nothing is cached between accesses (values of impure
  *   `map` functions are recomputed, as before).
+ *
+ * What is per kind lives with its combinator: each node carries an {@link Op} (how its frames
+ * come from its inputs' frames, the base its input sees, the frames classes it reads through),
+ * given by the function that builds it (`combinators.ts`, `ease.ts`). This module holds only the
+ * machinery every combinator shares, so a program that uses `seq` and `map` does not carry the
+ * code of `repeat`, `loop`, `zip` or `par`.
  * @module
  */
-import { show } from '../errors.js';
-import { checkBase, isPlainPointwise, type Base, type Fill, type Frames, type Stream } from './stream.js';
+import { isPlainPointwise, type Base, type Fill, type Frames, type Stream } from './stream.js';
 
 /** The kinds of {@link Node}, one per combinator. */
 export const Kind = {
@@ -51,6 +56,21 @@ export const Kind = {
 
 /** One of {@link Kind}. */
 export type Kind = (typeof Kind)[keyof typeof Kind];
+
+/**
+ * What a combinator adds to the shared machinery (see the module notes). A node has one input
+ * (`x`) unless it has a second (`y`: `seq`, which splits its base riffle-wise, `zip`, `par`).
+ */
+export interface Op {
+  /** One input: its frames `r` (applied on {@link Op.base}) give the node's; `b` is the node's base length. */
+  readonly one?: (x: Node<unknown>, b: number, r: Frames<unknown>) => Frames<unknown>;
+  /** Two inputs: the frames of the node from those of `x` (`a`) and `y` (`r`). */
+  readonly two?: (x: Node<unknown>, a: Frames<unknown>, r: Frames<unknown>) => Frames<unknown>;
+  /** The base the single input sees (`withBase`, `ease`); absent: the node's own. Also: no lazy application. */
+  readonly base?: (x: Node<unknown>, b: Base) => Base;
+  /** Frames given without applying the input (`repeat(x, 0)`), else `undefined`. */
+  readonly pre?: (x: Node<unknown>) => Frames<unknown> | undefined;
+}
 
 /**
  * What a stream remembers during one application: its use count, and its frames per sub-base
@@ -115,6 +135,7 @@ export class Node<A> implements Stream<A>, Memo {
   readonly plain: boolean;
   constructor(
     readonly kind: Kind,
+    readonly op: Op,
     readonly infinite: boolean,
     readonly x: Stream<unknown>,
     readonly y: Stream<unknown> | undefined,
@@ -168,14 +189,15 @@ const EMPTY: Base = Object.freeze([]) as Base;
 // ---------------------------------------------------------------------------------------------
 // Frames of combinators.
 
-const enum F {
-  Map,
-  Zip,
-  Par,
-  Seq,
-  Reverse,
-  Mod,
-}
+/**
+ * How the reading machine steps through deep frames ({@link NodeFrames}): apply a function to the
+ * value (`map`), combine two values read at the same index (`zip`, `par`), or map the index
+ * (`seq`: into one of two parts; `reverse`; `Mod`: modulo a period, `repeat` and `loop`).
+ */
+export const F = { Map: 0, Pair: 1, Seq: 2, Reverse: 3, Mod: 4 } as const;
+
+/** One of {@link F}. */
+export type F = (typeof F)[keyof typeof F];
 
 /** Frames built by a combinator; `at` runs the reading machine ({@link read}). */
 class NodeFrames implements Frames<unknown> {
@@ -186,14 +208,16 @@ class NodeFrames implements Frames<unknown> {
     readonly b: Frames<unknown> | undefined,
     /** Seq: the length of `a`; Reverse: the last index; Mod: the period. */
     readonly n: number,
-    readonly fn: ((v: never) => unknown) | undefined,
+    /** Map: the function; Pair: how the two values combine. */
+    readonly fn: ((v: never, w: never) => unknown) | undefined,
   ) {}
   at(i: number): unknown {
     return read(this, i);
   }
 }
 
-function throwing(length: number, error: (i: number) => never): Frames<unknown> {
+/** Frames of `length` whose every `at` throws `error` (an empty `repeat`, a `loop` of nothing). */
+export function throwing(length: number, error: (i: number) => never): Frames<unknown> {
   return { length, at: error };
 }
 
@@ -201,8 +225,11 @@ function depth(f: Frames<unknown>): number {
   return f instanceof NodeFrames ? BUDGET : f instanceof Small ? f.d : 0;
 }
 
-/** Frames of a combinator nested less than {@link BUDGET} deep: `at` calls its inputs' `at`. */
-abstract class Small implements Frames<unknown> {
+/**
+ * Frames of a combinator nested less than {@link BUDGET} deep: `at` calls its inputs' `at`. Each
+ * combinator defines its own (in `combinators.ts`), with the constructor {@link SmallFrames}.
+ */
+export abstract class Small implements Frames<unknown> {
   constructor(
     readonly length: number,
     readonly a: Frames<unknown>,
@@ -212,91 +239,41 @@ abstract class Small implements Frames<unknown> {
   abstract at(i: number): unknown;
 }
 
-class MapFrames extends Small {
-  constructor(length: number, a: Frames<unknown>, d: number, private readonly f: (v: unknown) => unknown) {
-    super(length, a, d);
-  }
-  at(i: number): unknown {
-    return this.f(this.a.at(i));
-  }
-}
-
-class ZipFrames extends Small {
-  constructor(length: number, a: Frames<unknown>, d: number, private readonly b: Frames<unknown>) {
-    super(length, a, d);
-  }
-  at(i: number): unknown {
-    return [this.a.at(i), this.b.at(i)] as const;
-  }
-}
-
-class ParFrames extends Small {
-  constructor(length: number, a: Frames<unknown>, d: number, private readonly b: Frames<unknown>) {
-    super(length, a, d);
-  }
-  at(i: number): unknown {
-    return tie(this.a.at(i) as Action, this.b.at(i) as Action);
-  }
-}
-
-class SeqFrames extends Small {
-  constructor(length: number, a: Frames<unknown>, d: number, private readonly b: Frames<unknown>, private readonly n: number) {
-    super(length, a, d);
-  }
-  at(i: number): unknown {
-    return i < this.n ? this.a.at(i) : this.b.at(i - this.n);
-  }
-}
-
-class ReverseFrames extends Small {
-  constructor(length: number, a: Frames<unknown>, d: number, private readonly last: number) {
-    super(length, a, d);
-  }
-  at(i: number): unknown {
-    return this.a.at(this.last - i);
-  }
-}
-
-class ModFrames extends Small {
-  constructor(length: number, a: Frames<unknown>, d: number, private readonly period: number) {
-    super(length, a, d);
-  }
-  at(i: number): unknown {
-    return this.a.at(i % this.period);
-  }
-}
+/** The constructor of a combinator's {@link Small} frames: `b`, `n` and `fn` as in {@link make}. */
+export type SmallFrames = new (
+  length: number,
+  a: Frames<unknown>,
+  d: number,
+  b: Frames<unknown> | undefined,
+  n: number,
+  fn: ((v: never, w: never) => unknown) | undefined,
+) => Small;
 
 /**
- * The frames of a combinator: small frames calling their inputs' `at` (as the combinators always
- * did) while they nest less than {@link BUDGET} deep, else a {@link NodeFrames} for the machine.
+ * The frames of a combinator: its small frames (`small`, calling their inputs' `at`, as the
+ * combinators always did) while they nest less than {@link BUDGET} deep, else a
+ * {@link NodeFrames} read by the machine as `kind` says.
  */
-function make(
+export function make(
   kind: F,
+  small: SmallFrames,
   length: number,
   a: Frames<unknown>,
   b: Frames<unknown> | undefined,
   n: number,
-  fn: ((v: never) => unknown) | undefined,
+  fn: ((v: never, w: never) => unknown) | undefined,
 ): Frames<unknown> {
   const d = 1 + Math.max(depth(a), b ? depth(b) : 0);
-  if (d >= BUDGET) return new NodeFrames(kind, length, a, b, n, fn);
-  switch (kind) {
-    case F.Map:
-      return new MapFrames(length, a, d, fn as (v: unknown) => unknown);
-    case F.Zip:
-      return new ZipFrames(length, a, d, b as Frames<unknown>);
-    case F.Par:
-      return new ParFrames(length, a, d, b as Frames<unknown>);
-    case F.Seq:
-      return new SeqFrames(length, a, d, b as Frames<unknown>, n);
-    case F.Reverse:
-      return new ReverseFrames(length, a, d, n);
-    default:
-      return new ModFrames(length, a, d, n);
-  }
+  return d >= BUDGET ? new NodeFrames(kind, length, a, b, n, fn) : new small(length, a, d, b, n, fn);
 }
 
-type Action = () => void;
+/** The frames of `f`, which must be finite on this base of `values` values (for `fn`'s error). */
+export function finite(fn: string, f: Frames<unknown>, values: number): Frames<unknown> {
+  if (f.length === Infinity) {
+    throw new RangeError(`${fn}: the stream is infinite on this base (${values} values), so it has no last frame`);
+  }
+  return f;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Application: plain recursion for the first levels, then an explicit stack of (node, base,
@@ -349,61 +326,26 @@ function split(base: Base): void {
   half2 = odd;
 }
 
-function finite(fn: string, f: Frames<unknown>, values: number): Frames<unknown> {
-  if (f.length === Infinity) {
-    throw new RangeError(`${fn}: the stream is infinite on this base (${values} values), so it has no last frame`);
-  }
-  return f;
-}
-
 /** The base that the single input of `x` (not `seq`, `zip`, `par`) sees. */
 function inputBase(x: Node<unknown>, b: Base): Base {
-  if (x.kind === Kind.WithBase) {
-    const b2 = (x.fn as (b: Base) => Base)(b);
-    checkBase('withBase', b2);
-    return b2;
-  }
-  if (x.kind === Kind.Ease) {
-    const f = x.fn as (t: number) => number;
-    return b.map((t) => f(t));
-  }
-  return b;
+  const f = x.op.base;
+  return f ? f(x, b) : b;
 }
 
 /** The frames of a one-input node from its input's frames `r` (applied on {@link inputBase}). */
 function finish1(x: Node<unknown>, b: number, r: Frames<unknown>): Frames<unknown> {
-  switch (x.kind) {
-    case Kind.Map:
-      return make(F.Map, r.length, r, undefined, 0, x.fn);
-    case Kind.Repeat:
-      return r.length === Infinity ? r : make(F.Mod, x.n * r.length, r, undefined, r.length, undefined);
-    case Kind.RepeatDropped: {
-      const m = Math.max(0, finite('repeatDropped', r, b).length - 1);
-      return make(F.Mod, x.n * m, r, undefined, m, undefined);
-    }
-    case Kind.Loop: {
-      const L = r.length;
-      return L === Infinity ? r : L === 0 ? throwing(Infinity, emptyPass('loop', 0)) : make(F.Mod, Infinity, r, undefined, L, undefined);
-    }
-    case Kind.LoopDropped: {
-      const L = finite('loopDropped', r, b).length;
-      return L <= 1 ? throwing(Infinity, emptyPass('loopDropped', L)) : make(F.Mod, Infinity, r, undefined, L - 1, undefined);
-    }
-    case Kind.Reverse:
-      return make(F.Reverse, finite('reverse', r, b).length, r, undefined, r.length - 1, undefined);
-    default:
-      return r; // withBase, ease: the input's frames on the transformed base
-  }
+  const one = x.op.one;
+  return one ? one(x, b, r) : r; // withBase, ease: the input's frames on the transformed base
 }
 
 /** The frames of a two-input node (`seq` with a finite first part, `zip`, `par`). */
 function finish2(x: Node<unknown>, a: Frames<unknown>, r: Frames<unknown>): Frames<unknown> {
-  if (x.kind === Kind.Seq) return make(F.Seq, a.length + r.length, a, r, a.length, undefined);
-  return make(x.kind === Kind.Zip ? F.Zip : F.Par, Math.min(a.length, r.length), a, r, 0, undefined);
+  return (x.op.two as NonNullable<Op['two']>)(x, a, r);
 }
 
+/** `seq`, `zip` and `par` take two inputs; every other combinator one. */
 function twoInputs(x: Node<unknown>): boolean {
-  return x.kind === Kind.Seq || x.kind === Kind.Zip || x.kind === Kind.Par;
+  return x.y !== undefined;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -442,10 +384,8 @@ function lazyApply(x: Stream<unknown>, base: Base, start: number, step: number, 
   if (!(x instanceof Node)) return isPlainPointwise(x) ? new ViewFrames(x.point as (t: number) => unknown, base, start, step, len) : null;
   if (!x.plain) return null;
   if (x.point) return new ViewFrames(x.point, base, start, step, len);
+  if (x.op.base) return null; // withBase, ease
   switch (x.kind) {
-    case Kind.WithBase:
-    case Kind.Ease:
-      return null;
     case Kind.Seq: {
       const a = lazyApply(x.x, base, start, 2 * step, (len + 1) >> 1);
       if (a === null || a.length === Infinity) return a;
@@ -460,7 +400,8 @@ function lazyApply(x: Stream<unknown>, base: Base, start: number, step: number, 
       return r === null ? null : finish2(x, a, r);
     }
     default: {
-      if (x.kind === Kind.Repeat && x.n === 0) return throwing(0, emptyAt('repeat'));
+      const early = x.op.pre?.(x);
+      if (early) return early;
       const r = lazyApply(x.x, base, start, step, len);
       return r === null ? null : finish1(x, len, r);
     }
@@ -494,19 +435,20 @@ function applyTo(x: Stream<unknown>, m: Memo, b: Base, d: number, fromUser = fal
     const hit = recall(m, b);
     if (hit) return hit;
   }
-  let f: Frames<unknown>;
+  let f: Frames<unknown> | undefined;
   if (!(x instanceof Node)) f = x.frames(b);
   else if (d === 0) f = applyNode(x, b);
-  else if (x.kind === Kind.Repeat && x.n === 0) f = throwing(0, emptyAt('repeat'));
-  else if (x.kind === Kind.Seq) {
-    split(b);
-    const h2 = half2;
-    const a = applyTo(x.x, x.xm, half1, d - 1);
-    f = a.length === Infinity ? a : finish2(x, a, applyTo(x.y as Stream<unknown>, x.ym as Memo, h2, d - 1));
-  } else if (twoInputs(x)) {
-    const a = applyTo(x.x, x.xm, b, d - 1);
-    f = finish2(x, a, applyTo(x.y as Stream<unknown>, x.ym as Memo, b, d - 1));
-  } else f = finish1(x, b.length, applyTo(x.x, x.xm, inputBase(x, b), d - 1, x.kind === Kind.WithBase));
+  else if ((f = x.op.pre?.(x)) === undefined) {
+    if (x.kind === Kind.Seq) {
+      split(b);
+      const h2 = half2;
+      const a = applyTo(x.x, x.xm, half1, d - 1);
+      f = a.length === Infinity ? a : finish2(x, a, applyTo(x.y as Stream<unknown>, x.ym as Memo, h2, d - 1));
+    } else if (twoInputs(x)) {
+      const a = applyTo(x.x, x.xm, b, d - 1);
+      f = finish2(x, a, applyTo(x.y as Stream<unknown>, x.ym as Memo, b, d - 1));
+    } else f = finish1(x, b.length, applyTo(x.x, x.xm, inputBase(x, b), d - 1, x.kind === Kind.WithBase));
+  }
   if (shared) remember(m, b, f);
   return f;
 }
@@ -551,12 +493,14 @@ function applyNode(root: Node<unknown>, base: Base): Frames<unknown> {
       let done: Frames<unknown> | undefined;
       if (sState[i] === 0) {
         sState[i] = 1;
-        if (x.kind === Kind.Repeat && x.n === 0) done = throwing(0, emptyAt('repeat'));
-        else if (x.kind === Kind.Seq) {
-          split(b);
-          sBase2[i] = half2;
-          if ((r = call(x.x, x.xm, half1)) === null) continue;
-        } else if ((r = call(x.x, x.xm, twoInputs(x) ? b : inputBase(x, b), x.kind === Kind.WithBase)) === null) continue;
+        // Frames given without applying the input (repeat(x, 0)), else the (first) input applied.
+        if ((done = x.op.pre?.(x)) === undefined) {
+          if (x.kind === Kind.Seq) {
+            split(b);
+            sBase2[i] = half2;
+            if ((r = call(x.x, x.xm, half1)) === null) continue;
+          } else if ((r = call(x.x, x.xm, twoInputs(x) ? b : inputBase(x, b), x.kind === Kind.WithBase)) === null) continue;
+        }
       }
       if (done === undefined && sState[i] === 1) {
         if (!twoInputs(x)) done = finish1(x, b.length, r!);
@@ -591,58 +535,31 @@ function applyNode(root: Node<unknown>, base: Base): Frames<unknown> {
 const enum K {
   /** Apply `kObj` (a map function) to the value. */
   Map,
-  /** The first value of a zip/par is known: read `kObj` (frames) at `kNum`. */
-  ZipFrames,
-  ParFrames,
-  /** The first value of a pointwise zip is known: evaluate `kObj` (a stream) at `kNum`. */
+  /** The first value of a zip/par is known: read `kObj` (frames) at `kNum`, then combine. */
+  PairFrames,
+  /** The first value of a pointwise zip is known: evaluate `kObj` (a stream) at `kNum`, then combine. */
   ZipPoint,
-  /** Pair `kObj` (the first value) with the value. */
-  Pair,
-  /** Tie `kObj` (the first action) with the value (the second). */
-  Tie,
+  /** Combine `kObj` (the first value) with the value (the second) by `kFn`. */
+  Combine,
 }
 
 const kOp: K[] = [];
 const kObj: unknown[] = [];
 const kNum: number[] = [];
+const kFn: (((a: never, b: never) => unknown) | undefined)[] = [];
 let kp = 0;
 
-function push(op: K, obj: unknown, num: number): void {
+function push(op: K, obj: unknown, num: number, fn?: (a: never, b: never) => unknown): void {
   kOp[kp] = op;
   kObj[kp] = obj;
   kNum[kp] = num;
+  kFn[kp] = fn;
   kp++;
 }
 
-function tie(a: () => void, b: () => void): () => void {
-  // par of streams that are not actions: a clear error when the frame is read, not "a is not a function" when it runs.
-  if (typeof a !== 'function') throw new TypeError(`par: a frame of s1 is ${show(a)}, not an action (a function)`);
-  if (typeof b !== 'function') throw new TypeError(`par: a frame of s2 is ${show(b)}, not an action (a function)`);
-  return () => {
-    a();
-    b();
-  };
-}
-
-/** The two halves of each action made by {@link deepTie}. */
-const tieParts = new WeakMap<object, readonly [() => void, () => void]>();
-
-/**
- * `a` then `b`, as one action that runs nested ties of its own kind with an explicit stack (a
- * `par` nested 10^5 deep gives an action of 10^5 + 1 parts, run without recursion).
- */
-function deepTie(a: () => void, b: () => void): () => void {
-  const run = (): void => {
-    const stack: (() => void)[] = [run];
-    while (stack.length > 0) {
-      const f = stack.pop() as () => void;
-      const parts = tieParts.get(f);
-      if (parts) stack.push(parts[1], parts[0]);
-      else f();
-    }
-  };
-  tieParts.set(run, [a, b]);
-  return run;
+/** The value of a `zip` frame: its two inputs' values, paired. */
+export function pair(a: unknown, b: unknown): readonly [unknown, unknown] {
+  return [a, b] as const;
 }
 
 /**
@@ -664,18 +581,15 @@ function unwind(bottom: number, v: unknown): unknown {
         kp = k;
         v = (o as (a: unknown) => unknown)(v);
         break;
-      case K.Pair:
-        kObj[k] = undefined;
+      case K.Combine: {
+        const f = kFn[k] as (a: unknown, b: unknown) => unknown;
+        kObj[k] = kFn[k] = undefined;
         kp = k;
-        v = [o, v] as const;
+        v = f(o, v);
         break;
-      case K.Tie:
-        kObj[k] = undefined;
-        kp = k;
-        v = deepTie(o as () => void, v as () => void);
-        break;
+      }
       default:
-        kOp[k] = op === K.ParFrames ? K.Tie : K.Pair;
+        kOp[k] = K.Combine;
         kObj[k] = v;
         next = o;
         nextNum = kNum[k] as number;
@@ -686,7 +600,7 @@ function unwind(bottom: number, v: unknown): unknown {
 }
 
 function reset(bottom: number): void {
-  for (let k = bottom; k < kp; k++) kObj[k] = undefined;
+  for (let k = bottom; k < kp; k++) kObj[k] = kFn[k] = undefined;
   kp = bottom;
 }
 
@@ -702,12 +616,8 @@ function read(root: Frames<unknown>, i: number): unknown {
             push(K.Map, f.fn, 0);
             f = f.a as Frames<unknown>;
             break;
-          case F.Zip:
-            push(K.ZipFrames, f.b, i);
-            f = f.a as Frames<unknown>;
-            break;
-          case F.Par:
-            push(K.ParFrames, f.b, i);
+          case F.Pair:
+            push(K.PairFrames, f.b, i, f.fn);
             f = f.a as Frames<unknown>;
             break;
           case F.Seq:
@@ -747,7 +657,7 @@ function pointAt(root: Node<unknown>, t: number): unknown {
     for (;;) {
       while (x instanceof Node) {
         if (x.kind === Kind.Map) push(K.Map, x.fn, 0);
-        else if (x.kind === Kind.Zip) push(K.ZipPoint, x.y, t);
+        else if (x.kind === Kind.Zip) push(K.ZipPoint, x.y, t, pair);
         else t = (x.fn as (t: number) => number)(t);
         x = x.x;
       }
@@ -761,16 +671,4 @@ function pointAt(root: Node<unknown>, t: number): unknown {
     reset(bottom);
     throw e;
   }
-}
-
-function emptyAt(fn: string): (i: number) => never {
-  return (i) => {
-    throw new RangeError(`${fn}: the stream has no frames, got index ${show(i)}`);
-  };
-}
-
-function emptyPass(fn: string, length: number): (i: number) => never {
-  return () => {
-    throw new RangeError(`${fn}: one pass of the stream has ${length} frame(s) on this base, so there is nothing to cycle`);
-  };
 }
