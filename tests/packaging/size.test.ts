@@ -10,10 +10,10 @@ import { BUDGETS, CASES, measure, readmeFirstExample } from '../../scripts/size.
 
 /** Ceilings in gzipped bytes, per case. */
 const CEILINGS: Record<keyof typeof CASES, number> = {
-  'README first example': 7_600,
-  'a tween': 6_000,
-  everything: 49_500,
-  'everything of @kinema/webgl (three external)': 25_400,
+  'README first example': 6_400,
+  'a tween': 4_900,
+  everything: 49_300,
+  'everything of @kinema/webgl (three external)': 24_600,
   'everything of @kinema/webgl (three and @kinema/core external)': 13_300,
 };
 
