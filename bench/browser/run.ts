@@ -19,7 +19,8 @@
  * peer. Options: `--quick` (fewer rounds), `--runs R` (repeat the whole suite R times in one
  * browser session and report the spread of the medians across runs), `--soak` (Kinema only: 10^6
  * frames of each case at N = 10^3, the heap after a forced GC every 10^5 frames, and its slope),
- * `--cases a,b`, `--libs a,b`, `--sizes 1000,10000`.
+ * `--cases a,b`, `--libs a,b`, `--sizes 1000,10000`, `--profile` (a CPU profile of one more round of
+ * each timed workload, in `bench/.out/profiles/`, and its top functions by self time).
  */
 import { createServer, type Server } from 'node:http';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -54,6 +55,7 @@ const flag = (name: string): boolean => process.argv.includes(name);
 
 const quick = flag('--quick');
 const soak = flag('--soak');
+const profile = flag('--profile');
 const runs = Number(arg('--runs') ?? 1);
 const CASES: CaseName[] = (arg('--cases')?.split(',') as CaseName[] | undefined) ?? ['object3d', 'instanced', 'points', 'colors'];
 const LIBS: Lib[] = (arg('--libs')?.split(',') as Lib[] | undefined) ?? ['kinema', 'gsap', 'anime', 'motion'];
@@ -144,6 +146,39 @@ const call = <K extends keyof BenchApi>(page: Page, name: K, ...args: Parameters
     return (api[n] as (...x: unknown[]) => unknown)(...a);
   }, name, args as unknown[]) as Promise<ReturnType<BenchApi[K]>>;
 
+interface ProfileNode {
+  readonly id: number;
+  readonly callFrame: { readonly functionName: string; readonly url: string; readonly lineNumber: number; readonly columnNumber: number };
+  readonly hitCount?: number;
+}
+
+/**
+ * `--profile`: one more round of the current workload under the CDP CPU profiler (100 µs
+ * sampling); writes `bench/.out/profiles/<name>.cpuprofile` (open it in Chrome's DevTools) and
+ * prints the functions with the most self time (lines and columns of the bundle `page.js`).
+ */
+async function profileRounds(page: Page, name: string, frames: number): Promise<void> {
+  const cdp = await page.createCDPSession();
+  await cdp.send('Profiler.enable');
+  await cdp.send('Profiler.setSamplingInterval', { interval: 100 });
+  await cdp.send('Profiler.start');
+  await call(page, 'time', 0, 3, frames, BUDGET_MS);
+  const { profile: p } = (await cdp.send('Profiler.stop')) as unknown as { profile: { nodes: ProfileNode[] } };
+  await cdp.detach();
+  mkdirSync(`${root}bench/.out/profiles`, { recursive: true });
+  writeFileSync(`${root}bench/.out/profiles/${name}.cpuprofile`, JSON.stringify(p));
+  const self = new Map<string, number>();
+  let total = 0;
+  for (const node of p.nodes) {
+    const f = node.callFrame;
+    const key = `${f.functionName || '(anonymous)'} ${f.url.split('/').pop() ?? ''}:${f.lineNumber + 1}:${f.columnNumber + 1}`;
+    self.set(key, (self.get(key) ?? 0) + (node.hitCount ?? 0));
+    total += node.hitCount ?? 0;
+  }
+  const top = [...self].sort((a, b) => b[1] - a[1]).slice(0, 8);
+  process.stderr.write(`  profile ${name} (${total} samples):\n${top.map(([k, c]) => `    ${((100 * c) / total).toFixed(1)}% ${k}`).join('\n')}\n`);
+}
+
 async function suite(page: Page, run: number): Promise<Row[]> {
   const rows: Row[] = [];
   for (const kind of CASES) {
@@ -167,6 +202,7 @@ async function suite(page: Page, run: number): Promise<Row[]> {
         const before = await heapAfterGc(page);
         const rounds = await call(page, 'time', Math.max(2 * frames, 30), ROUNDS, frames, BUDGET_MS);
         const after = await heapAfterGc(page);
+        if (profile) await profileRounds(page, `${kind}-${n}-${lib}`, frames);
         rows.push({ run, case: kind, n, lib, setupMs, check, rounds, perFrameMs: stats(rounds), heap: { before, after } });
         process.stderr.write(`  ${kind} N=${n} ${lib}: ${stats(rounds).median.toFixed(4)} ms/frame${check ? ` (max diff ${check.maxDiff.toExponential(1)})` : ''}\n`);
       }

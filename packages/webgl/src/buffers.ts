@@ -24,9 +24,12 @@
  * component by component; values not bound hold what the instance had when it was bound.
  *
  * How a seek is fast and allocation-free: at bind time every stream is reduced to numbers in
- * typed arrays: `linear` over a flat dictionary to its `[a, b, b - a]` triples, `linear` over core's
- * slerp to its ends, angle and sine (`linearForm`); the loop then evaluates `lerp` and the sine
- * slerp inline and stores into the array directly. Other streams (curves, `map`ped streams,
+ * typed arrays: `linear` over a flat dictionary to its `[a, b, b - a]` triples (instance matrices:
+ * to its ends `[a, b]`, `b - a` recomputed, the same double), `linear` over core's slerp to its
+ * ends, angle and sine (`linearForm`); the loop then evaluates `lerp` and the sine slerp inline and
+ * stores into the array directly. An instance matrix group keeps each instance's numbers in one
+ * record (24 numbers, read front to back), and an instance before its start or after its end takes
+ * no sine (its weights are exactly (1, 0) or (0, 1)). Other streams (curves, `map`ped streams,
  * this package's quaternion dictionaries) are evaluated per item through their kernel into a
  * scratch buffer (allocation-free) or, without a kernel, through `point` (one value per frame).
  * Only a partial group's update range (three.js's `addUpdateRange` pushes a `{ start, count }`
@@ -223,9 +226,12 @@ const XYZW = [0, 1, 2, 3] as const;
 // ---------------------------------------------------------------------------------------------
 // Instance matrices
 
-/** Quaternion modes of an instance. */
-const Q_SINE = 0;
-const Q_RENORM = 1;
+/** Numbers per instance in the seek loop's record (see `bindInstanceMatrices`). */
+const R_STRIDE = 24;
+/** Flags of an instance: an easing, quatSlerp's renormalised (obtuse) case, a channel without a closed form. */
+const F_EASED = 1;
+const F_RENORM = 2;
+const F_GENERIC = 4;
 
 /**
  * Binds every instance `i` in `[first, first + count)` of `mesh` to `motion(i)` (a position, a
@@ -236,7 +242,7 @@ const Q_RENORM = 1;
  * rotation or scale at bind time (`getMatrixAt` + `decompose`). Returns the group's binding
  * (`timeline.remove(binding)` detaches it).
  *
- * Fastest (about 10 ns per instance): `linear(vec3Interp | vector3Interp, …)` positions and
+ * Fastest (about 12 ns per instance when the records fit in cache, about 20 ns at 10^5 instances): `linear(vec3Interp | vector3Interp, …)` positions and
  * scales and `linear(quatSlerp | quatSlerpShortest, …)` rotations; any other pointwise stream
  * works through its kernel or `point` (see the module notes).
  *
@@ -262,19 +268,16 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
   const attribute = mesh.instanceMatrix;
   const { first, count } = checkIndexRange(fn, options, mesh.count);
   const N = count;
-  const S = new Float64Array(N);
-  const I = new Float64Array(N);
+  // One record of R_STRIDE numbers per instance, read front to back by the seek loop (one stream
+  // of memory instead of five): start, inverse duration, the position and scale ends per
+  // component (`[ax, bx, ay, by, az, bz]`; `b - a` is recomputed, the same double `lerp` uses),
+  // the slerp ends in three.js order (px, py, pz, pw, qx, qy, qz, qw), theta and sin theta.
+  // F holds the rare cases per instance (renormalised slerp, an easing, a stream without a closed
+  // form), so the common instance costs one test of F.
+  const R = new Float64Array(R_STRIDE * N);
+  const F = new Uint8Array(N);
   const E: (Easing | null)[] = new Array<Easing | null>(N).fill(null);
-  let eased = false;
-  // Position and scale lerp triples (9 numbers each per instance), slerp parameters in three.js
-  // order (px, py, pz, pw, qx, qy, qz, qw, theta, sin theta), the slerp mode and, for instances with
-  // a stream without a closed form, their channels.
-  const CP = new Float64Array(9 * N);
-  const CS = new Float64Array(9 * N);
-  const Q = new Float64Array(10 * N);
-  const QM = new Uint8Array(N);
   const G: ({ p: Channel | null; q: Channel | null; s: Channel | null } | undefined)[] = new Array(N);
-  let generic = 0;
   let start = Infinity;
   let end = -Infinity;
   const m = new Matrix4();
@@ -287,21 +290,21 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
     if (typeof mo !== 'object' || mo === null) throw new TypeError(`${fn}: motion(${i}) must be an object { position?, quaternion?, scale?, start?, duration?, ease? }, got ${show(mo)}`);
     const mi = mo as InstanceMotion;
     const timing = timingOf(fn, i, mi);
-    S[j] = timing.start;
-    I[j] = timing.inv;
+    const r = R_STRIDE * j;
+    R[r] = timing.start;
+    R[r + 1] = timing.inv;
     E[j] = timing.ease;
-    if (timing.ease !== null) eased = true;
+    let flags = timing.ease !== null ? F_EASED : 0;
     if (timing.start < start) start = timing.start;
     if (timing.end > end) end = timing.end;
     mesh.getMatrixAt(i, m);
     m.decompose(p0, q0, s0);
-    const vec = (name: 'position' | 'scale', C: Float64Array, hold: Vector3): Channel | null => {
+    const vec = (name: 'position' | 'scale', c: number, hold: Vector3): Channel | null => {
       const stream = mi[name];
-      const c = 9 * j;
       if (stream === undefined) {
-        C[c] = C[c + 1] = hold.x;
-        C[c + 3] = C[c + 4] = hold.y;
-        C[c + 6] = C[c + 7] = hold.z;
+        R[c] = R[c + 1] = hold.x;
+        R[c + 2] = R[c + 3] = hold.y;
+        R[c + 4] = R[c + 5] = hold.z;
         return null;
       }
       const point = pointOf(fn, `motion(${i}).${name}`, stream);
@@ -309,25 +312,31 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
       if (!isVector3(probe) && !isNumbers(probe, 3)) throw new TypeError(`${fn}: motion(${i}).${name} must have [x, y, z] or THREE.Vector3 frames, got ${show(probe)}`);
       const form = linearForm(stream);
       if (form !== undefined && form.kind === 'lerp' && form.width === 3) {
-        C.set(form.coefficients, c);
+        const k = form.coefficients;
+        for (let d = 0; d < 3; d++) {
+          const a = k[3 * d] as number, b = k[3 * d + 1] as number;
+          // The kernel's d is b - a; a coefficient triple that is not (a, b, b - a) stays generic.
+          if (!Object.is(k[3 * d + 2], b - a)) return channelOf(stream as Stream<unknown>, point, 3, XYZ);
+          R[c + 2 * d] = a;
+          R[c + 2 * d + 1] = b;
+        }
         return null;
       }
       return channelOf(stream as Stream<unknown>, point, 3, XYZ);
     };
-    const gp = vec('position', CP, p0);
-    const gs = vec('scale', CS, s0);
+    const gp = vec('position', r + 2, p0);
+    const gs = vec('scale', r + 8, s0);
     let gq: Channel | null = null;
     const qs = mi.quaternion;
-    const o = 10 * j;
+    const o = r + 14;
     if (qs === undefined) {
       // Held: both ends are the held value and theta = 0 marks it (the seek loop takes weights (1, 0)).
-      Q[o] = Q[o + 4] = q0.x;
-      Q[o + 1] = Q[o + 5] = q0.y;
-      Q[o + 2] = Q[o + 6] = q0.z;
-      Q[o + 3] = Q[o + 7] = q0.w;
-      Q[o + 8] = 0;
-      Q[o + 9] = 1;
-      QM[j] = Q_SINE;
+      R[o] = R[o + 4] = q0.x;
+      R[o + 1] = R[o + 5] = q0.y;
+      R[o + 2] = R[o + 6] = q0.z;
+      R[o + 3] = R[o + 7] = q0.w;
+      R[o + 8] = 0;
+      R[o + 9] = 1;
     } else {
       const point = pointOf(fn, `motion(${i}).quaternion`, qs);
       const probe = point(0);
@@ -336,25 +345,27 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
       const form = three ? undefined : linearForm(qs);
       if (form !== undefined && form.kind === 'slerp' && (form.regime === 'sine' || form.regime === 'sine-renormalised')) {
         const f = form.from, t = form.to;
-        Q[o] = f[1] as number;
-        Q[o + 1] = f[2] as number;
-        Q[o + 2] = f[3] as number;
-        Q[o + 3] = f[0] as number;
-        Q[o + 4] = t[1] as number;
-        Q[o + 5] = t[2] as number;
-        Q[o + 6] = t[3] as number;
-        Q[o + 7] = t[0] as number;
-        Q[o + 8] = form.theta;
-        Q[o + 9] = form.sinTheta;
-        QM[j] = form.regime === 'sine' ? Q_SINE : Q_RENORM;
+        R[o] = f[1] as number;
+        R[o + 1] = f[2] as number;
+        R[o + 2] = f[3] as number;
+        R[o + 3] = f[0] as number;
+        R[o + 4] = t[1] as number;
+        R[o + 5] = t[2] as number;
+        R[o + 6] = t[3] as number;
+        R[o + 7] = t[0] as number;
+        R[o + 8] = form.theta;
+        R[o + 9] = form.sinTheta;
+        if (form.regime === 'sine-renormalised') flags |= F_RENORM;
       } else {
         gq = channelOf(qs as Stream<unknown>, point, 4, three ? XYZW : QUAT_WXYZ_TO_XYZW);
+        R[o + 9] = 1;
       }
     }
     if (gp !== null || gq !== null || gs !== null) {
       G[j] = { p: gp, q: gq, s: gs };
-      generic++;
+      flags |= F_GENERIC;
     }
+    F[j] = flags;
   }
   const array = attribute.array as Float32Array;
   const touch = touchOf(attribute, 16 * first, 16 * count, 16 * mesh.count);
@@ -363,50 +374,62 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
 
   const seek = (t: number): void => {
     const M = array;
-    for (let j = 0; j < N; j++) {
-      let u = (t - (S[j] as number)) * (I[j] as number);
+    for (let j = 0, r = 0, k = offset; j < N; j++, r += R_STRIDE, k += 16) {
+      const flags = F[j] as number;
+      let u = (t - (R[r] as number)) * (R[r + 1] as number);
       u = u <= 0 ? 0 : u >= 1 ? 1 : u;
-      if (eased) {
-        const e = E[j] as Easing | null;
-        if (e !== null) u = e(u);
-      }
-      const c = 9 * j;
-      const lo = u < 0.5;
+      if ((flags & F_EASED) !== 0) u = (E[j] as Easing)(u);
       const su = 1 - u;
+      const ax = R[r + 2] as number, bx = R[r + 3] as number;
+      const ay = R[r + 4] as number, by = R[r + 5] as number;
+      const az = R[r + 6] as number, bz = R[r + 7] as number;
+      const fx = R[r + 8] as number, gx = R[r + 9] as number;
+      const fy = R[r + 10] as number, gy = R[r + 11] as number;
+      const fz = R[r + 12] as number, gz = R[r + 13] as number;
       let px: number, py: number, pz: number, sx: number, sy: number, sz: number;
-      if (lo) {
-        px = (CP[c] as number) + (CP[c + 2] as number) * u;
-        py = (CP[c + 3] as number) + (CP[c + 5] as number) * u;
-        pz = (CP[c + 6] as number) + (CP[c + 8] as number) * u;
-        sx = (CS[c] as number) + (CS[c + 2] as number) * u;
-        sy = (CS[c + 3] as number) + (CS[c + 5] as number) * u;
-        sz = (CS[c + 6] as number) + (CS[c + 8] as number) * u;
+      if (u < 0.5) {
+        px = ax + (bx - ax) * u;
+        py = ay + (by - ay) * u;
+        pz = az + (bz - az) * u;
+        sx = fx + (gx - fx) * u;
+        sy = fy + (gy - fy) * u;
+        sz = fz + (gz - fz) * u;
       } else {
-        px = (CP[c + 1] as number) - (CP[c + 2] as number) * su;
-        py = (CP[c + 4] as number) - (CP[c + 5] as number) * su;
-        pz = (CP[c + 7] as number) - (CP[c + 8] as number) * su;
-        sx = (CS[c + 1] as number) - (CS[c + 2] as number) * su;
-        sy = (CS[c + 4] as number) - (CS[c + 5] as number) * su;
-        sz = (CS[c + 7] as number) - (CS[c + 8] as number) * su;
+        px = bx - (bx - ax) * su;
+        py = by - (by - ay) * su;
+        pz = bz - (bz - az) * su;
+        sx = gx - (gx - fx) * su;
+        sy = gy - (gy - fy) * su;
+        sz = gz - (gz - fz) * su;
       }
-      const o = 10 * j;
-      const theta = Q[o + 8] as number;
-      const st = Q[o + 9] as number;
-      const wa = theta === 0 ? 1 : Math.sin(su * theta) / st;
-      const wb = theta === 0 ? 0 : Math.sin(u * theta) / st;
-      let x = wa * (Q[o] as number) + wb * (Q[o + 4] as number);
-      let y = wa * (Q[o + 1] as number) + wb * (Q[o + 5] as number);
-      let z = wa * (Q[o + 2] as number) + wb * (Q[o + 6] as number);
-      let w = wa * (Q[o + 3] as number) + wb * (Q[o + 7] as number);
-      if (QM[j] === Q_RENORM && u !== 0 && u !== 1) {
-        // quatSlerp's obtuse case: its `qnormalize` (a division per component, as core's kernel).
-        const len = Math.sqrt(w * w + x * x + y * y + z * z);
-        w /= len;
-        x /= len;
-        y /= len;
-        z /= len;
+      const theta = R[r + 22] as number;
+      const st = R[r + 23] as number;
+      // At u = 0 and u = 1 (an instance before its start or after its end) the sine weights are
+      // exactly (1, 0) and (0, 1): sin θ / sin θ is 1 and sin 0 is 0, so no sine is taken.
+      let wa: number, wb: number;
+      if (theta === 0 || u === 0) {
+        wa = 1;
+        wb = 0;
+      } else if (u === 1) {
+        wa = 0;
+        wb = 1;
+      } else {
+        wa = Math.sin(su * theta) / st;
+        wb = Math.sin(u * theta) / st;
       }
-      if (generic !== 0) {
+      let x = wa * (R[r + 14] as number) + wb * (R[r + 18] as number);
+      let y = wa * (R[r + 15] as number) + wb * (R[r + 19] as number);
+      let z = wa * (R[r + 16] as number) + wb * (R[r + 20] as number);
+      let w = wa * (R[r + 17] as number) + wb * (R[r + 21] as number);
+      if (flags > F_EASED) {
+        if ((flags & F_RENORM) !== 0 && u !== 0 && u !== 1) {
+          // quatSlerp's obtuse case: its `qnormalize` (a division per component, as core's kernel).
+          const len = Math.sqrt(w * w + x * x + y * y + z * z);
+          w /= len;
+          x /= len;
+          y /= len;
+          z /= len;
+        }
         const g = G[j];
         if (g !== undefined) {
           if (g.p !== null) {
@@ -438,7 +461,6 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
       const xx = x * x2, xy = x * y2, xz = x * z2;
       const yy = y * y2, yz = y * z2, zz = z * z2;
       const wx = w * x2, wy = w * y2, wz = w * z2;
-      const k = offset + 16 * j;
       M[k] = (1 - (yy + zz)) * sx;
       M[k + 1] = (xy + wz) * sx;
       M[k + 2] = (xz - wy) * sx;
