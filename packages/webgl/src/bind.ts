@@ -102,6 +102,18 @@ export function bindScale(stream: Stream<Vec3 | Vector3>, object: Object3D): Act
   return vec3Binding('bindScale', stream, vectorTarget('bindScale', object, 'scale'));
 }
 
+/**
+ * The fields a three.js `Quaternion` (`_x`, `_y`, `_z`, `_w`) or `Euler` (`_x`, `_y`, `_z`) keeps
+ * behind its accessors, and the callback its `set` calls (three.js 0.187's `set`, written out).
+ */
+interface ThreeXyzw {
+  _x: number;
+  _y: number;
+  _z: number;
+  _w: number;
+  _onChangeCallback(): void;
+}
+
 function isQuaternion(v: unknown): v is Quaternion {
   return typeof v === 'object' && v !== null && (v as { isQuaternion?: unknown }).isQuaternion === true;
 }
@@ -130,9 +142,18 @@ export function bindQuaternion(stream: Stream<Quat | Quaternion>, object: Object
       // THREE.Quaternion; the first frame's value tells which.
       accepts: (w) => w === 4,
       needsFirst: true,
+      // What `target.set(x, y, z, w)` does, with the numbers stored here: `set` is too large to be
+      // inlined past the compiler's budget, and a call that is not inlined boxes each number
+      // passed to it (an allocation per component and frame). The change callback (three.js's
+      // Euler sync) is called with no numbers.
       write: (b, _w, first) => {
-        if (isQuaternion(first)) target.set(b[0] as number, b[1] as number, b[2] as number, b[3] as number);
-        else target.set(b[1] as number, b[2] as number, b[3] as number, b[0] as number);
+        const q = target as unknown as ThreeXyzw;
+        const three = isQuaternion(first);
+        q._x = b[three ? 0 : 1] as number;
+        q._y = b[three ? 1 : 2] as number;
+        q._z = b[three ? 2 : 3] as number;
+        q._w = b[three ? 3 : 0] as number;
+        q._onChangeCallback();
       },
     },
   );
@@ -158,7 +179,17 @@ export function bindRotation(stream: Stream<Vec3 | Euler>, object: Object3D): Ac
       if (isEuler(v)) target.copy(v);
       else target.set(v[0], v[1], v[2]);
     },
-    { accepts: (w) => w === 3, write: (b) => target.set(b[0] as number, b[1] as number, b[2] as number) },
+    {
+      accepts: (w) => w === 3,
+      // `target.set(x, y, z)` with the numbers stored here (see bindQuaternion: no boxed arguments).
+      write: (b) => {
+        const e = target as unknown as ThreeXyzw;
+        e._x = b[0] as number;
+        e._y = b[1] as number;
+        e._z = b[2] as number;
+        e._onChangeCallback();
+      },
+    },
   );
 }
 

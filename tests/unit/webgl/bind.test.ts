@@ -2,6 +2,7 @@
  * Bindings write stream values into three.js objects in place (same object identity, right
  * values), take the flat-kernel path without evaluating the stream's points, and check arguments.
  */
+import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import {
   baseWith,
@@ -32,6 +33,7 @@ import {
 } from '@kinema/core';
 import { Color, Euler, Mesh, Object3D, Quaternion, SRGBColorSpace, Vector3 } from 'three';
 import { bindColor, bindPosition, bindQuaternion, bindRotation, bindScale, bindUniform, colorInterp, colorOklabInterp, quaternionInterp, vector3Interp } from '@kinema/webgl';
+import { unitQuat, vec3 } from '../arbitraries.js';
 
 /** Runs frame `i` of an action stream on `base`. */
 function runFrame(actions: ActionStream, base: Base, i: number): void {
@@ -152,6 +154,29 @@ describe('bindQuaternion', () => {
       }
     }
   });
+  test('the kernel path leaves quaternion and rotation exactly as quaternion.set(x, y, z, w) does, change callback included', () => {
+    fc.assert(
+      fc.property(unitQuat, unitQuat, fc.boolean(), fc.constantFrom('XYZ', 'YXZ', 'ZXY', 'ZYX', 'YZX', 'XZY'), fc.integer({ min: 0, max: 8 }), (qa, qb, asThree, order, i) => {
+        const stream: Stream<Quat | Quaternion> = asThree
+          ? linear(quaternionInterp, new Quaternion(qa[1], qa[2], qa[3], qa[0]), new Quaternion(qb[1], qb[2], qb[3], qb[0]))
+          : linear(quatSlerp, qa, qb);
+        const bound = new Object3D();
+        const byHand = new Object3D();
+        bound.rotation.order = order;
+        byHand.rotation.order = order;
+        let changes = 0;
+        bound.quaternion._onChange(() => {
+          changes++;
+          bound.rotation.setFromQuaternion(bound.quaternion, undefined, false);
+        });
+        runFrame(bindQuaternion(stream, bound), base, i);
+        const v = sample(stream, base)[i]!;
+        if (v instanceof Quaternion) byHand.quaternion.set(v.x, v.y, v.z, v.w);
+        else byHand.quaternion.set(v[1], v[2], v[3], v[0]);
+        return changes === 1 && bound.quaternion.toArray().every((x, k) => Object.is(x, byHand.quaternion.toArray()[k])) && bound.rotation.toArray().every((x, k) => Object.is(x, byHand.rotation.toArray()[k]));
+      }),
+    );
+  });
   test('an object without a quaternion is refused', () => {
     expect(() => bindQuaternion(linear(quatSlerp, [1, 0, 0, 0], [0, 1, 0, 0]), {} as Object3D)).toThrow(/bindQuaternion: object must be a THREE\.Object3D/);
   });
@@ -166,6 +191,21 @@ describe('bindRotation', () => {
     expect(o.rotation).toBe(r);
     expect(o.rotation.toArray()).toEqual([0.5, 1, 1.5, 'ZYX']);
     expect(new Quaternion().setFromEuler(o.rotation).toArray()).toEqual(o.quaternion.toArray());
+  });
+  test('the kernel path leaves rotation and quaternion exactly as rotation.set(x, y, z) does, in every order', () => {
+    fc.assert(
+      fc.property(vec3, vec3, fc.constantFrom('XYZ', 'YXZ', 'ZXY', 'ZYX', 'YZX', 'XZY'), fc.integer({ min: 0, max: 8 }), (a, b, order, i) => {
+        const stream = linear(vec3Interp, a, b);
+        const bound = new Object3D();
+        const byHand = new Object3D();
+        bound.rotation.order = order;
+        byHand.rotation.order = order;
+        runFrame(bindRotation(stream, bound), base, i);
+        const v = sample(stream, base)[i]!;
+        byHand.rotation.set(v[0], v[1], v[2]);
+        return bound.rotation.toArray().every((x, k) => Object.is(x, byHand.rotation.toArray()[k])) && bound.quaternion.toArray().every((x, k) => Object.is(x, byHand.quaternion.toArray()[k]));
+      }),
+    );
   });
   test('a THREE.Euler stream is copied with its order', () => {
     const o = new Object3D();
