@@ -13,7 +13,7 @@
  * created and would be charged to the generic path.
  */
 import { writeFileSync } from 'node:fs';
-import { cpus, totalmem } from 'node:os';
+import { cpus, loadavg, totalmem } from 'node:os';
 import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { measure, table, type Workload, type WorkloadResult } from './harness.js';
@@ -35,6 +35,7 @@ const log = (line: string): void => {
   process.stdout.write(`${line}\n`);
 };
 const began = Date.now();
+const loadAtStart = loadavg();
 log(`Kinema bench: node ${process.version}, ${cpus().length} × ${cpus()[0]?.model ?? 'unknown CPU'}, ${(totalmem() / 2 ** 30).toFixed(0)} GiB`);
 log(`${rounds} timed rounds after ${warmup} warm-up runs; median ns per sample (min–max); ratio to the fastest hand loop of the same round; heap Δ is heapUsed after one run minus before it (after a full GC; GCs = collections during that run)\n`);
 
@@ -82,6 +83,9 @@ if (picked.length === 0) {
     node: process.version,
     cpu: cpus()[0]?.model ?? 'unknown',
     cores: cpus().length,
+    /** 1, 5 and 15 minute load averages when the run started and when it ended (a shared machine inflates every time). */
+    loadAverage: loadAtStart,
+    loadAverageAtEnd: loadavg(),
     rounds,
     warmup,
     seconds,

@@ -30,6 +30,12 @@
  * is animated, then copied into the attribute's array, and `needsUpdate = true`. These writes are
  * part of the timed update. Kinema's rotations are slerps between rotations about y, which equal
  * the peers' Euler angle tweens to rounding.
+ *
+ * Colours: every library animates the same three numbers per colour, a `THREE.Color`'s `r`, `g`,
+ * `b` in three.js's working space (linear sRGB, the default `ColorManagement` setting), linearly
+ * from the same start to the same end; no library converts a colour space per frame (neither
+ * Kinema's `vec3Interp` timeline run nor the peers' property tweens), so the check compares the
+ * same linear-sRGB values and the times compare the same work.
  * @module
  */
 import { createTimeline, linear, quatSlerpShortest, run, vec3Interp, withTime, type Quat, type Timeline, type Vec3 } from '@kinema/core';

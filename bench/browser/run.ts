@@ -24,6 +24,7 @@
  */
 import { createServer, type Server } from 'node:http';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { build } from 'esbuild';
 import puppeteer, { type Page } from 'puppeteer';
@@ -319,6 +320,8 @@ async function main(): Promise<void> {
     const version = await browser.version();
     const meta = {
       date: new Date().toISOString(),
+      /** 1, 5 and 15 minute load averages at the start (a shared machine inflates every time). */
+      loadAverage: loadavg(),
       browser: version,
       userAgent: await browser.userAgent(),
       quick,
@@ -339,7 +342,7 @@ async function main(): Promise<void> {
         rows.push(...(await suite(page, r)));
       }
       const rs = ratios(rows);
-      writeFileSync(`${root}bench/browser-results.json`, `${JSON.stringify({ meta: { ...meta, runs, seconds: (Date.now() - t0) / 1000 }, ratios: rs, rows }, null, 2)}\n`);
+      writeFileSync(`${root}bench/browser-results.json`, `${JSON.stringify({ meta: { ...meta, runs, seconds: (Date.now() - t0) / 1000, loadAverageAtEnd: loadavg() }, ratios: rs, rows }, null, 2)}\n`);
       process.stdout.write(`${table(rows, rs)}\n`);
     }
     if (errors.length) throw new Error(`bench:browser: the page reported errors:\n${errors.join('\n')}`);
