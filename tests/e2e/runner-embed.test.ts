@@ -123,7 +123,18 @@ describe('the standalone runner honours reduced motion', () => {
     await page.waitForFunction(() => document.querySelector('[data-testid="runner-play"]')?.getAttribute('aria-pressed') === 'false', { timeout: EVENT_TIMEOUT });
     expect((await facts(page)).playing).toBe(false);
 
+    // With frame=k the still frame is frame k: the same pixels as frame k without reduced motion.
+    await gotoReady(page, `${base}runner.html?example=scene&frame=30`);
+    expect(await facts(page)).toEqual({ frame: 30, playing: false, reduced: true });
+    const stillAt30 = await canvasPixels(page);
+    await animationFrames(page, 10);
+    expect((await facts(page)).frame).toBe(30);
+
     await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'no-preference' }]);
+    await gotoReady(page, `${base}runner.html?example=scene&frame=30`);
+    expect(await facts(page)).toEqual({ frame: 30, playing: false, reduced: false });
+    const frame30 = compareImages(stillAt30, await canvasPixels(page));
+    expect(frame30.same, `${frame30.differing} pixels differ from frame 30`).toBe(true);
     await gotoReady(page, `${base}runner.html?example=scene`);
     await advancesTo(page, 3);
     expect(await facts(page)).toMatchObject({ playing: true, reduced: false });

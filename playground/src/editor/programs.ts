@@ -208,7 +208,6 @@ export class Programs {
       this.report(result);
       id = program.id;
     }
-    this.deleted = null;
     this.opened = { kind: 'draft', id };
     this.setSource(source);
     this.host.writeSetting(LAST_KEY, `program:${id}`);
