@@ -216,17 +216,12 @@ function runWriter(keys: readonly string[], eased: boolean, signature: string): 
     const hi: string[] = [];
     keys.forEach((key, k) => {
       const name = JSON.stringify(key);
-      lo.push(`o[${name}] = C[c + ${3 * k}] + C[c + ${3 * k + 2}] * u;`);
-      hi.push(`o[${name}] = C[c + ${3 * k + 1}] - C[c + ${3 * k + 2}] * s;`);
+      lo.push(`o[${name}]=C[c+${3 * k}]+C[c+${3 * k + 2}]*u;`);
+      hi.push(`o[${name}]=C[c+${3 * k + 1}]-C[c+${3 * k + 2}]*s;`);
     });
-    const body = `"use strict";
-for (let i = 0; i < n; i++) {
-  let u = (t - S[i]) * I[i];
-  u = u <= 0 ? 0 : u >= 1 ? 1 : u;
-  ${eased ? 'const e = E[i]; if (e !== null) u = e(u);' : ''}
-  const o = T[i], c = ${3 * w} * i;
-  if (u < 0.5) { ${lo.join(' ')} } else { const s = 1 - u; ${hi.join(' ')} }
-}`;
+    // The loop's source, without spaces (it ships in the bundle as a string, which no minifier
+    // shrinks): per binding, u = clamp((t - S[i]) * I[i], 0, 1), eased if the run is, then lerp.
+    const body = `"use strict";for(let i=0;i<n;i++){let u=(t-S[i])*I[i];u=u<=0?0:u>=1?1:u;${eased ? 'const e=E[i];if(e!==null)u=e(u);' : ''}const o=T[i],c=${3 * w}*i;if(u<0.5){${lo.join('')}}else{const s=1-u;${hi.join('')}}}`;
     try {
       write = new Function('t', 'n', 'S', 'I', 'C', 'T', 'E', body) as RunWriter;
       generated = true;
@@ -266,7 +261,7 @@ function storeFor(keys: readonly string[]): Store | null {
   if (known) return known;
   if (generated === false || stores.size >= MAX_GENERATED) return null;
   try {
-    const body = `"use strict";\n${keys.map((key, k) => `o[${JSON.stringify(key)}] = B[${k}];`).join('\n')}`;
+    const body = `"use strict";${keys.map((key, k) => `o[${JSON.stringify(key)}]=B[${k}];`).join('')}`;
     const store = new Function('o', 'B', body) as Store;
     stores.set(signature, store);
     return store;
