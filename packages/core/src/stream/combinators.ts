@@ -39,7 +39,7 @@
 import { checkFunction, checkInteger, show } from '../errors.js';
 import type { Action } from '../time/types.js';
 import { describeAs } from './described.js';
-import { F, Kind, Node, Small, finite, make, pair, throwing, type Op } from './node.js';
+import { F_MAP, F_MOD, F_PAIR, F_REVERSE, F_SEQ, KIND_LOOP, KIND_LOOP_DROPPED, KIND_MAP, KIND_PAR, KIND_REPEAT, KIND_REPEAT_DROPPED, KIND_REVERSE, KIND_SEQ, KIND_WITH_BASE, KIND_ZIP, Node, Small, finite, make, pair, throwing, type Op } from './node.js';
 import { reverseFill, seqFill, withFill, zipFill } from './combinator-fill.js';
 import { asInfinite, checkBase, checkStream, type Base, type FiniteStream, type Frames, type InfiniteStream, type Stream } from './stream.js';
 
@@ -54,7 +54,7 @@ export function zip<A, B>(x: Stream<A>, y: Stream<B>): Stream<readonly [A, B]>;
 export function zip<A, B>(x: Stream<A>, y: Stream<B>): Stream<readonly [A, B]> {
   checkStream('zip', 'x', x);
   checkStream('zip', 'y', y);
-  return withFill(new Node<readonly [A, B]>(Kind.Zip, ZIP, x.infinite && y.infinite, x, y, undefined, 0, !!x.point && !!y.point), zipFill(x, y));
+  return withFill(new Node<readonly [A, B]>(KIND_ZIP, ZIP, x.infinite && y.infinite, x, y, undefined, 0, !!x.point && !!y.point), zipFill(x, y));
 }
 
 /**
@@ -68,7 +68,7 @@ export function map<A, B>(x: Stream<A>, f: (a: A) => B): Stream<B>;
 export function map<A, B>(x: Stream<A>, f: (a: A) => B): Stream<B> {
   checkStream('map', 'x', x);
   checkFunction('map', 'f', f);
-  return new Node<B>(Kind.Map, MAP, x.infinite, x, undefined, f, 0, !!x.point);
+  return new Node<B>(KIND_MAP, MAP, x.infinite, x, undefined, f, 0, !!x.point);
 }
 
 /**
@@ -82,7 +82,7 @@ export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A>;
 export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A> {
   checkStream('withBase', 'x', x);
   checkFunction('withBase', 'f', f);
-  return new Node<A>(Kind.WithBase, WITH_BASE, x.infinite, x, undefined, f, 0, false);
+  return new Node<A>(KIND_WITH_BASE, WITH_BASE, x.infinite, x, undefined, f, 0, false);
 }
 
 /**
@@ -94,7 +94,7 @@ export function withBase<A>(x: Stream<A>, f: (base: Base) => Base): Stream<A> {
 export function repeat<A>(x: FiniteStream<A>, n: number): Stream<A> {
   checkStream('repeat', 'x', x);
   checkInteger('repeat', 'n', n, 0);
-  return new Node<A>(Kind.Repeat, REPEAT, x.infinite && n > 0, x, undefined, undefined, n, false);
+  return new Node<A>(KIND_REPEAT, REPEAT, x.infinite && n > 0, x, undefined, undefined, n, false);
 }
 
 /**
@@ -107,7 +107,7 @@ export function repeatDropped<A>(x: FiniteStream<A>, n: number): Stream<A> {
   checkStream('repeatDropped', 'x', x);
   checkInteger('repeatDropped', 'n', n, 0);
   refuseInfinite('repeatDropped', x);
-  return new Node<A>(Kind.RepeatDropped, REPEAT_DROPPED, false, x, undefined, undefined, n, false);
+  return new Node<A>(KIND_REPEAT_DROPPED, REPEAT_DROPPED, false, x, undefined, undefined, n, false);
 }
 
 /**
@@ -117,7 +117,7 @@ export function repeatDropped<A>(x: FiniteStream<A>, n: number): Stream<A> {
  */
 export function loop<A>(x: Stream<A>): InfiniteStream<A> {
   checkStream('loop', 'x', x);
-  return asInfinite(new Node<A>(Kind.Loop, LOOP, true, x, undefined, undefined, 0, false));
+  return asInfinite(new Node<A>(KIND_LOOP, LOOP, true, x, undefined, undefined, 0, false));
 }
 
 /**
@@ -130,7 +130,7 @@ export function loop<A>(x: Stream<A>): InfiniteStream<A> {
 export function loopDropped<A>(x: FiniteStream<A>): InfiniteStream<A> {
   checkStream('loopDropped', 'x', x);
   refuseInfinite('loopDropped', x);
-  return asInfinite(new Node<A>(Kind.LoopDropped, LOOP_DROPPED, true, x, undefined, undefined, 0, false));
+  return asInfinite(new Node<A>(KIND_LOOP_DROPPED, LOOP_DROPPED, true, x, undefined, undefined, 0, false));
 }
 
 /** Splits a base riffle-wise: even positions, then odd positions (`unriffle`). The base is checked as `frames` checks it. */
@@ -159,7 +159,7 @@ export function seq<A>(x: FiniteStream<A>, y: Stream<A>): Stream<A> {
   if (x.infinite) {
     throw new TypeError('seq: the first argument is infinite (constant, loop or built from one), so the second would never be reached');
   }
-  return withFill(new Node<A>(Kind.Seq, SEQ, false, x, y, undefined, 0, false), seqFill(x, y));
+  return withFill(new Node<A>(KIND_SEQ, SEQ, false, x, y, undefined, 0, false), seqFill(x, y));
 }
 
 /**
@@ -170,7 +170,7 @@ export function seq<A>(x: FiniteStream<A>, y: Stream<A>): Stream<A> {
 export function reverse<A>(x: FiniteStream<A>): Stream<A> {
   checkStream('reverse', 'x', x);
   refuseInfinite('reverse', x);
-  return withFill(new Node<A>(Kind.Reverse, REVERSE, false, x, undefined, undefined, 0, false), reverseFill(x));
+  return withFill(new Node<A>(KIND_REVERSE, REVERSE, false, x, undefined, undefined, 0, false), reverseFill(x));
 }
 
 /**
@@ -202,7 +202,7 @@ export function par(s1: Stream<Action>, s2: Stream<Action>): Stream<Action>;
 export function par(s1: Stream<Action>, s2: Stream<Action>): Stream<Action> {
   checkStream('par', 's1', s1);
   checkStream('par', 's2', s2);
-  return new Node<Action>(Kind.Par, PAR, s1.infinite && s2.infinite, s1, s2, undefined, 0, false);
+  return new Node<Action>(KIND_PAR, PAR, s1.infinite && s2.infinite, s1, s2, undefined, 0, false);
 }
 
 function refuseInfinite(fn: string, x: Stream<unknown>): void {
@@ -330,15 +330,15 @@ function emptyPass(fn: string, length: number): (i: number) => never {
   };
 }
 
-const MAP: Op = { one: (x, _b, r) => make(F.Map, MapFrames, r.length, r, undefined, 0, x.fn) };
+const MAP: Op = { one: (x, _b, r) => make(F_MAP, MapFrames, r.length, r, undefined, 0, x.fn) };
 
-const ZIP: Op = { two: (_x, a, r) => make(F.Pair, ZipFrames, Math.min(a.length, r.length), a, r, 0, pair) };
+const ZIP: Op = { two: (_x, a, r) => make(F_PAIR, ZipFrames, Math.min(a.length, r.length), a, r, 0, pair) };
 
-const PAR: Op = { two: (_x, a, r) => make(F.Pair, ParFrames, Math.min(a.length, r.length), a, r, 0, deepTie as Fn) };
+const PAR: Op = { two: (_x, a, r) => make(F_PAIR, ParFrames, Math.min(a.length, r.length), a, r, 0, deepTie as Fn) };
 
-const SEQ: Op = { two: (_x, a, r) => make(F.Seq, SeqFrames, a.length + r.length, a, r, a.length, undefined) };
+const SEQ: Op = { two: (_x, a, r) => make(F_SEQ, SeqFrames, a.length + r.length, a, r, a.length, undefined) };
 
-const REVERSE: Op = { one: (_x, b, r) => make(F.Reverse, ReverseFrames, finite('reverse', r, b).length, r, undefined, r.length - 1, undefined) };
+const REVERSE: Op = { one: (_x, b, r) => make(F_REVERSE, ReverseFrames, finite('reverse', r, b).length, r, undefined, r.length - 1, undefined) };
 
 const WITH_BASE: Op = {
   base: (x, b) => {
@@ -349,27 +349,27 @@ const WITH_BASE: Op = {
 };
 
 const REPEAT: Op = {
-  one: (x, _b, r) => (r.length === Infinity ? r : make(F.Mod, ModFrames, x.n * r.length, r, undefined, r.length, undefined)),
+  one: (x, _b, r) => (r.length === Infinity ? r : make(F_MOD, ModFrames, x.n * r.length, r, undefined, r.length, undefined)),
   pre: (x) => (x.n === 0 ? throwing(0, emptyAt('repeat')) : undefined),
 };
 
 const REPEAT_DROPPED: Op = {
   one: (x, b, r) => {
     const m = Math.max(0, finite('repeatDropped', r, b).length - 1);
-    return make(F.Mod, ModFrames, x.n * m, r, undefined, m, undefined);
+    return make(F_MOD, ModFrames, x.n * m, r, undefined, m, undefined);
   },
 };
 
 const LOOP: Op = {
   one: (_x, _b, r) => {
     const L = r.length;
-    return L === Infinity ? r : L === 0 ? throwing(Infinity, emptyPass('loop', 0)) : make(F.Mod, ModFrames, Infinity, r, undefined, L, undefined);
+    return L === Infinity ? r : L === 0 ? throwing(Infinity, emptyPass('loop', 0)) : make(F_MOD, ModFrames, Infinity, r, undefined, L, undefined);
   },
 };
 
 const LOOP_DROPPED: Op = {
   one: (_x, b, r) => {
     const L = finite('loopDropped', r, b).length;
-    return L <= 1 ? throwing(Infinity, emptyPass('loopDropped', L)) : make(F.Mod, ModFrames, Infinity, r, undefined, L - 1, undefined);
+    return L <= 1 ? throwing(Infinity, emptyPass('loopDropped', L)) : make(F_MOD, ModFrames, Infinity, r, undefined, L - 1, undefined);
   },
 };

@@ -27,7 +27,7 @@
 import { checkInteger, checkOptions, show } from '../errors.js';
 import { annotationOf, describerOf, setAnnotation, type DescribedChild, type DescribedSpec, type SourceLocation } from './described.js';
 import { easings } from './ease.js';
-import { Kind, Node } from './node.js';
+import { KIND_EASE, KIND_LOOP, KIND_LOOP_DROPPED, KIND_MAP, KIND_PAR, KIND_REPEAT, KIND_REPEAT_DROPPED, KIND_REVERSE, KIND_SEQ, KIND_WITH_BASE, KIND_ZIP, Node } from './node.js';
 import { timelineDescriber } from '../timeline/timeline.js';
 import { checkBase, type Base, type Stream } from './stream.js';
 
@@ -76,17 +76,17 @@ export interface DescribeOptions {
 export type Describable = Stream<unknown> | { readonly actions: Stream<unknown>; readonly time: unknown } | object;
 
 const NAMES: Record<number, string> = {
-  [Kind.Map]: 'map',
-  [Kind.Zip]: 'zip',
-  [Kind.WithBase]: 'withBase',
-  [Kind.Ease]: 'ease',
-  [Kind.Repeat]: 'repeat',
-  [Kind.RepeatDropped]: 'repeatDropped',
-  [Kind.Loop]: 'loop',
-  [Kind.LoopDropped]: 'loopDropped',
-  [Kind.Seq]: 'seq',
-  [Kind.Reverse]: 'reverse',
-  [Kind.Par]: 'par',
+  [KIND_MAP]: 'map',
+  [KIND_ZIP]: 'zip',
+  [KIND_WITH_BASE]: 'withBase',
+  [KIND_EASE]: 'ease',
+  [KIND_REPEAT]: 'repeat',
+  [KIND_REPEAT_DROPPED]: 'repeatDropped',
+  [KIND_LOOP]: 'loop',
+  [KIND_LOOP_DROPPED]: 'loopDropped',
+  [KIND_SEQ]: 'seq',
+  [KIND_REVERSE]: 'reverse',
+  [KIND_PAR]: 'par',
 };
 
 let easingNames: Map<unknown, string> | undefined;
@@ -272,25 +272,25 @@ function node(
   let period: number | undefined;
   const sub = (s: Stream<unknown>, b: Base | undefined, a: number | undefined): Description => build(s, b, a, limit, depth + 1, budget);
   switch (x.kind) {
-    case Kind.Map:
-    case Kind.WithBase:
-    case Kind.Ease: {
-      params = x.kind === Kind.Ease ? { easing: x.fn } : { f: x.fn };
-      const b = x.kind === Kind.Map ? base : x.kind === Kind.Ease ? mapped((bb) => bb.map(x.fn as (t: number) => number), base) : mapped(x.fn as (b: Base) => Base, base);
+    case KIND_MAP:
+    case KIND_WITH_BASE:
+    case KIND_EASE: {
+      params = x.kind === KIND_EASE ? { easing: x.fn } : { f: x.fn };
+      const b = x.kind === KIND_MAP ? base : x.kind === KIND_EASE ? mapped((bb) => bb.map(x.fn as (t: number) => number), base) : mapped(x.fn as (b: Base) => Base, base);
       const c = sub(x.x, b, at);
       children.push(c);
       length = c.length;
       break;
     }
-    case Kind.Zip:
-    case Kind.Par: {
+    case KIND_ZIP:
+    case KIND_PAR: {
       const a = sub(x.x, base, at);
       const c = sub(x.y as Stream<unknown>, base, at);
       children.push(a, c);
       length = a.length === undefined || c.length === undefined ? undefined : Math.min(a.length, c.length);
       break;
     }
-    case Kind.Seq: {
+    case KIND_SEQ: {
       let even: Base | undefined;
       let odd: Base | undefined;
       if (base !== undefined) {
@@ -303,23 +303,23 @@ function node(
       length = a.length === undefined || c.length === undefined ? undefined : a.length + c.length;
       break;
     }
-    case Kind.Repeat:
-    case Kind.RepeatDropped:
-    case Kind.Loop:
-    case Kind.LoopDropped:
-    case Kind.Reverse: {
-      if (x.kind === Kind.Repeat || x.kind === Kind.RepeatDropped) params = { count: x.n };
+    case KIND_REPEAT:
+    case KIND_REPEAT_DROPPED:
+    case KIND_LOOP:
+    case KIND_LOOP_DROPPED:
+    case KIND_REVERSE: {
+      if (x.kind === KIND_REPEAT || x.kind === KIND_REPEAT_DROPPED) params = { count: x.n };
       const c = sub(x.x, base, at);
       children.push(c);
       const L = c.length;
       if (L !== undefined) {
-        const dropped = x.kind === Kind.RepeatDropped || x.kind === Kind.LoopDropped;
+        const dropped = x.kind === KIND_REPEAT_DROPPED || x.kind === KIND_LOOP_DROPPED;
         const p = dropped ? Math.max(0, L - 1) : L;
-        if (x.kind === Kind.Reverse) length = L;
-        else if (x.kind === Kind.Repeat) length = L === Infinity ? Infinity : x.n * L;
-        else if (x.kind === Kind.RepeatDropped) length = x.n * p;
+        if (x.kind === KIND_REVERSE) length = L;
+        else if (x.kind === KIND_REPEAT) length = L === Infinity ? Infinity : x.n * L;
+        else if (x.kind === KIND_REPEAT_DROPPED) length = x.n * p;
         else length = Infinity;
-        if (x.kind !== Kind.Reverse && L !== Infinity) period = p;
+        if (x.kind !== KIND_REVERSE && L !== Infinity) period = p;
       }
       break;
     }

@@ -24,7 +24,7 @@
  */
 import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
 import { describeAs } from './described.js';
-import { Kind, Node, type Op } from './node.js';
+import { KIND_EASE, Node, type Op } from './node.js';
 import { easeFill, withFill } from './combinator-fill.js';
 import { checkStream, type InfiniteStream, type Stream } from './stream.js';
 
@@ -42,7 +42,7 @@ export function ease<A>(x: Stream<A>, easing: Easing): Stream<A>;
 export function ease<A>(x: Stream<A>, easing: Easing): Stream<A> {
   checkStream('ease', 'x', x);
   checkFunction('ease', 'easing', easing);
-  return withFill(new Node<A>(Kind.Ease, EASE, x.infinite, x, undefined, easing, 0, !!x.point), easeFill(x, easing));
+  return withFill(new Node<A>(KIND_EASE, EASE, x.infinite, x, undefined, easing, 0, !!x.point), easeFill(x, easing));
 }
 
 /** `ease`'s part of the combinator machinery (`node.ts`): its input sees the eased base. */

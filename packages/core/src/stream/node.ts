@@ -39,23 +39,24 @@
  */
 import { isPlainPointwise, type Base, type Fill, type Frames, type Stream } from './stream.js';
 
-/** The kinds of {@link Node}, one per combinator. */
-export const Kind = {
-  Map: 0,
-  Zip: 1,
-  WithBase: 2,
-  Ease: 3,
-  Repeat: 4,
-  RepeatDropped: 5,
-  Loop: 6,
-  LoopDropped: 7,
-  Seq: 8,
-  Reverse: 9,
-  Par: 10,
-} as const;
+/**
+ * The kinds of {@link Node}, one per combinator: plain numeric constants (not an object or an
+ * enum), so bundlers write the numbers where they are used.
+ */
+export const KIND_MAP = 0;
+export const KIND_ZIP = 1;
+export const KIND_WITH_BASE = 2;
+export const KIND_EASE = 3;
+export const KIND_REPEAT = 4;
+export const KIND_REPEAT_DROPPED = 5;
+export const KIND_LOOP = 6;
+export const KIND_LOOP_DROPPED = 7;
+export const KIND_SEQ = 8;
+export const KIND_REVERSE = 9;
+export const KIND_PAR = 10;
 
-/** One of {@link Kind}. */
-export type Kind = (typeof Kind)[keyof typeof Kind];
+/** One of the `KIND_*` constants. */
+export type Kind = 0 | 1 | 2 | 3 | 4 | 5 | 6 | 7 | 8 | 9 | 10;
 
 /**
  * What a combinator adds to the shared machinery (see the module notes). A node has one input
@@ -167,12 +168,12 @@ function pointDepth(x: Stream<unknown>): number {
 /** `point` as a closure over the inputs' `point` (what the combinators always did). */
 function shallowPoint(kind: Kind, x: Stream<unknown>, y: Stream<unknown> | undefined, fn: ((v: never) => unknown) | undefined): (t: number) => unknown {
   const px = x.point as (t: number) => unknown;
-  if (kind === Kind.Zip) {
+  if (kind === KIND_ZIP) {
     const py = (y as Stream<unknown>).point as (t: number) => unknown;
     return (t) => [px(t), py(t)] as const;
   }
   const f = fn as (v: unknown) => unknown;
-  if (kind === Kind.Map) return (t) => f(px(t));
+  if (kind === KIND_MAP) return (t) => f(px(t));
   return (t) => px(f(t) as number);
 }
 
@@ -194,10 +195,14 @@ const EMPTY: Base = Object.freeze([]) as Base;
  * value (`map`), combine two values read at the same index (`zip`, `par`), or map the index
  * (`seq`: into one of two parts; `reverse`; `Mod`: modulo a period, `repeat` and `loop`).
  */
-export const F = { Map: 0, Pair: 1, Seq: 2, Reverse: 3, Mod: 4 } as const;
+export const F_MAP = 0;
+export const F_PAIR = 1;
+export const F_SEQ = 2;
+export const F_REVERSE = 3;
+export const F_MOD = 4;
 
-/** One of {@link F}. */
-export type F = (typeof F)[keyof typeof F];
+/** One of the `F_*` constants. */
+export type F = 0 | 1 | 2 | 3 | 4;
 
 /** Frames built by a combinator; `at` runs the reading machine ({@link read}). */
 class NodeFrames implements Frames<unknown> {
@@ -386,14 +391,14 @@ function lazyApply(x: Stream<unknown>, base: Base, start: number, step: number, 
   if (x.point) return new ViewFrames(x.point, base, start, step, len);
   if (x.op.base) return null; // withBase, ease
   switch (x.kind) {
-    case Kind.Seq: {
+    case KIND_SEQ: {
       const a = lazyApply(x.x, base, start, 2 * step, (len + 1) >> 1);
       if (a === null || a.length === Infinity) return a;
       const r = lazyApply(x.y as Stream<unknown>, base, start + step, 2 * step, len >> 1);
       return r === null ? null : finish2(x, a, r);
     }
-    case Kind.Zip:
-    case Kind.Par: {
+    case KIND_ZIP:
+    case KIND_PAR: {
       const a = lazyApply(x.x, base, start, step, len);
       if (a === null) return null;
       const r = lazyApply(x.y as Stream<unknown>, base, start, step, len);
@@ -439,7 +444,7 @@ function applyTo(x: Stream<unknown>, m: Memo, b: Base, d: number, fromUser = fal
   if (!(x instanceof Node)) f = x.frames(b);
   else if (d === 0) f = applyNode(x, b);
   else if ((f = x.op.pre?.(x)) === undefined) {
-    if (x.kind === Kind.Seq) {
+    if (x.kind === KIND_SEQ) {
       split(b);
       const h2 = half2;
       const a = applyTo(x.x, x.xm, half1, d - 1);
@@ -447,7 +452,7 @@ function applyTo(x: Stream<unknown>, m: Memo, b: Base, d: number, fromUser = fal
     } else if (twoInputs(x)) {
       const a = applyTo(x.x, x.xm, b, d - 1);
       f = finish2(x, a, applyTo(x.y as Stream<unknown>, x.ym as Memo, b, d - 1));
-    } else f = finish1(x, b.length, applyTo(x.x, x.xm, inputBase(x, b), d - 1, x.kind === Kind.WithBase));
+    } else f = finish1(x, b.length, applyTo(x.x, x.xm, inputBase(x, b), d - 1, x.kind === KIND_WITH_BASE));
   }
   if (shared) remember(m, b, f);
   return f;
@@ -495,20 +500,20 @@ function applyNode(root: Node<unknown>, base: Base): Frames<unknown> {
         sState[i] = 1;
         // Frames given without applying the input (repeat(x, 0)), else the (first) input applied.
         if ((done = x.op.pre?.(x)) === undefined) {
-          if (x.kind === Kind.Seq) {
+          if (x.kind === KIND_SEQ) {
             split(b);
             sBase2[i] = half2;
             if ((r = call(x.x, x.xm, half1)) === null) continue;
-          } else if ((r = call(x.x, x.xm, twoInputs(x) ? b : inputBase(x, b), x.kind === Kind.WithBase)) === null) continue;
+          } else if ((r = call(x.x, x.xm, twoInputs(x) ? b : inputBase(x, b), x.kind === KIND_WITH_BASE)) === null) continue;
         }
       }
       if (done === undefined && sState[i] === 1) {
         if (!twoInputs(x)) done = finish1(x, b.length, r!);
-        else if (x.kind === Kind.Seq && r!.length === Infinity) done = r!;
+        else if (x.kind === KIND_SEQ && r!.length === Infinity) done = r!;
         else {
           sLeft[i] = r!;
           sState[i] = 2;
-          if ((r = call(x.y as Stream<unknown>, x.ym as Memo, x.kind === Kind.Seq ? (sBase2[i] as Base) : b)) === null) continue;
+          if ((r = call(x.y as Stream<unknown>, x.ym as Memo, x.kind === KIND_SEQ ? (sBase2[i] as Base) : b)) === null) continue;
         }
       }
       if (done === undefined) done = finish2(x, sLeft[i] as Frames<unknown>, r!);
@@ -532,16 +537,18 @@ function applyNode(root: Node<unknown>, base: Base): Frames<unknown> {
 // ---------------------------------------------------------------------------------------------
 // Reading a frame, and evaluating a pointwise node: continuations on an explicit stack.
 
-const enum K {
-  /** Apply `kObj` (a map function) to the value. */
-  Map,
-  /** The first value of a zip/par is known: read `kObj` (frames) at `kNum`, then combine. */
-  PairFrames,
-  /** The first value of a pointwise zip is known: evaluate `kObj` (a stream) at `kNum`, then combine. */
-  ZipPoint,
-  /** Combine `kObj` (the first value) with the value (the second) by `kFn`. */
-  Combine,
-}
+/** Continuations of the reading machine (numbers, written in place by bundlers): */
+/** apply `kObj` (a map function) to the value; */
+const K_MAP = 0;
+/** the first value of a zip/par is known: read `kObj` (frames) at `kNum`, then combine; */
+const K_PAIR_FRAMES = 1;
+/** the first value of a pointwise zip is known: evaluate `kObj` (a stream) at `kNum`, then combine; */
+const K_ZIP_POINT = 2;
+/** combine `kObj` (the first value) with the value (the second) by `kFn`. */
+const K_COMBINE = 3;
+
+/** One of the `K_*` continuations. */
+type K = 0 | 1 | 2 | 3;
 
 const kOp: K[] = [];
 const kObj: unknown[] = [];
@@ -576,12 +583,12 @@ function unwind(bottom: number, v: unknown): unknown {
     const op = kOp[k];
     const o = kObj[k];
     switch (op) {
-      case K.Map:
+      case K_MAP:
         kObj[k] = undefined;
         kp = k;
         v = (o as (a: unknown) => unknown)(v);
         break;
-      case K.Combine: {
+      case K_COMBINE: {
         const f = kFn[k] as (a: unknown, b: unknown) => unknown;
         kObj[k] = kFn[k] = undefined;
         kp = k;
@@ -589,7 +596,7 @@ function unwind(bottom: number, v: unknown): unknown {
         break;
       }
       default:
-        kOp[k] = K.Combine;
+        kOp[k] = K_COMBINE;
         kObj[k] = v;
         next = o;
         nextNum = kNum[k] as number;
@@ -612,26 +619,26 @@ function read(root: Frames<unknown>, i: number): unknown {
     for (;;) {
       while (f instanceof NodeFrames) {
         switch (f.kind) {
-          case F.Map:
-            push(K.Map, f.fn, 0);
+          case F_MAP:
+            push(K_MAP, f.fn, 0);
             f = f.a as Frames<unknown>;
             break;
-          case F.Pair:
-            push(K.PairFrames, f.b, i, f.fn);
+          case F_PAIR:
+            push(K_PAIR_FRAMES, f.b, i, f.fn);
             f = f.a as Frames<unknown>;
             break;
-          case F.Seq:
+          case F_SEQ:
             if (i < f.n) f = f.a as Frames<unknown>;
             else {
               i -= f.n;
               f = f.b as Frames<unknown>;
             }
             break;
-          case F.Reverse:
+          case F_REVERSE:
             i = f.n - i;
             f = f.a as Frames<unknown>;
             break;
-          case F.Mod:
+          case F_MOD:
             i %= f.n;
             f = f.a as Frames<unknown>;
             break;
@@ -656,8 +663,8 @@ function pointAt(root: Node<unknown>, t: number): unknown {
   try {
     for (;;) {
       while (x instanceof Node) {
-        if (x.kind === Kind.Map) push(K.Map, x.fn, 0);
-        else if (x.kind === Kind.Zip) push(K.ZipPoint, x.y, t, pair);
+        if (x.kind === KIND_MAP) push(K_MAP, x.fn, 0);
+        else if (x.kind === KIND_ZIP) push(K_ZIP_POINT, x.y, t, pair);
         else t = (x.fn as (t: number) => number)(t);
         x = x.x;
       }
