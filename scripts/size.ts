@@ -30,6 +30,12 @@ export interface SizeRow {
 
 /** Bundles `contents` (an ES module importing packages) and returns its minified and gzipped size. */
 export async function measure(name: string, contents: string, external: readonly string[] = ['three']): Promise<SizeRow> {
+  const code = await bundle(name, contents, external);
+  return { name, min: code.length, gzip: gzipSync(code, { level: 9 }).length };
+}
+
+/** The minified bundle of `contents`, as {@link measure} builds it. */
+export async function bundle(name: string, contents: string, external: readonly string[] = ['three']): Promise<Uint8Array> {
   const result = await build({
     stdin: { contents, resolveDir: root, loader: 'js', sourcefile: `${name}.js` },
     bundle: true,
@@ -43,8 +49,7 @@ export async function measure(name: string, contents: string, external: readonly
     external: [...external],
     logLevel: 'silent',
   });
-  const code = result.outputFiles[0]!.contents;
-  return { name, min: code.length, gzip: gzipSync(code, { level: 9 }).length };
+  return result.outputFiles[0]!.contents;
 }
 
 /**

@@ -2,11 +2,12 @@
  * Bundle-size guard: every Kinema case of `npm run size` (scripts/size.ts) is measured the way
  * the script measures it and held to a ceiling. The ceilings are the sizes of the current code
  * plus a small margin, so a change that makes users download more must raise them on purpose.
- * The issue's targets (`BUDGETS`) are printed beside the figures by `npm run size`; the closing
- * note of the packaging work says which are met.
+ * The issue's targets (`BUDGETS`) are printed beside the figures by `npm run size`; none is met
+ * yet (see the report in docs/architecture.md, "Bundle size"). The probes at the end check the
+ * layout that keeps small programs small: code a program does not use is absent from its bundle.
  */
 import { describe, expect, it } from 'vitest';
-import { BUDGETS, CASES, measure, readmeFirstExample } from '../../scripts/size.js';
+import { BUDGETS, CASES, bundle, measure, readmeFirstExample } from '../../scripts/size.js';
 
 /** Ceilings in gzipped bytes, per case. */
 const CEILINGS: Record<keyof typeof CASES, number> = {
@@ -34,5 +35,30 @@ describe('bundle sizes (min+gzip)', () => {
     const one = await measure('one', `import { numberInterp } from '@kinema/core'; console.log(numberInterp);`);
     const all = await measure('all', CASES.everything.Kinema);
     expect(one.gzip * 5).toBeLessThan(all.gzip);
+  });
+
+  /** The text of the bundle of `entry`, minified as `npm run size` builds it. */
+  const text = async (entry: string): Promise<string> => new TextDecoder().decode(await bundle('probe', entry));
+
+  // What a program does not use falls away: each probe bundles a program and checks that code
+  // only another part of the library needs (found by a message or source text of its own) is absent.
+  it('seq, map and rock bring neither repeat, loop, zip nor par', async () => {
+    const code = await text(`import { linear, map, numberInterp, rock, sample, seq, baseWith } from '@kinema/core';
+      console.log(sample(map(seq(rock(linear(numberInterp, 0, 1)), linear(numberInterp, 1, 2)), (v) => v * 2), baseWith(8)));`);
+    expect(code).toContain('seq: the first argument is infinite');
+    for (const absent of ['nothing to cycle', 'par: a frame of s1', 'the stream has no frames, got index', 'withBase']) expect(code).not.toContain(absent);
+  });
+
+  it('a tween brings neither the clip vocabulary, describe, nor other dictionaries', async () => {
+    const code = await text(CASES['a tween'].Kinema);
+    expect(code).toContain('Timeline.add: target must be an object');
+    for (const absent of ['must be a clip', 'kind:"timeline"', 'finite numbers, got', 'oklab']) expect(code).not.toContain(absent);
+  });
+
+  it('run on instantaneous brings no combinator', async () => {
+    const code = await text(`import { baseWith, instantaneous, pointwise, run, withTime } from '@kinema/core';
+      run(withTime(pointwise(() => () => {}), instantaneous), baseWith(4));`);
+    expect(code).toContain('instantaneous: the stream is infinite');
+    for (const absent of ['par: a frame of s1', '"zip"', '"map"']) expect(code).not.toContain(absent);
   });
 });
