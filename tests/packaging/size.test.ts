@@ -61,4 +61,11 @@ describe('bundle sizes (min+gzip)', () => {
     expect(code).toContain('instantaneous: the stream is infinite');
     for (const absent of ['par: a frame of s1', '"zip"', '"map"']) expect(code).not.toContain(absent);
   });
+
+  it('one three.js dictionary brings neither the quaternion nor the colour dictionaries', async () => {
+    const code = await text(`import { vector3Interp } from '@kinema/webgl'; console.log(vector3Interp);`);
+    expect(code).toContain('.z');
+    for (const absent of ['quaternionInterp', 'quatSlerp', 'eulerInterp', 'colorOklabInterp']) expect(code).not.toContain(absent);
+    expect((await measure('vector3Interp', `import { vector3Interp } from '@kinema/webgl'; console.log(vector3Interp);`)).gzip).toBeLessThan(1024);
+  });
 });

@@ -166,7 +166,7 @@ function pointOf(fn: string, what: string, stream: unknown): (u: number) => unkn
  */
 type Channel = (out: Float64Array) => void;
 
-const U = new Float64Array(1);
+const U = /* @__PURE__ */ new Float64Array(1);
 const oneBase: number[] = [0];
 
 /** {@link ArrayWritable} as called here (three.js's `toArray` writes any array-like). */

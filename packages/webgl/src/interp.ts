@@ -66,13 +66,13 @@ const vector4Flat: FlatLayout<Vector4> = {
  * @example
  * vector2Interp.interp(0.5, new Vector2(0, 0), new Vector2(2, 4)).toArray(); // [1, 2]
  */
-export const vector2Interp: StructuredInterp<Vector2> = {
+export const vector2Interp: StructuredInterp<Vector2> = /* @__PURE__ */ (() => ({
   ...vector2Structure,
   interp: (t, a, b) => new Vector2(lerp(t, a.x, b.x), lerp(t, a.y, b.y)),
   // Arguments are read before `set` writes, so `out` may alias `a` or `b`.
   interpInto: (out, t, a, b) => out.set(lerp(t, a.x, b.x), lerp(t, a.y, b.y)),
   flat: vector2Flat,
-};
+}))();
 
 /**
  * `THREE.Vector3` componentwise (the paper's `Vertex3` instance for three.js vectors), flat
@@ -80,24 +80,24 @@ export const vector2Interp: StructuredInterp<Vector2> = {
  * @example
  * vector3Interp.interp(0.5, new Vector3(0, 0, 0), new Vector3(2, 4, 6)).toArray(); // [1, 2, 3]
  */
-export const vector3Interp: StructuredInterp<Vector3> = {
+export const vector3Interp: StructuredInterp<Vector3> = /* @__PURE__ */ (() => ({
   ...vector3Structure,
   interp: (t, a, b) => new Vector3(lerp(t, a.x, b.x), lerp(t, a.y, b.y), lerp(t, a.z, b.z)),
   interpInto: (out, t, a, b) => out.set(lerp(t, a.x, b.x), lerp(t, a.y, b.y), lerp(t, a.z, b.z)),
   flat: vector3Flat,
-};
+}))();
 
 /**
  * `THREE.Vector4` componentwise, flat layout `[x, y, z, w]`.
  * @example
  * vector4Interp.interp(0.5, new Vector4(0, 0, 0, 0), new Vector4(2, 2, 2, 2)).toArray(); // [1, 1, 1, 1]
  */
-export const vector4Interp: StructuredInterp<Vector4> = {
+export const vector4Interp: StructuredInterp<Vector4> = /* @__PURE__ */ (() => ({
   ...vector4Structure,
   interp: (t, a, b) => new Vector4(lerp(t, a.x, b.x), lerp(t, a.y, b.y), lerp(t, a.z, b.z), lerp(t, a.w, b.w)),
   interpInto: (out, t, a, b) => out.set(lerp(t, a.x, b.x), lerp(t, a.y, b.y), lerp(t, a.z, b.z), lerp(t, a.w, b.w)),
   flat: vector4Flat,
-};
+}))();
 
 // ---------------------------------------------------------------------------------------------
 // Quaternions: the same guarded slerp as core's quatSlerp / quatSlerpShortest (same operations in
@@ -193,7 +193,7 @@ function evalPair(out: Quaternion, s: SlerpPair, u: number): Quaternion {
   return out.set(c * px + sn * pw, c * py + sn * -pz, c * pz + sn * py, c * pw + sn * -px);
 }
 
-const scratchPair = newPair();
+const scratchPair = /* @__PURE__ */ newPair();
 
 function quaternionDict(fn: string, shortest: boolean): StructuredInterp<Quaternion> {
   return {
@@ -260,7 +260,7 @@ function quaternionDict(fn: string, shortest: boolean): StructuredInterp<Quatern
  * @example
  * quaternionInterp.interp(0.5, new Quaternion(0, 0, 0, 1), new Quaternion(1, 0, 0, 0)).toArray(); // ≈ [0.7071, 0, 0, 0.7071]
  */
-export const quaternionInterp: StructuredInterp<Quaternion> = quaternionDict('quaternionInterp', false);
+export const quaternionInterp: StructuredInterp<Quaternion> = /* @__PURE__ */ quaternionDict('quaternionInterp', false);
 
 /**
  * `THREE.Quaternion` by slerp along the shorter arc (`b` is negated when the dot is negative), like
@@ -268,7 +268,7 @@ export const quaternionInterp: StructuredInterp<Quaternion> = quaternionDict('qu
  * @example
  * quaternionShortestInterp.interp(1, new Quaternion(0, 0, 0, 1), new Quaternion(0, 0, 0, -1)).toArray(); // [-0, -0, -0, 1]
  */
-export const quaternionShortestInterp: StructuredInterp<Quaternion> = quaternionDict('quaternionShortestInterp', true);
+export const quaternionShortestInterp: StructuredInterp<Quaternion> = /* @__PURE__ */ quaternionDict('quaternionShortestInterp', true);
 
 // ---------------------------------------------------------------------------------------------
 // Colours.
@@ -298,7 +298,7 @@ const colorFlat: FlatLayout<Color> = {
  * @example
  * colorInterp.interp(0.5, new Color(1, 0, 0), new Color(0, 0, 1)).toArray(); // [0.5, 0, 0.5] (linear sRGB)
  */
-export const colorInterp: StructuredInterp<Color> = {
+export const colorInterp: StructuredInterp<Color> = /* @__PURE__ */ (() => ({
   ...colorStructure,
   interp: (t, a, b) => newColor(lerp(t, a.r, b.r), lerp(t, a.g, b.g), lerp(t, a.b, b.b)),
   interpInto: (out, t, a, b) => {
@@ -311,13 +311,13 @@ export const colorInterp: StructuredInterp<Color> = {
     return out;
   },
   flat: colorFlat,
-};
+}))();
 
 const rgbA = { r: 0, g: 0, b: 0 };
 const rgbB = { r: 0, g: 0, b: 0 };
-const labA = new Float64Array(3);
-const labB = new Float64Array(3);
-const rgbOut = new Float64Array(3);
+const labA = /* @__PURE__ */ new Float64Array(3);
+const labB = /* @__PURE__ */ new Float64Array(3);
+const rgbOut = /* @__PURE__ */ new Float64Array(3);
 
 function oklabColor(la: readonly number[], lb: readonly number[], t: number): Color {
   const rgb = oklabToSrgb([lerp(t, la[0] as number, lb[0] as number), lerp(t, la[1] as number, lb[1] as number), lerp(t, la[2] as number, lb[2] as number)]);
@@ -338,7 +338,7 @@ function srgbOf(c: Color): [number, number, number] {
  * const c = colorOklabInterp.interp(0.5, new Color(1, 0, 0), new Color(0, 0, 1));
  * c.getRGB({ r: 0, g: 0, b: 0 }, SRGBColorSpace); // ≈ { r: 0.5504, g: 0.3256, b: 0.6365 } (core's oklabInterp of the same sRGB colours)
  */
-export const colorOklabInterp: StructuredInterp<Color> = {
+export const colorOklabInterp: StructuredInterp<Color> = /* @__PURE__ */ (() => ({
   ...colorOklabStructure,
   prepareInto: (a, b) => {
     const ca = a.clone();
@@ -410,15 +410,15 @@ export const colorOklabInterp: StructuredInterp<Color> = {
       },
     };
   },
-};
+}))();
 
 // ---------------------------------------------------------------------------------------------
 // Euler angles.
 
-const eulerQa = new Quaternion();
-const eulerQb = new Quaternion();
-const eulerQ = new Quaternion();
-const eulerPair = newPair();
+const eulerQa = /* @__PURE__ */ new Quaternion();
+const eulerQb = /* @__PURE__ */ new Quaternion();
+const eulerQ = /* @__PURE__ */ new Quaternion();
+const eulerPair = /* @__PURE__ */ newPair();
 
 function eulerInto(out: Euler, t: number, a: Euler, b: Euler): Euler {
   const order = a.order; // read before out (which may be a) is written

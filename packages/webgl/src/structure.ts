@@ -22,7 +22,7 @@ type Structure<A> = VectorSpace<A> & Metric<A> & Required<Pick<VectorSpace<A>, '
 
 /** `Vector2` as ℝ² with the Euclidean metric. */
 export const vector2Structure: Structure<Vector2> = {
-  zero: Object.freeze(new Vector2(0, 0)),
+  zero: /* @__PURE__ */ Object.freeze(/* @__PURE__ */ new Vector2(0, 0)),
   add: (a, b) => new Vector2(a.x + b.x, a.y + b.y),
   sub: (a, b) => new Vector2(a.x - b.x, a.y - b.y),
   scale: (s, a) => new Vector2(s * a.x, s * a.y),
@@ -34,7 +34,7 @@ export const vector2Structure: Structure<Vector2> = {
 
 /** `Vector3` as ℝ³ with the Euclidean metric. */
 export const vector3Structure: Structure<Vector3> = {
-  zero: Object.freeze(new Vector3(0, 0, 0)),
+  zero: /* @__PURE__ */ Object.freeze(/* @__PURE__ */ new Vector3(0, 0, 0)),
   add: (a, b) => new Vector3(a.x + b.x, a.y + b.y, a.z + b.z),
   sub: (a, b) => new Vector3(a.x - b.x, a.y - b.y, a.z - b.z),
   scale: (s, a) => new Vector3(s * a.x, s * a.y, s * a.z),
@@ -46,7 +46,7 @@ export const vector3Structure: Structure<Vector3> = {
 
 /** `Vector4` as ℝ⁴ with the Euclidean metric. */
 export const vector4Structure: Structure<Vector4> = {
-  zero: Object.freeze(new Vector4(0, 0, 0, 0)),
+  zero: /* @__PURE__ */ Object.freeze(/* @__PURE__ */ new Vector4(0, 0, 0, 0)),
   add: (a, b) => new Vector4(a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w),
   sub: (a, b) => new Vector4(a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w),
   scale: (s, a) => new Vector4(s * a.x, s * a.y, s * a.z, s * a.w),
@@ -65,7 +65,7 @@ function linearColor(r: number, g: number, b: number, out: Color = new Color()):
 
 /** `Color` componentwise in the linear working space, Euclidean distance of r, g, b. */
 export const colorStructure: Structure<Color> = {
-  zero: Object.freeze(linearColor(0, 0, 0)),
+  zero: /* @__PURE__ */ Object.freeze(/* @__PURE__ */ linearColor(0, 0, 0)),
   add: (a, b) => linearColor(a.r + b.r, a.g + b.g, a.b + b.b),
   sub: (a, b) => linearColor(a.r - b.r, a.g - b.g, a.b - b.b),
   scale: (s, a) => linearColor(s * a.r, s * a.g, s * a.b),
@@ -79,9 +79,9 @@ export const colorStructure: Structure<Color> = {
 // rounding), so the chart is a bijection of ℝ³: three.js's own (Color.getRGB/setRGB) are linear
 // below zero and round-trip to only about 1e-5, which would break the axioms for out-of-gamut sums.
 
-const la = new Float64Array(3);
-const lb = new Float64Array(3);
-const rgb = new Float64Array(3);
+const la = /* @__PURE__ */ new Float64Array(3);
+const lb = /* @__PURE__ */ new Float64Array(3);
+const rgb = /* @__PURE__ */ new Float64Array(3);
 
 function lab(out: Float64Array, c: Color): void {
   srgbToOklabInto(out, linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b));
@@ -97,7 +97,7 @@ function labCombine(out: Color, a: Color, b: Color, s: number, r: number): Color
 
 /** `Color` as a vector space in OKLab (of its sRGB values), ΔE_OK distance. */
 export const colorOklabStructure: Structure<Color> = {
-  zero: Object.freeze(linearColor(0, 0, 0)),
+  zero: /* @__PURE__ */ Object.freeze(/* @__PURE__ */ linearColor(0, 0, 0)),
   add: (a, b) => labCombine(new Color(), a, b, 1, 1),
   sub: (a, b) => labCombine(new Color(), a, b, 1, -1),
   scale: (s, a) => labCombine(new Color(), a, a, s, 0),
@@ -122,7 +122,7 @@ function quatCombine(out: Quaternion, a: Quaternion, b: Quaternion, s: number, r
 
 /** `Quaternion` through core's logarithm chart; distance the rotation angle. */
 export const quaternionStructure: Structure<Quaternion> = {
-  zero: Object.freeze(new Quaternion(0, 0, 0, 1)),
+  zero: /* @__PURE__ */ Object.freeze(/* @__PURE__ */ new Quaternion(0, 0, 0, 1)),
   add: (a, b) => quatCombine(new Quaternion(), a, b, 1, 1),
   sub: (a, b) => quatCombine(new Quaternion(), a, b, 1, -1),
   scale: (s, a) => quatCombine(new Quaternion(), a, a, s, 0),

@@ -245,8 +245,8 @@ export const oklabInterp: Interp<Rgba> & VectorSpace<Rgba> & Metric<Rgba> = {
 };
 
 // Module scratch for the allocation-free paths (JavaScript is single-threaded, no re-entrancy).
-const labA = new Float64Array(3);
-const labB = new Float64Array(3);
+const labA = /* @__PURE__ */ new Float64Array(3);
+const labB = /* @__PURE__ */ new Float64Array(3);
 
 function oklabInto(out: Rgba, t: number, a: Rgba, b: Rgba, la: Float64Array, lb: Float64Array): Rgba {
   const o = out as unknown as number[];

@@ -73,9 +73,9 @@ const JND = 0.02;
 const GAMUT_EPSILON = 0.0001;
 
 // Scratch space of the gamut mapper (one thread, no re-entrance).
-const mapLab = new Float64Array(3);
-const mapRgb = new Float64Array(3);
-const clipRgb = new Float64Array(3);
+const mapLab = /* @__PURE__ */ new Float64Array(3);
+const mapRgb = /* @__PURE__ */ new Float64Array(3);
+const clipRgb = /* @__PURE__ */ new Float64Array(3);
 
 function inUnit(v: number): boolean {
   return v >= 0 && v <= 1;

@@ -278,7 +278,7 @@ function slerpEval(S: Float64Array, out: Quat, u: number): Quat {
   return out;
 }
 
-const slerpScratch = new Float64Array(11);
+const slerpScratch = /* @__PURE__ */ new Float64Array(11);
 
 function slerpInto(shortest: boolean, fn: string): (out: Quat, t: number, a: Quat, b: Quat) => Quat {
   return (out, t, a, b) => {
@@ -356,7 +356,7 @@ const quatStructure: VectorSpace<Quat> & Metric<Quat> = {
  * @example
  * quatSlerp.interp(0.5, [1, 0, 0, 0], [0, 1, 0, 0]); // ≈ [0.7071, 0.7071, 0, 0]
  */
-export const quatSlerp: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
+export const quatSlerp: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = /* @__PURE__ */ (() => ({
   ...quatStructure,
   interp: (t, a, b) => slerpPair(a, b, false)(t),
   prepare: (a, b) => slerpPair(a, b, false),
@@ -364,7 +364,7 @@ export const quatSlerp: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
   prepareInto: slerpPrepareInto(false, 'quatSlerp'),
   prepareFill: (a, b) => slerpFill(a, b, false),
   check: checkQuat,
-};
+}))();
 
 /**
  * Slerp along the shorter arc: the second quaternion is negated when the dot product is
@@ -372,7 +372,7 @@ export const quatSlerp: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
  * @example
  * quatSlerpShortest.interp(0.5, [1, 0, 0, 0], [-0.8, 0.6, 0, 0]); // ≈ [0.9487, -0.3162, 0, 0]
  */
-export const quatSlerpShortest: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = {
+export const quatSlerpShortest: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> = /* @__PURE__ */ (() => ({
   ...quatStructure,
   interp: (t, a, b) => slerpPair(a, b, true)(t),
   prepare: (a, b) => slerpPair(a, b, true),
@@ -380,4 +380,4 @@ export const quatSlerpShortest: Interp<Quat> & VectorSpace<Quat> & Metric<Quat> 
   prepareInto: slerpPrepareInto(true, 'quatSlerpShortest'),
   prepareFill: (a, b) => slerpFill(a, b, true),
   check: checkQuat,
-};
+}))();

@@ -136,8 +136,8 @@ function slerpTo(dst: { [k: number]: number }, o: number, t: number, p: ArrayLik
 }
 
 // Scratch for squadTo (single-threaded, no re-entrance).
-const squadA = new Float64Array(4);
-const squadB = new Float64Array(4);
+const squadA = /* @__PURE__ */ new Float64Array(4);
+const squadB = /* @__PURE__ */ new Float64Array(4);
 
 /** squad(t, q0, a, b, q1) into dst[o..o + 3], allocating nothing. */
 function squadTo(dst: { [k: number]: number }, o: number, t: number, q0: Quat, a: Quat, b: Quat, q1: Quat): void {
