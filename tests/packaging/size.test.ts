@@ -12,9 +12,9 @@ import { BUDGETS, CASES, bundle, measure, readmeFirstExample } from '../../scrip
 /** Ceilings in gzipped bytes, per case. */
 const CEILINGS: Record<keyof typeof CASES, number> = {
   'README first example': 6_400,
-  'a tween': 4_900,
-  everything: 49_300,
-  'everything of @kinema/webgl (three external)': 24_600,
+  'a tween': 4_800,
+  everything: 49_100,
+  'everything of @kinema/webgl (three external)': 23_000,
   'everything of @kinema/webgl (three and @kinema/core external)': 13_300,
 };
 
