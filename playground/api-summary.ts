@@ -8,13 +8,16 @@
  *
  * It is computed in Node by TypeScript's language service over the packages' sources and cached
  * on disk (`node_modules/.cache/kinema-api-summary.json`) under a hash of those sources, so a dev
- * server start after the first reads it instead of type-checking again. The dev server starts
- * computing it when it starts and drops the module when a package source changes.
+ * server start after the first reads it instead of type-checking again. The dev server computes
+ * it in a child process (`node --import tsx playground/api-summary.ts --write-cache`), started
+ * with the server, so its own event loop keeps serving meanwhile; it drops the module when a
+ * package source changes.
  *
  * Laws (tested in `src/editor/reference-fallback.test.ts`): every export of both packages' index
  * files is listed once per package, with the quick info TypeScript shows for its declaration.
  * @module
  */
+import { execFile } from 'node:child_process';
 import { createHash } from 'node:crypto';
 import { existsSync, mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve, sep } from 'node:path';
@@ -124,16 +127,25 @@ export function computeApiSummary(repo: string): ApiEntry[] {
   return entries.sort((a, b) => a.module.localeCompare(b.module) || a.name.localeCompare(b.name));
 }
 
+const cacheFile = (repo: string): string => join(repo, 'node_modules', '.cache', 'kinema-api-summary.json');
+
+/** The cached summary if it is of the current sources, else `null`. */
+function cachedSummary(repo: string, hash: string): ApiEntry[] | null {
+  try {
+    const cached = JSON.parse(readFileSync(cacheFile(repo), 'utf8')) as { hash: string; entries: ApiEntry[] };
+    return cached.hash === hash ? cached.entries : null;
+  } catch {
+    // No cache yet, or an unreadable one.
+    return null;
+  }
+}
+
 /** The summary, from the disk cache when the sources are unchanged, else computed and cached. */
 export function apiSummary(repo: string): ApiEntry[] {
   const hash = summaryHash(repo);
-  const cache = join(repo, 'node_modules', '.cache', 'kinema-api-summary.json');
-  try {
-    const cached = JSON.parse(readFileSync(cache, 'utf8')) as { hash: string; entries: ApiEntry[] };
-    if (cached.hash === hash) return cached.entries;
-  } catch {
-    // No cache yet, or an unreadable one: compute.
-  }
+  const cached = cachedSummary(repo, hash);
+  if (cached) return cached;
+  const cache = cacheFile(repo);
   const entries = computeApiSummary(repo);
   try {
     mkdirSync(dirname(cache), { recursive: true });
@@ -148,14 +160,27 @@ export function apiSummary(repo: string): ApiEntry[] {
 export function apiSummaryModule(repo: string): Plugin {
   const packages = resolve(repo, 'packages') + sep;
   let pending: Promise<ApiEntry[]> | null = null;
-  // On a macrotask: the dev server answers its first requests before TypeScript starts.
-  const compute = (): Promise<ApiEntry[]> => (pending ??= new Promise((ok, fail) => setTimeout(() => {
-    try {
-      ok(apiSummary(repo));
-    } catch (error) {
-      fail(error);
-    }
-  }, 0)));
+  let serving = false;
+  const inProcess = (): Promise<ApiEntry[]> =>
+    new Promise((ok, fail) => {
+      try {
+        ok(apiSummary(repo));
+      } catch (error) {
+        fail(error);
+      }
+    });
+  // The dev server: in a child process (TypeScript type-checks the packages for seconds), unless cached.
+  const inChild = (): Promise<ApiEntry[]> => {
+    const cached = cachedSummary(repo, summaryHash(repo));
+    if (cached) return Promise.resolve(cached);
+    return new Promise((ok, fail) => {
+      execFile(process.execPath, ['--import', 'tsx', resolve(repo, 'playground', 'api-summary.ts'), '--write-cache', repo], { cwd: repo }, (error) => {
+        if (error) fail(error);
+        else ok(apiSummary(repo));
+      });
+    });
+  };
+  const compute = (): Promise<ApiEntry[]> => (pending ??= serving ? inChild().catch(inProcess) : inProcess());
   return {
     name: 'kinema-api-summary',
     resolveId(id) {
@@ -168,6 +193,7 @@ export function apiSummaryModule(repo: string): Plugin {
       return `export default JSON.parse(${JSON.stringify(JSON.stringify(entries))});`;
     },
     configureServer(server) {
+      serving = true;
       void compute().catch(() => undefined);
       server.watcher.on('change', (file) => {
         if (!file.startsWith(packages) || !/[\\/]src[\\/]/.test(file)) return;
@@ -178,3 +204,6 @@ export function apiSummaryModule(repo: string): Plugin {
     },
   };
 }
+
+// `node --import tsx playground/api-summary.ts --write-cache <repo>`: computes and caches the summary.
+if (process.argv[2] === '--write-cache' && process.argv[3]) apiSummary(process.argv[3]);
