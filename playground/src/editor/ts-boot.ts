@@ -2,7 +2,8 @@
  * Starts the TypeScript worker as soon as the page starts, before the editor's own modules (and
  * their dependencies) have loaded: `index.html` loads this module first, on its own, and
  * `editor.ts` takes the same worker from {@link typesWorker}. With `?types=defer` (tests of the
- * loading state) it does not start until the editor asks for it.
+ * loading state) it does not start until the editor asks for it. It also starts loading the summary
+ * of Kinema's exports (`reference-fallback.ts`) that answers while the types load.
  * @module
  */
 
@@ -15,3 +16,5 @@ export function typesWorker(): Worker {
 }
 
 if (typeof location !== 'undefined' && new URLSearchParams(location.search).get('types') !== 'defer') typesWorker();
+// The summary that answers while the types load: asked for now too, not once the editor is up.
+void import('./reference-fallback.js').then((m) => m.loadApiSummary());
