@@ -148,10 +148,11 @@ function toCompletion(client: LanguageClient, option: CompletionOption, pos: num
     if (details.reference !== undefined) dom.dataset['reference'] = details.reference;
     return dom;
   };
+  // The reference link: to the symbol the details name (else the one the list named).
   const linkedInfo = async (): Promise<Node | null> => {
     const dom = await info();
-    const key = option.reference;
-    if (dom instanceof HTMLElement && (dom.dataset['reference'] ?? key) !== undefined) await appendReference(dom, (dom.dataset['reference'] ?? key) as string);
+    const key = dom instanceof HTMLElement ? (dom.dataset['reference'] ?? option.reference) : undefined;
+    if (dom instanceof HTMLElement && key !== undefined) await appendReference(dom, key);
     return dom;
   };
   const c: Completion = {
