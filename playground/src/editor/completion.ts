@@ -31,7 +31,7 @@ import { Prec, StateField, type Extension } from '@codemirror/state';
 import { EditorView, keymap, ViewPlugin } from '@codemirror/view';
 import type { CompletionDetails, CompletionOption } from './language.js';
 import { LOADING_TYPES, type LanguageClient } from './language-client.js';
-import { appendReference, referenceLink, selfLinked, loadApiIndex, resolveReference } from './doc-links.js';
+import { appendReference, kinemaImports, loadApiIndex, referenceLink, resolveReference, selfLinked } from './doc-links.js';
 import { apiSummaryNow, entryDetail, importChanges, loadApiSummary, type ApiEntry, type ApiSummary } from './reference-fallback.js';
 
 /** The placeholder option shown while the types load. */
@@ -196,9 +196,13 @@ export function renderFallbackInfo(entry: ApiEntry, imported: boolean): HTMLElem
 /** The summary's exports as completion items for `source` (an item not imported yet adds its import). */
 function fallbackOptions(summary: ApiSummary, source: string): Completion[] {
   const out: Completion[] = [];
+  const { names } = kinemaImports(source);
   for (const entries of summary.values()) {
     for (const entry of entries) {
-      const imported = importChanges(source, entry.name, entry.module).length === 0;
+      const local = names.get(entry.name);
+      // A name the program imports from the other package: that one is meant (no clashing import).
+      if (local && local.pkg !== entry.module) continue;
+      const imported = local?.name === entry.name;
       const type = iconType(entry.kind);
       const c: Completion = {
         label: entry.name,

@@ -73,9 +73,14 @@ describe('the import a chosen export adds', () => {
     const importLine = fc.record({ names: fc.uniqueArray(ident, { minLength: 1, maxLength: 4 }), module, type: fc.boolean() });
     fc.assert(
       fc.property(fc.uniqueArray(importLine, { maxLength: 2, selector: (l) => l.module }), ident, module, fc.constantFrom('', '\n', '\nconst a = 1;\n'), (lines, name, mod, body) => {
+        // A valid program imports each name once.
+        const all = lines.flatMap((l) => l.names);
+        fc.pre(new Set(all).size === all.length);
         const head = lines.map((l) => `import ${l.type ? 'type ' : ''}{ ${l.names.join(', ')} } from '${l.module}';\n`).join('');
         const code = `${head}${body}export const v = ${name}`;
         const before = kinemaImports(code).names;
+        // A name the program imports from the other package is not imported again (it would clash).
+        fc.pre(before.get(name) === undefined || before.get(name)?.pkg === mod);
         const out = apply(code, importChanges(code, name, mod));
         const after = kinemaImports(out).names;
         const already = before.get(name)?.pkg === mod;
