@@ -60,8 +60,10 @@ export function devStatic(repo: string): Plugin {
     apply: 'serve',
     enforce: 'pre',
     config(config) {
-      const include = (config.optimizeDeps?.include ?? []).filter((d) => d !== 'typescript');
-      return { optimizeDeps: { include, exclude: ['typescript'] } };
+      // In place: a returned `include` would be concatenated with the configured one.
+      const deps = (config.optimizeDeps ??= {});
+      deps.include = (deps.include ?? []).filter((d) => d !== 'typescript');
+      deps.exclude = [...(deps.exclude ?? []), 'typescript'];
     },
     resolveId(id) {
       // The browser's modules only (the dev server's own Node code keeps the real package).
