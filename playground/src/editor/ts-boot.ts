@@ -17,4 +17,5 @@ export function typesWorker(): Worker {
 
 if (typeof location !== 'undefined' && new URLSearchParams(location.search).get('types') !== 'defer') typesWorker();
 // The summary that answers while the types load: asked for now too, not once the editor is up.
-void import('./reference-fallback.js').then((m) => m.loadApiSummary());
+// (The same module `reference-fallback.ts` imports; the browser loads it once.)
+import('virtual:kinema-api-summary').catch(() => undefined);
