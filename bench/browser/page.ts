@@ -322,16 +322,19 @@ const api = {
     return worst;
   },
   /**
-   * Runs `warm` frames (or fewer, once `budgetMs` has passed), then `rounds` rounds of `frames`
+   * Runs `warm` frames (or fewer, once `budgetMs` has passed; but frames for `warmMs` at least), then `rounds` rounds of `frames`
    * frames (a round ends early once it has lasted `budgetMs`); returns the script time per frame of
    * each round in ms (one `performance.now()` pair around each round's update calls, divided by the
    * frames the round ran). The budget keeps the slow peers at N = 10^5 to seconds, not minutes.
    */
-  time(warm: number, rounds: number, frames: number, budgetMs: number): number[] {
+  time(warm: number, rounds: number, frames: number, budgetMs: number, warmMs = 0): number[] {
     const w = current as Workload;
     let k = 0;
     const w0 = performance.now();
-    for (; k < warm && performance.now() - w0 < budgetMs; k++) w.update(k);
+    // At least `warm` frames (unless they outlast the budget), and at least `warmMs` of them:
+    // the optimising compiler runs concurrently, and at N = 10^5 the first rounds were still
+    // getting faster after 30 frames.
+    for (let now = w0; (k < warm && now - w0 < budgetMs) || now - w0 < warmMs; k++, now = performance.now()) w.update(k);
     const out: number[] = [];
     for (let r = 0; r < rounds; r++) {
       const t0 = performance.now();

@@ -64,6 +64,8 @@ const SIZES: number[] = arg('--sizes')?.split(',').map(Number) ?? [1_000, 10_000
 const ROUNDS = quick ? 3 : 7;
 /** Longest warm-up and longest round of one workload (ms): a round stops after the frame that passes it. */
 const BUDGET_MS = 400;
+/** Shortest warm-up of one workload (ms), whatever its frame count (the same for every library). */
+const WARM_MS = quick ? 300 : 1000;
 
 /** Frames per timed round: enough that a round of the fastest library lasts well over the timer resolution. */
 function framesPerRound(n: number): number {
@@ -201,7 +203,7 @@ async function suite(page: Page, run: number): Promise<Row[]> {
         }
         const frames = framesPerRound(n);
         const before = await heapAfterGc(page);
-        const rounds = await call(page, 'time', Math.max(2 * frames, 30), ROUNDS, frames, BUDGET_MS);
+        const rounds = await call(page, 'time', Math.max(2 * frames, 30), ROUNDS, frames, BUDGET_MS, WARM_MS);
         const after = await heapAfterGc(page);
         if (profile) await profileRounds(page, `${kind}-${n}-${lib}`, frames);
         rows.push({ run, case: kind, n, lib, setupMs, check, rounds, perFrameMs: stats(rounds), heap: { before, after } });
@@ -328,6 +330,7 @@ async function main(): Promise<void> {
       rounds: ROUNDS,
       framesPerRound: Object.fromEntries(SIZES.map((n) => [n, framesPerRound(n)])),
       tolerance: TOLERANCE,
+      warmUpMs: WARM_MS,
       measure: 'script time per frame: performance.now() around a round of update calls / frames (no rendering); median over rounds, min-max spread',
       versions: { gsap: '3.15.1', animejs: '4.5.0', motion: '15.0.2', three: '0.187.0' },
     };
