@@ -30,6 +30,10 @@
  * it does for a run of many bindings, but a plan of very short runs (bindings of different key
  * sets interleaved one by one, some eased) can leave the easing call out of line, and each such
  * call boxes its number (16 bytes per eased binding and seek). Add bindings grouped by key set.
+ * A long run can be hit too: in about one process in ten, the allocation probe's timeline path (a
+ * run of 1000 `[x, y, z]` bindings, every other one eased with `easings.sineInOut`, then curve and
+ * slerp kernels) has its run loop optimised with the easing out of line (V8's allocation sampling
+ * places the numbers in the easing and in the loop), about 6 bytes per binding and seek.
  *
  * Groups: `attach(group)` adds a {@link TimelineGroup} that writes itself with a loop of its own
  * (buffer bindings write typed arrays this way); it is sought at its place in the binding order,
