@@ -96,3 +96,23 @@ export async function wordPoint(target: Page, line: number, word: string, nth = 
   if (!point) throw new Error(`wordPoint: no "${word}" (#${nth}) on line ${line}`);
   return point;
 }
+
+/** A test program: a yellow square sliding over a background of colour `hex` (and an optional meta title). */
+export function colourProgram(hex: string, title?: string): string {
+  return `import { baseWith, linear, map, numberInterp, run, withTime } from '@kinema/core';
+import type { Stage } from '@kinema/webgl';
+import * as THREE from 'three';
+${title === undefined ? '' : `\nexport const meta = { title: '${title}', description: 'A test program.' };\n`}
+const slide = linear(numberInterp, -1.5, 1.5);
+
+export default function (stage: Stage) {
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(${hex});
+  const camera = new THREE.OrthographicCamera(-2, 2, 1.25, -1.25, 0.1, 10);
+  camera.position.z = 5;
+  const box = new THREE.Mesh(new THREE.PlaneGeometry(1, 1), new THREE.MeshBasicMaterial({ color: 0xffcc00 }));
+  scene.add(box);
+  stage.show(scene, camera);
+  return run(withTime(map(slide, (x) => () => { box.position.x = x; }), stage.time), baseWith(30));
+}`;
+}

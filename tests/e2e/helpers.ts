@@ -170,3 +170,19 @@ export function checkReference(png: Buffer, name: string): ReferenceCheck {
 export function differingPixels(a: Buffer, b: Buffer): number {
   return compareImages(a, b).differing;
 }
+
+/** An element's box on the page, in CSS pixels. */
+export interface Box {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
+
+/** The box of the first element matching `selector`, waiting for it to appear; throws if it has none (hidden). */
+export async function boxOf(target: Page | Frame, selector: string): Promise<Box> {
+  const handle = await target.waitForSelector(selector, { timeout: EVENT_TIMEOUT });
+  const b = await handle?.boundingBox();
+  if (!b) throw new Error(`${selector} has no box (hidden?)`);
+  return b;
+}

@@ -8,7 +8,7 @@ import { writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Page } from 'puppeteer';
-import { EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, OUTPUT_DIR } from './helpers.js';
+import { EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, OUTPUT_DIR, boxOf, type Box } from './helpers.js';
 
 const base = inject('playgroundUrl');
 let browser: Browser;
@@ -23,18 +23,6 @@ afterAll(async () => {
   await browser?.close();
 });
 
-interface Box {
-  x: number;
-  y: number;
-  width: number;
-  height: number;
-}
-async function box(target: Page, selector: string): Promise<Box> {
-  const handle = await target.waitForSelector(selector, { timeout: EVENT_TIMEOUT });
-  const b = await handle?.boundingBox();
-  if (!b) throw new Error(`${selector} has no box (hidden?)`);
-  return b;
-}
 /** Whether `b` lies fully inside a viewport of `w`×`h`. */
 function inside(b: Box, w: number, h: number): boolean {
   return b.x >= 0 && b.y >= 0 && b.x + b.width <= w + 0.5 && b.y + b.height <= h + 0.5;
@@ -56,9 +44,9 @@ describe('layout', () => {
     await page.evaluate(() => localStorage.removeItem('kinema:layout'));
     await gotoReady(page, `${base}index.html?example=simple&frame=0`);
     const split = '[data-testid="split-side"]';
-    const side0 = (await box(page, '.side')).width;
-    const editor0 = (await box(page, '.editor-host')).width;
-    const handle = await box(page, split);
+    const side0 = (await boxOf(page, '.side')).width;
+    const editor0 = (await boxOf(page, '.editor-host')).width;
+    const handle = await boxOf(page, split);
     // Drag the handle 200 px to the right: the side column shrinks by 200, the editor grows.
     await page.mouse.move(handle.x + handle.width / 2, handle.y + 100);
     await page.mouse.down();
@@ -66,15 +54,15 @@ describe('layout', () => {
     await page.mouse.move(handle.x + handle.width / 2 + 200, handle.y + 100, { steps: 4 });
     await page.mouse.up();
     await page.waitForFunction((w: number) => Math.abs((document.querySelector('.side') as HTMLElement).getBoundingClientRect().width - (w - 200)) < 2, { timeout: EVENT_TIMEOUT, polling: 50 }, side0);
-    expect((await box(page, '.editor-host')).width).toBeCloseTo(editor0 + 200, -1);
+    expect((await boxOf(page, '.editor-host')).width).toBeCloseTo(editor0 + 200, -1);
     expect(await aria(page, split)).toBe(Math.round(side0 - 200));
     // The canvas followed its pane: narrower, same aspect, drawing buffer unchanged.
-    const canvas = await box(page, '.runner-box');
+    const canvas = await boxOf(page, '.runner-box');
     expect(canvas.width).toBeLessThan(640);
     expect(canvas.width / canvas.height).toBeCloseTo(1.6, 1);
     // The iframe (and the canvas in it) stays 640×400 CSS pixels: only its scale changes.
     expect(await page.$eval('[data-testid="runner"]', (el) => [(el as HTMLElement).offsetWidth, (el as HTMLElement).offsetHeight])).toEqual([640, 400]);
-    const iframe = await box(page, '[data-testid="runner"]');
+    const iframe = await boxOf(page, '[data-testid="runner"]');
     expect(iframe.width).toBeCloseTo(canvas.width, 0);
 
     // Keyboard: focus the handle, ← grows the side by 16, Shift+← by 64; frames are not stepped.
@@ -90,7 +78,7 @@ describe('layout', () => {
 
     // The canvas/output split by keyboard: ↑ makes the canvas lower.
     const canvasSplit = '[data-testid="split-canvas"]';
-    const h0 = (await box(page, '.runner-box')).height;
+    const h0 = (await boxOf(page, '.runner-box')).height;
     await page.focus(canvasSplit);
     await page.keyboard.down('Shift');
     await page.keyboard.press('ArrowUp');
@@ -103,11 +91,11 @@ describe('layout', () => {
     // A reload keeps them.
     await gotoReady(page, `${base}index.html?example=simple&frame=0`);
     expect(await aria(page, split)).toBe(Math.round(side0 - 120));
-    expect(Math.abs((await box(page, '.runner-box')).height - sizes.canvas)).toBeLessThanOrEqual(1);
-    expect(Math.abs((await box(page, '.side')).width - (side0 - 120))).toBeLessThan(2);
+    expect(Math.abs((await boxOf(page, '.runner-box')).height - sizes.canvas)).toBeLessThanOrEqual(1);
+    expect(Math.abs((await boxOf(page, '.side')).width - (side0 - 120))).toBeLessThan(2);
     // Gallery handle by drag.
-    const g0 = (await box(page, '.gallery')).width;
-    const gh = await box(page, '[data-testid="split-gallery"]');
+    const g0 = (await boxOf(page, '.gallery')).width;
+    const gh = await boxOf(page, '[data-testid="split-gallery"]');
     await page.mouse.move(gh.x + 3, gh.y + 200);
     await page.mouse.down();
     await page.mouse.move(gh.x + 3 + 60, gh.y + 200, { steps: 4 });
@@ -120,23 +108,23 @@ describe('layout', () => {
 
   it('shows the canvas full size, and Escape leaves', async () => {
     await gotoReady(page, `${base}index.html?example=scene&frame=0`);
-    const small = await box(page, '.runner-box');
+    const small = await boxOf(page, '.runner-box');
     await page.click('[data-testid="fullsize"]');
     await page.waitForFunction(() => document.querySelector('[data-testid="fullsize"]')?.getAttribute('aria-pressed') === 'true', { timeout: EVENT_TIMEOUT });
-    const big = await box(page, '.runner-box');
+    const big = await boxOf(page, '.runner-box');
     const vp = page.viewport() ?? { width: 1400, height: 900 };
     expect(big.width).toBeGreaterThan(small.width);
     expect(inside(big, vp.width, vp.height)).toBe(true);
-    expect(inside(await box(page, '.transport'), vp.width, vp.height)).toBe(true);
+    expect(inside(await boxOf(page, '.transport'), vp.width, vp.height)).toBe(true);
     // It fills the window in one direction (aspect kept), less the transport and timeline strip under it.
-    const strip = (await box(page, '.transport')).height + (await box(page, '[data-testid="timeline"]')).height;
+    const strip = (await boxOf(page, '.transport')).height + (await boxOf(page, '[data-testid="timeline"]')).height;
     expect(Math.max(big.width / vp.width, (big.height + strip) / vp.height)).toBeGreaterThan(0.85);
     // The editor is covered: the element at the canvas centre is the runner.
     expect(await page.evaluate((x: number, y: number) => document.elementFromPoint(x, y)?.getAttribute('data-testid'), big.x + big.width / 2, big.y + big.height / 2)).toBe('runner');
     await keep(page, 'full');
     await page.keyboard.press('Escape');
     await page.waitForFunction(() => document.querySelector('[data-testid="fullsize"]')?.getAttribute('aria-pressed') === 'false', { timeout: EVENT_TIMEOUT });
-    expect((await box(page, '.runner-box')).width).toBeCloseTo(small.width, 0);
+    expect((await boxOf(page, '.runner-box')).width).toBeCloseTo(small.width, 0);
     expect(errors).toEqual([]);
   });
 
@@ -146,12 +134,12 @@ describe('layout', () => {
       await narrow.setViewport({ width: 1024, height: 768, deviceScaleFactor: 1 });
       await gotoReady(narrow, `${base}index.html?example=scene&frame=0`);
       for (const selector of ['.runner-box', '[data-testid="runner"]', '.transport', '[data-testid="play"]', '[data-testid="scrubber"]', '[data-testid="speed"]', '[data-testid="loop"]', '[data-testid="fullsize"]', '[data-testid="run"]', '[data-testid="help"]']) {
-        const b = await box(narrow, selector);
+        const b = await boxOf(narrow, selector);
         expect(inside(b, 1024, 768), `${selector} at ${JSON.stringify(b)}`).toBe(true);
       }
       // The iframe's visible area is the whole canvas (scaled, not cut).
-      const frame = await box(narrow, '[data-testid="runner"]');
-      const outer = await box(narrow, '.runner-box');
+      const frame = await boxOf(narrow, '[data-testid="runner"]');
+      const outer = await boxOf(narrow, '.runner-box');
       expect(Math.abs(frame.width - outer.width)).toBeLessThanOrEqual(0.5);
       expect(Math.abs(frame.height - outer.height)).toBeLessThanOrEqual(0.5);
       // Nothing scrolls sideways.
@@ -174,7 +162,7 @@ describe('layout', () => {
       expect(await phone.$eval('[data-testid="tab-canvas"]', (el) => el.getAttribute('aria-selected'))).toBe('true');
       await phone.waitForFunction(() => (document.querySelector('.runner-box') as HTMLElement).getBoundingClientRect().width > 300, { timeout: EVENT_TIMEOUT, polling: 50 });
       for (const selector of ['.runner-box', '[data-testid="play"]', '[data-testid="scrubber"]']) {
-        expect(inside(await box(phone, selector), 390, 844), selector).toBe(true);
+        expect(inside(await boxOf(phone, selector), 390, 844), selector).toBe(true);
       }
       expect(await visible(phone, '[data-testid="editor"]')).toBe(false);
       expect(await visible(phone, '[data-testid="output"]')).toBe(false);
@@ -186,7 +174,7 @@ describe('layout', () => {
       expect(await visible(phone, '[data-testid="editor"]')).toBe(true);
       expect(await visible(phone, '[data-testid="gallery"]')).toBe(true);
       expect(await visible(phone, '.runner-box')).toBe(false);
-      expect(inside(await box(phone, '[data-testid="editor"]'), 390, 844)).toBe(true);
+      expect(inside(await boxOf(phone, '[data-testid="editor"]'), 390, 844)).toBe(true);
       await keep(phone, 'phone-code');
 
       await phone.tap('[data-testid="tab-output"]');

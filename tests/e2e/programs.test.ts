@@ -10,7 +10,7 @@ import LZString from 'lz-string';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Page } from 'puppeteer';
 import { EVENT_TIMEOUT, gotoReady, launchBrowser, openPage } from './helpers.js';
-import { pasteProgram } from './editor-helpers.js';
+import { colourProgram as program, pasteProgram } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
 let browser: Browser;
@@ -29,25 +29,6 @@ afterAll(async () => {
   await browser?.close();
 });
 
-/** A program with a background colour `hex` (and an optional meta title). */
-function program(hex: string, title?: string): string {
-  return `import { baseWith, linear, map, numberInterp, run, withTime } from '@kinema/core';
-import type { Stage } from '@kinema/webgl';
-import * as THREE from 'three';
-${title === undefined ? '' : `\nexport const meta = { title: '${title}', description: 'A test program.' };\n`}
-const slide = linear(numberInterp, -1.5, 1.5);
-
-export default function (stage: Stage) {
-  const scene = new THREE.Scene();
-  scene.background = new THREE.Color(${hex});
-  const camera = new THREE.OrthographicCamera(-2, 2, 1.25, -1.25, 0.1, 10);
-  camera.position.z = 5;
-  const box = new THREE.Mesh(new THREE.PlaneGeometry(1, 1), new THREE.MeshBasicMaterial({ color: 0xffcc00 }));
-  scene.add(box);
-  stage.show(scene, camera);
-  return run(withTime(map(slide, (x) => () => { box.position.x = x; }), stage.time), baseWith(30));
-}`;
-}
 const A = program('0x223344');
 const B = program('0x553311');
 const C = program('0x115533');

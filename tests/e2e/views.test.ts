@@ -9,8 +9,8 @@
 import LZString from 'lz-string';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Frame, Page } from 'puppeteer';
-import { compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage } from './helpers.js';
-import { editorText, pasteProgram } from './editor-helpers.js';
+import { compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, boxOf, type Box } from './helpers.js';
+import { colourProgram as program, editorText, pasteProgram } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
 let browser: Browser;
@@ -25,18 +25,6 @@ afterAll(async () => {
   await browser?.close();
 });
 
-interface Box {
-  x: number;
-  y: number;
-  width: number;
-  height: number;
-}
-async function box(target: Page | Frame, selector: string): Promise<Box> {
-  const handle = await target.waitForSelector(selector, { timeout: EVENT_TIMEOUT });
-  const b = await handle?.boundingBox();
-  if (!b) throw new Error(`${selector} has no box (hidden?)`);
-  return b;
-}
 function inside(b: Box, w: number, h: number): boolean {
   return b.x >= 0 && b.y >= 0 && b.width > 0 && b.height > 0 && b.x + b.width <= w + 0.5 && b.y + b.height <= h + 0.5;
 }
@@ -60,13 +48,13 @@ describe('full-size canvas view', () => {
   it('keeps the transport and the timeline in view; a click on the timeline seeks; the strip can be hidden', async () => {
     await gotoReady(page, `${base}index.html?example=bez-curve-time&frame=0`);
     await page.waitForFunction(() => Number(document.querySelector('[data-testid="timeline"]')?.getAttribute('data-blocks')) > 0, { timeout: EVENT_TIMEOUT, polling: 50 });
-    const small = await box(page, '.runner-box');
+    const small = await boxOf(page, '.runner-box');
     await page.click('[data-testid="fullsize"]');
     await page.waitForFunction(() => document.querySelector('[data-testid="fullsize"]')?.getAttribute('aria-pressed') === 'true', { timeout: EVENT_TIMEOUT });
     const vp = { width: 1600, height: 1000 };
-    const big = await box(page, '.runner-box');
-    const tracks = await box(page, '[data-testid="timeline-tracks"]');
-    const transport = await box(page, '.transport');
+    const big = await boxOf(page, '.runner-box');
+    const tracks = await boxOf(page, '[data-testid="timeline-tracks"]');
+    const transport = await boxOf(page, '.transport');
     // The canvas is larger than in the normal view; transport and timeline are inside the window.
     expect(big.width).toBeGreaterThan(small.width);
     expect(inside(big, vp.width, vp.height)).toBe(true);
@@ -93,16 +81,16 @@ describe('full-size canvas view', () => {
     await page.click('[data-testid="fullsize-timeline"]');
     await page.waitForFunction(() => document.querySelector('[data-testid="fullsize-timeline"]')?.getAttribute('aria-pressed') === 'false', { timeout: EVENT_TIMEOUT });
     expect(await page.$eval('[data-testid="timeline"]', (e) => e.getBoundingClientRect().height)).toBe(0);
-    const bigger = await box(page, '.runner-box');
+    const bigger = await boxOf(page, '.runner-box');
     expect(bigger.height).toBeGreaterThanOrEqual(big.height);
-    expect(inside(await box(page, '.transport'), vp.width, vp.height)).toBe(true);
+    expect(inside(await boxOf(page, '.transport'), vp.width, vp.height)).toBe(true);
     await page.click('[data-testid="fullsize-timeline"]');
     await page.waitForFunction(() => document.querySelector('[data-testid="fullsize-timeline"]')?.getAttribute('aria-pressed') === 'true', { timeout: EVENT_TIMEOUT });
-    expect(inside(await box(page, '[data-testid="timeline-tracks"]'), vp.width, vp.height)).toBe(true);
+    expect(inside(await boxOf(page, '[data-testid="timeline-tracks"]'), vp.width, vp.height)).toBe(true);
 
     await page.keyboard.press('Escape');
     await page.waitForFunction(() => document.querySelector('[data-testid="fullsize"]')?.getAttribute('aria-pressed') === 'false', { timeout: EVENT_TIMEOUT });
-    expect((await box(page, '.runner-box')).width).toBeCloseTo(small.width, 0);
+    expect((await boxOf(page, '.runner-box')).width).toBeCloseTo(small.width, 0);
     // In the normal view the strip's toggle is not shown, and the timeline is in the side column.
     expect(await page.$eval('[data-testid="fullsize-timeline"]', (e) => e.getBoundingClientRect().width)).toBe(0);
     expect(errors).toEqual([]);
@@ -118,7 +106,7 @@ describe('export leaves the visible canvas as it was', () => {
         const r = c.getBoundingClientRect();
         return [r.x, r.y, r.width, r.height, (c as HTMLCanvasElement).clientWidth, (c as HTMLCanvasElement).clientHeight];
       });
-    const frameBox0 = await box(page, '[data-testid="runner"]');
+    const frameBox0 = await boxOf(page, '[data-testid="runner"]');
     const canvas0 = await canvasBox();
     expect(canvas0.slice(2)).toEqual([640, 400, 640, 400]);
     await page.click('[data-testid="export-open"]');
@@ -139,7 +127,7 @@ describe('export leaves the visible canvas as it was', () => {
     await set('export-height', '480');
     await page.select('[data-testid="export-format"]', 'png-zip');
     // The dialog floats beside the runner: it must not overlap the canvas for the screenshots.
-    const dialog = await box(page, '[data-testid="export-dialog"]');
+    const dialog = await boxOf(page, '[data-testid="export-dialog"]');
     expect(dialog.x + dialog.width).toBeLessThan(frameBox0.x);
     const shot = async (): Promise<Buffer> => Buffer.from(await page.screenshot({ type: 'png', clip: frameBox0 }));
     const before = await shot();
@@ -180,26 +168,6 @@ describe('export leaves the visible canvas as it was', () => {
   });
 });
 
-/** A program with a background colour `hex` and a meta title. */
-function program(hex: string, title: string): string {
-  return `import { baseWith, linear, map, numberInterp, run, withTime } from '@kinema/core';
-import type { Stage } from '@kinema/webgl';
-import * as THREE from 'three';
-
-export const meta = { title: '${title}', description: 'A test program.' };
-const slide = linear(numberInterp, -1.5, 1.5);
-
-export default function (stage: Stage) {
-  const scene = new THREE.Scene();
-  scene.background = new THREE.Color(${hex});
-  const camera = new THREE.OrthographicCamera(-2, 2, 1.25, -1.25, 0.1, 10);
-  camera.position.z = 5;
-  const box = new THREE.Mesh(new THREE.PlaneGeometry(1, 1), new THREE.MeshBasicMaterial({ color: 0xffcc00 }));
-  scene.add(box);
-  stage.show(scene, camera);
-  return run(withTime(map(slide, (x) => () => { box.position.x = x; }), stage.time), baseWith(30));
-}`;
-}
 
 /** The programs list: titles in order, the open one starred, unsaved ones marked. */
 async function waitList(expected: string[]): Promise<void> {

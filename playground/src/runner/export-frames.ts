@@ -56,6 +56,35 @@ function frameOf(p: Player): number {
 }
 
 /**
+ * The drawing buffer of `stage`'s renderer as straight-alpha RGBA rows, top to bottom, in the
+ * array `make(length)` returns (a `Uint8Array` for PNG files, an `ImageData`'s array for a still).
+ * Call it right after a render, in the same task, so the buffer still holds that frame.
+ */
+export function drawingBufferPixels<A extends Uint8Array | Uint8ClampedArray>(stage: Stage, make: (length: number) => A): { width: number; height: number; data: A } {
+  const gl = stage.renderer.getContext();
+  const width = gl.drawingBufferWidth;
+  const height = gl.drawingBufferHeight;
+  const raw = new Uint8Array(width * height * 4);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+  const out = make(raw.length);
+  const row = width * 4;
+  for (let y = 0; y < height; y++) {
+    const from = (height - 1 - y) * row;
+    const to = y * row;
+    for (let i = 0; i < row; i += 4) {
+      const a = raw[from + i + 3] as number;
+      // The drawing buffer is premultiplied; PNG and ImageData pixels are not.
+      const k = a === 0 || a === 255 ? 1 : 255 / a;
+      out[to + i] = Math.min(255, Math.round((raw[from + i] as number) * k));
+      out[to + i + 1] = Math.min(255, Math.round((raw[from + i + 1] as number) * k));
+      out[to + i + 2] = Math.min(255, Math.round((raw[from + i + 2] as number) * k));
+      out[to + i + 3] = a;
+    }
+  }
+  return { width, height, data: out };
+}
+
+/**
  * A 2-D canvas showing the stage's frame as it is on screen, placed exactly over the stage's
  * canvas (same offsets and CSS size); `null` when the canvas is not in a document.
  */
@@ -70,28 +99,13 @@ function coverWithStill(stage: Stage): HTMLCanvasElement | null {
   const width = gl.drawingBufferWidth;
   const height = gl.drawingBufferHeight;
   if (width < 1 || height < 1) return null;
-  const raw = new Uint8Array(width * height * 4);
-  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, raw);
   const still = document.createElement('canvas');
   still.width = width;
   still.height = height;
   const ctx = still.getContext('2d');
   if (!ctx) return null;
   const image = ctx.createImageData(width, height);
-  const row = width * 4;
-  for (let y = 0; y < height; y++) {
-    const from = (height - 1 - y) * row;
-    const to = y * row;
-    for (let i = 0; i < row; i += 4) {
-      const a = raw[from + i + 3] as number;
-      // The drawing buffer is premultiplied; ImageData is not.
-      const k = a === 0 || a === 255 ? 1 : 255 / a;
-      image.data[to + i] = Math.min(255, Math.round((raw[from + i] as number) * k));
-      image.data[to + i + 1] = Math.min(255, Math.round((raw[from + i + 1] as number) * k));
-      image.data[to + i + 2] = Math.min(255, Math.round((raw[from + i + 2] as number) * k));
-      image.data[to + i + 3] = a;
-    }
-  }
+  drawingBufferPixels(stage, () => image.data);
   ctx.putImageData(image, 0, 0);
   still.dataset['exportStill'] = 'true';
   still.setAttribute('aria-hidden', 'true');

@@ -18,7 +18,7 @@ import { exampleBySlug } from '../shared/examples.js';
 import { decodeSharedProgram } from '../shared/share-code.js';
 import { LIMITS, TAG, isProtocolMessage, type FromRunnerBody, type LoadCommand, type LoadStep, type PlotData, type ProgramError, type ToRunner, type TransportState } from '../shared/protocol.js';
 import { ProgramFailure, evaluate, messageOf, setLoopLimit, toProgramError, transpile } from './evaluate.js';
-import { beginExport, dropExport, endExport, exportFrame, exporting, showAtSize } from './export-frames.js';
+import { beginExport, drawingBufferPixels, dropExport, endExport, exportFrame, exporting, showAtSize } from './export-frames.js';
 import { recordingCore, timelineOf } from './describe.js';
 import { Overlays } from './overlays.js';
 import { samplePlot } from './plots.js';
@@ -677,27 +677,8 @@ function readPixels(stage: Stage): { width: number; height: number; pixels: Arra
   const renderer = stage.renderer;
   renderer.setRenderTarget(null);
   stage.render();
-  const gl = renderer.getContext();
-  const width = gl.drawingBufferWidth;
-  const height = gl.drawingBufferHeight;
-  const raw = new Uint8Array(width * height * 4);
-  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, raw);
-  const out = new Uint8Array(raw.length);
-  const row = width * 4;
-  for (let y = 0; y < height; y++) {
-    const from = (height - 1 - y) * row;
-    const to = y * row;
-    for (let i = 0; i < row; i += 4) {
-      const a = raw[from + i + 3] as number;
-      // The drawing buffer is premultiplied; PNG pixels are not.
-      const k = a === 0 || a === 255 ? 1 : 255 / a;
-      out[to + i] = Math.min(255, Math.round((raw[from + i] as number) * k));
-      out[to + i + 1] = Math.min(255, Math.round((raw[from + i + 1] as number) * k));
-      out[to + i + 2] = Math.min(255, Math.round((raw[from + i + 2] as number) * k));
-      out[to + i + 3] = a;
-    }
-  }
-  return { width, height, pixels: out.buffer };
+  const { width, height, data } = drawingBufferPixels(stage, (n) => new Uint8Array(n));
+  return { width, height, pixels: data.buffer as ArrayBuffer };
 }
 
 function probeStorage(): string {
