@@ -186,3 +186,33 @@ export async function boxOf(target: Page | Frame, selector: string): Promise<Box
   if (!b) throw new Error(`${selector} has no box (hidden?)`);
   return b;
 }
+
+/**
+ * The box of `selector` once layout has settled: the same in three animation frames in a row (a
+ * view change can move elements again in a later frame, when a resize observer has run).
+ */
+export async function settledBoxOf(target: Page | Frame, selector: string): Promise<Box> {
+  await boxOf(target, selector);
+  await target.waitForFunction(
+    (sel: string) =>
+      new Promise<boolean>((resolve) => {
+        const rect = (): string => {
+          const r = document.querySelector(sel)?.getBoundingClientRect();
+          return r ? `${r.x},${r.y},${r.width},${r.height}` : '';
+        };
+        let last = rect();
+        let same = 0;
+        const step = (): void => {
+          const now = rect();
+          same = now === last && now !== '' ? same + 1 : 0;
+          last = now;
+          if (same >= 3) resolve(true);
+          else requestAnimationFrame(step);
+        };
+        requestAnimationFrame(step);
+      }),
+    { timeout: EVENT_TIMEOUT },
+    selector,
+  );
+  return boxOf(target, selector);
+}

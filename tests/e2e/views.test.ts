@@ -9,7 +9,7 @@
 import LZString from 'lz-string';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Frame, Page } from 'puppeteer';
-import { compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, boxOf, type Box } from './helpers.js';
+import { compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, boxOf, settledBoxOf, type Box } from './helpers.js';
 import { colourProgram as program, editorText, pasteProgram } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
@@ -52,9 +52,9 @@ describe('full-size canvas view', () => {
     await page.click('[data-testid="fullsize"]');
     await page.waitForFunction(() => document.querySelector('[data-testid="fullsize"]')?.getAttribute('aria-pressed') === 'true', { timeout: EVENT_TIMEOUT });
     const vp = { width: 1600, height: 1000 };
-    const big = await boxOf(page, '.runner-box');
-    const tracks = await boxOf(page, '[data-testid="timeline-tracks"]');
-    const transport = await boxOf(page, '.transport');
+    const big = await settledBoxOf(page, '.runner-box');
+    const tracks = await settledBoxOf(page, '[data-testid="timeline-tracks"]');
+    const transport = await settledBoxOf(page, '.transport');
     // The canvas is larger than in the normal view; transport and timeline are inside the window.
     expect(big.width).toBeGreaterThan(small.width);
     expect(inside(big, vp.width, vp.height)).toBe(true);

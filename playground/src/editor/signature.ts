@@ -122,6 +122,9 @@ export function kinemaSignatureHelp(client: LanguageClient): Extension {
       {
         key: 'Escape',
         run: (view) => {
+          // An answer still on its way must not open the help again after Escape.
+          const p = view.plugin(plugin);
+          if (p) p.seq++;
           if (!view.state.field(helpField)) return false;
           view.dispatch({ effects: setHelp.of(null) });
           return true;
