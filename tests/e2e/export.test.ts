@@ -19,7 +19,7 @@ import { unzipSync } from 'fflate';
 import { PNG } from 'pngjs';
 import type { Browser, CDPSession, Frame, Page } from 'puppeteer';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { canvasPixels, compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, OUTPUT_DIR } from './helpers.js';
+import { canvasPixels, compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, OUTPUT_DIR, runnerFrame } from './helpers.js';
 import { pasteProgram } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
@@ -109,16 +109,9 @@ function state(): Promise<EditorState> {
   return page.evaluate(() => (window as unknown as { __kinema: { state(): EditorState } }).__kinema.state());
 }
 
-async function runnerFrame(): Promise<Frame> {
-  const handle = await page.waitForSelector('[data-testid="runner"]', { timeout: EVENT_TIMEOUT });
-  const frame = await handle?.contentFrame();
-  if (!frame) throw new Error('the runner iframe has no frame');
-  return frame;
-}
-
 /** The runner canvas's drawing-buffer size. */
 async function runnerCanvasSize(): Promise<[number, number]> {
-  return (await runnerFrame()).$eval('canvas', (c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height] as [number, number]);
+  return (await runnerFrame(page)).$eval('canvas', (c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height] as [number, number]);
 }
 
 /** Sets a number field of the dialog as typing would. */
@@ -276,7 +269,7 @@ describe('export', () => {
     await page.waitForFunction(() => (window as unknown as { __kinema: { state(): EditorState } }).__kinema.state().frame === 4, { timeout: EVENT_TIMEOUT, polling: 50 });
     expect(await state()).toMatchObject({ frame: 4, playing: false });
     expect(await runnerCanvasSize()).toEqual([640, 400]);
-    expect(compareImages(await canvasPixels(await runnerFrame()), await deterministicFrame(SLUG, 4, 640, 400)).same).toBe(true);
+    expect(compareImages(await canvasPixels(await runnerFrame(page)), await deterministicFrame(SLUG, 4, 640, 400)).same).toBe(true);
     expect(errors).toEqual([]);
   });
 
@@ -341,7 +334,7 @@ describe('export', () => {
     await page.waitForFunction(() => (window as unknown as { __kinema: { state(): EditorState } }).__kinema.state().frame === 12, { timeout: EVENT_TIMEOUT, polling: 50 });
     expect(await state()).toMatchObject({ frame: 12, playing: false });
     expect(await runnerCanvasSize()).toEqual([640, 400]);
-    expect(compareImages(await canvasPixels(await runnerFrame()), await deterministicFrame('pendulum', 12, 640, 400)).same).toBe(true);
+    expect(compareImages(await canvasPixels(await runnerFrame(page)), await deterministicFrame('pendulum', 12, 640, 400)).same).toBe(true);
     await page.click('[data-testid="export-cancel"]'); // closes the dialog
     await page.click('[data-testid="step-forward"]');
     await page.waitForFunction(() => (window as unknown as { __kinema: { state(): EditorState } }).__kinema.state().frame === 13, { timeout: EVENT_TIMEOUT, polling: 50 });

@@ -216,3 +216,11 @@ export async function settledBoxOf(target: Page | Frame, selector: string): Prom
   );
   return boxOf(target, selector);
 }
+
+/** The frame of the playground's runner iframe (`data-testid="runner"`), waiting for it to appear. */
+export async function runnerFrame(target: Page): Promise<Frame> {
+  const handle = await target.waitForSelector('[data-testid="runner"]', { timeout: EVENT_TIMEOUT });
+  const frame = await handle?.contentFrame();
+  if (!frame) throw new Error('runnerFrame: the runner iframe has no frame');
+  return frame;
+}

@@ -19,7 +19,7 @@
 import LZString from 'lz-string';
 import type { Browser, Frame, HTTPResponse, Page } from 'puppeteer';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { EVENT_TIMEOUT, canvasPixels, launchBrowser, openPage } from './helpers.js';
+import { EVENT_TIMEOUT, canvasPixels, launchBrowser, openPage, runnerFrame } from './helpers.js';
 
 const base = inject('playgroundUrl');
 const staticUrl = inject('staticUrl');
@@ -58,13 +58,6 @@ const stolen = (): string[] => requests.filter((u) => u.startsWith(STEAL) && !u.
 
 async function state(target: Page): Promise<KinemaState> {
   return target.evaluate(() => (window as unknown as KinemaWindow).__kinema.state());
-}
-
-async function runnerFrame(target: Page): Promise<Frame> {
-  const handle = await target.waitForSelector('[data-testid="runner"]', { timeout: EVENT_TIMEOUT });
-  const frame = await handle?.contentFrame();
-  if (!frame) throw new Error('runner: no frame');
-  return frame;
 }
 
 /** Waits until the latest program asked for is drawn (`data-ready`, reset by every run and restart). */

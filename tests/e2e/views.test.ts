@@ -9,7 +9,7 @@
 import LZString from 'lz-string';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Frame, Page } from 'puppeteer';
-import { compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, boxOf, settledBoxOf, type Box } from './helpers.js';
+import { compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, boxOf, settledBoxOf, type Box, runnerFrame } from './helpers.js';
 import { colourProgram as program, editorText, pasteProgram } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
@@ -35,12 +35,6 @@ interface EditorState {
 }
 function state(): Promise<EditorState> {
   return page.evaluate(() => (window as unknown as { __kinema: { state(): EditorState } }).__kinema.state());
-}
-async function runnerFrame(): Promise<Frame> {
-  const handle = await page.waitForSelector('[data-testid="runner"]', { timeout: EVENT_TIMEOUT });
-  const frame = await handle?.contentFrame();
-  if (!frame) throw new Error('the runner iframe has no frame');
-  return frame;
 }
 const readout = (): Promise<string> => page.$eval('[data-testid="frame-readout"]', (el) => el.textContent ?? '');
 
@@ -100,7 +94,7 @@ describe('full-size canvas view', () => {
 describe('export leaves the visible canvas as it was', () => {
   it('the canvas box and its pixels are the same before, during (at a progress event) and after an export at another size', async () => {
     await gotoReady(page, `${base}index.html?example=pendulum&frame=12`);
-    const runner = await runnerFrame();
+    const runner = await runnerFrame(page);
     const canvasBox = (): Promise<number[]> =>
       runner.$eval('canvas', (c) => {
         const r = c.getBoundingClientRect();
