@@ -116,3 +116,15 @@ export default function (stage: Stage) {
   return run(withTime(map(slide, (x) => () => { box.position.x = x; }), stage.time), baseWith(30));
 }`;
 }
+
+/** Sets the value of the form field `data-testid="testid"` as typing would (an `input` event follows). */
+export async function setField(target: Page, testid: string, value: string): Promise<void> {
+  await target.$eval(
+    `[data-testid="${testid}"]`,
+    (el, v) => {
+      (el as HTMLInputElement).value = v;
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    },
+    value,
+  );
+}

@@ -20,7 +20,7 @@ import { PNG } from 'pngjs';
 import type { Browser, CDPSession, Frame, Page } from 'puppeteer';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { canvasPixels, compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, OUTPUT_DIR, runnerFrame } from './helpers.js';
-import { pasteProgram } from './editor-helpers.js';
+import { pasteProgram, setField } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
 const staticUrl = inject('staticUrl');
@@ -114,25 +114,13 @@ async function runnerCanvasSize(): Promise<[number, number]> {
   return (await runnerFrame(page)).$eval('canvas', (c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height] as [number, number]);
 }
 
-/** Sets a number field of the dialog as typing would. */
-async function setField(testid: string, value: string): Promise<void> {
-  await page.$eval(
-    `[data-testid="${testid}"]`,
-    (el, v) => {
-      (el as HTMLInputElement).value = v;
-      el.dispatchEvent(new Event('input', { bubbles: true }));
-    },
-    value,
-  );
-}
-
 /** Opens the dialog and fills in the clip. */
 async function fillDialog(format: 'png-zip' | 'webm' | 'mp4', from = FROM, to = TO, width = W, height = H): Promise<void> {
   if (!(await page.$eval('[data-testid="export-dialog"]', (d) => (d as HTMLDialogElement).open))) await page.click('[data-testid="export-open"]');
-  await setField('export-from', String(from));
-  await setField('export-to', String(to));
-  await setField('export-width', String(width));
-  await setField('export-height', String(height));
+  await setField(page, 'export-from', String(from));
+  await setField(page, 'export-to', String(to));
+  await setField(page, 'export-width', String(width));
+  await setField(page, 'export-height', String(height));
   if (format !== 'png-zip') {
     // The codec check is asynchronous: wait until it answered for this size.
     await page.waitForFunction((f) => !(document.querySelector(`[data-testid="export-format"] option[value="${f}"]`) as HTMLOptionElement).textContent?.includes('checking'), { timeout: EVENT_TIMEOUT, polling: 50 }, format);

@@ -10,7 +10,7 @@ import LZString from 'lz-string';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Frame, Page } from 'puppeteer';
 import { compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, boxOf, settledBoxOf, type Box, runnerFrame } from './helpers.js';
-import { colourProgram as program, editorText, pasteProgram } from './editor-helpers.js';
+import { colourProgram as program, editorText, pasteProgram, setField } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
 let browser: Browser;
@@ -104,21 +104,11 @@ describe('export leaves the visible canvas as it was', () => {
     const canvas0 = await canvasBox();
     expect(canvas0.slice(2)).toEqual([640, 400, 640, 400]);
     await page.click('[data-testid="export-open"]');
-    const set = async (testid: string, value: string): Promise<void> => {
-      await page.$eval(
-        `[data-testid="${testid}"]`,
-        (el, v) => {
-          (el as HTMLInputElement).value = v;
-          el.dispatchEvent(new Event('input', { bubbles: true }));
-        },
-        value,
-      );
-    };
     // A long export at another aspect (square), cancelled once measured.
-    await set('export-from', '0');
-    await set('export-to', '2000');
-    await set('export-width', '480');
-    await set('export-height', '480');
+    await setField(page, 'export-from', '0');
+    await setField(page, 'export-to', '2000');
+    await setField(page, 'export-width', '480');
+    await setField(page, 'export-height', '480');
     await page.select('[data-testid="export-format"]', 'png-zip');
     // The dialog floats beside the runner: it must not overlap the canvas for the screenshots.
     const dialog = await boxOf(page, '[data-testid="export-dialog"]');
