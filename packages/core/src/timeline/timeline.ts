@@ -131,7 +131,7 @@ export interface Timeline {
 type Target = Record<string, unknown>;
 
 /** The loop of a linear run (see the module notes): writes the `n` bindings of a run at time `t`. */
-type RunWriter = (t: number, n: number, S: Float64Array, I: Float64Array, C: Float64Array, T: Target[], E: (Easing | null)[]) => void;
+type RunWriter = (t: number, n: number, R: Float64Array, T: Target[], E: (Easing | null)[]) => void;
 
 /**
  * Consecutive linear bindings with the same keys. A run without eased bindings uses the loop
@@ -145,14 +145,16 @@ interface LinearRun {
   eased: boolean;
   /** Components per binding. */
   readonly w: number;
-  /** Bindings in the run; the typed arrays have room for more (grown by doubling). */
+  /** Bindings in the run; the record array has room for more (grown by doubling). */
   n: number;
-  /** Starts. */
-  S: Float64Array;
-  /** Inverse durations. */
-  I: Float64Array;
-  /** Coefficients, `3 * w` per binding (see `linearCoefficientsOf`). */
-  C: Float64Array;
+  /**
+   * One record of `2 + 3 * w` numbers per binding, read front to back by the loop: the start, the
+   * inverse duration, then the coefficients (see `linearCoefficientsOf`). One array instead of
+   * three parallel ones: the loop reads one stream of memory, and its speed no longer depends on
+   * where three separately grown arrays happen to lie (parallel arrays grown by doubling made the
+   * loop about 30 % slower than fresh ones).
+   */
+  R: Float64Array;
   readonly T: Target[];
   readonly E: (Easing | null)[];
 }
@@ -220,28 +222,28 @@ function runWriter(keys: readonly string[], eased: boolean, signature: string): 
     const hi: string[] = [];
     keys.forEach((key, k) => {
       const name = JSON.stringify(key);
-      lo.push(`o[${name}]=C[c+${3 * k}]+C[c+${3 * k + 2}]*u;`);
-      hi.push(`o[${name}]=C[c+${3 * k + 1}]-C[c+${3 * k + 2}]*s;`);
+      lo.push(`o[${name}]=R[r+${3 * k + 2}]+R[r+${3 * k + 4}]*u;`);
+      hi.push(`o[${name}]=R[r+${3 * k + 3}]-R[r+${3 * k + 4}]*s;`);
     });
     // The loop's source, without spaces (it ships in the bundle as a string, which no minifier
-    // shrinks): per binding, u = clamp((t - S[i]) * I[i], 0, 1), eased if the run is, then lerp.
-    const body = `"use strict";for(let i=0;i<n;i++){let u=(t-S[i])*I[i];u=u<=0?0:u>=1?1:u;${eased ? 'const e=E[i];if(e!==null)u=e(u);' : ''}const o=T[i],c=${3 * w}*i;if(u<0.5){${lo.join('')}}else{const s=1-u;${hi.join('')}}}`;
+    // shrinks): per binding, u = clamp((t - start) * inverse duration, 0, 1), eased if the run is, then lerp.
+    const body = `"use strict";for(let i=0,r=0;i<n;i++,r+=${2 + 3 * w}){let u=(t-R[r])*R[r+1];u=u<=0?0:u>=1?1:u;${eased ? 'const e=E[i];if(e!==null)u=e(u);' : ''}const o=T[i];if(u<0.5){${lo.join('')}}else{const s=1-u;${hi.join('')}}}`;
     try {
-      write = new Function('t', 'n', 'S', 'I', 'C', 'T', 'E', body) as RunWriter;
+      write = new Function('t', 'n', 'R', 'T', 'E', body) as RunWriter;
       generated = true;
     } catch {
       generated = false;
     }
   }
-  write ??= (t, n, S, I, C, T, E) => {
-    for (let i = 0; i < n; i++) {
-      let u = (t - (S[i] as number)) * (I[i] as number);
+  write ??= (t, n, R, T, E) => {
+    for (let i = 0, r = 0; i < n; i++, r += 2 + 3 * w) {
+      let u = (t - (R[r] as number)) * (R[r + 1] as number);
       u = u <= 0 ? 0 : u >= 1 ? 1 : u;
       const e = E[i] as Easing | null;
       if (e !== null) u = e(u);
       const o = T[i] as Target;
-      for (let k = 0, c = 3 * w * i; k < w; k++, c += 3) {
-        o[keys[k] as string] = u < 0.5 ? (C[c] as number) + (C[c + 2] as number) * u : (C[c + 1] as number) - (C[c + 2] as number) * (1 - u);
+      for (let k = 0, c = r + 2; k < w; k++, c += 3) {
+        o[keys[k] as string] = u < 0.5 ? (R[c] as number) + (R[c + 2] as number) * u : (R[c + 1] as number) - (R[c + 2] as number) * (1 - u);
       }
     }
   };
@@ -423,22 +425,19 @@ export function createTimeline(): Timeline {
     if (last !== undefined && last.linear && last.signature === signature) run = last;
     else {
       const w = slot.keys.length;
-      run = { linear: true, signature, write: runWriter(slot.keys, eased, `${eased ? 'e' : 'p'}${signature}`), eased, w, n: 0, S: new Float64Array(8), I: new Float64Array(8), C: new Float64Array(24 * w), T: [], E: [] };
+      run = { linear: true, signature, write: runWriter(slot.keys, eased, `${eased ? 'e' : 'p'}${signature}`), eased, w, n: 0, R: new Float64Array(8 * (2 + 3 * w)), T: [], E: [] };
       plan.push(run);
     }
     if (eased && !run.eased) {
       run.eased = true;
       run.write = runWriter(slot.keys, true, `e${signature}`);
     }
-    const i = run.n++;
-    if (i === run.S.length) {
-      run.S = grown(run.S, i + 1);
-      run.I = grown(run.I, i + 1);
-    }
-    if (3 * run.w * (i + 1) > run.C.length) run.C = grown(run.C, 3 * run.w * (i + 1));
-    run.S[i] = slot.start;
-    run.I[i] = slot.inv;
-    run.C.set(slot.linear, 3 * run.w * i);
+    const stride = 2 + 3 * run.w;
+    const r = stride * run.n++;
+    if (r + stride > run.R.length) run.R = grown(run.R, r + stride);
+    run.R[r] = slot.start;
+    run.R[r + 1] = slot.inv;
+    run.R.set(slot.linear, r + 2);
     run.T.push(slot.target);
     run.E.push(slot.ease);
   }
@@ -474,7 +473,7 @@ export function createTimeline(): Timeline {
     checkFinite('Timeline.seek', 't', t);
     time[0] = t;
     for (const run of plan()) {
-      if (run.linear) run.write(t, run.n, run.S, run.I, run.C, run.T, run.E);
+      if (run.linear) run.write(t, run.n, run.R, run.T, run.E);
       else if (run.linear === false) writeSlots(run.slots, t);
       else run.group.seek(t);
     }
