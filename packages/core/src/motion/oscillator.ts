@@ -116,6 +116,11 @@ export class Oscillator {
     }
   }
 
+  /** `[α, β², β, γ, r1]`: what {@link basis} reads, for an evaluation written out in place (`springEasing`'s). */
+  packed(): Float64Array {
+    return Float64Array.of(this.alpha, this.beta2, this.beta, this.gamma, this.r1);
+  }
+
   /** Sets `ec` and `es` for time `t >= 0`. */
   basis(t: number): void {
     const z = this.beta2 * t * t;

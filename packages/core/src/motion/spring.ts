@@ -49,6 +49,7 @@ import { show } from '../errors.js';
 import { numberInterp, vec2Interp, vec3Interp, vec4Interp, type FlatLayout } from '../interp/interp.js';
 import type { Metric, VectorSpace } from '../interp/structure.js';
 import type { Easing } from '../stream/ease.js';
+import { withInPlace } from '../stream/easing-in-place.js';
 import { markKernel } from '../stream/kernel.js';
 import { pointwise, type Fill, type Stream } from '../stream/stream.js';
 import { Oscillator, type SpringRegime } from './oscillator.js';
@@ -280,6 +281,17 @@ export function springEasing(options: SpringOptions & { readonly velocity?: numb
     return du * (fade[0] as number) + u * (fade[1] as number);
   };
   const easing = (t: number): number => (t <= 0 ? 0 : t >= 1 ? 1 : valueAt(t * T));
+  // The in-place form (see `stream/easing-in-place.ts`): [α, β², β, γ, r1, T, u0, v0, Ts, W].
+  const P = new Float64Array(10);
+  P.set(osc.packed());
+  P[5] = T;
+  P[6] = u0;
+  P[7] = v0;
+  P[8] = land.settleTime;
+  P[9] = land.window;
+  withInPlace(easing, (U, n) => {
+    for (let i = 0; i < n; i++) springAt(P, U, i);
+  });
   return Object.assign(easing, {
     duration: T,
     settleTime: land.settleTime,
@@ -288,6 +300,63 @@ export function springEasing(options: SpringOptions & { readonly velocity?: numb
     valueAt,
     velocityAt,
   });
+}
+
+/**
+ * `springEasing`'s value at `U[i]`, in place: `P` is `[α, β², β, γ, r1, T, u0, v0, Ts, W]`. The
+ * operations of `easing` → `valueAt` → `Oscillator.basis` and `Landing.fade`, in the same order,
+ * written out in one body so no double crosses a call (tested `Object.is`-equal to the easing).
+ */
+function springAt(P: Float64Array, U: Float64Array, i: number): void {
+  const x = U[i] as number;
+  if (x <= 0) {
+    U[i] = 0;
+    return;
+  }
+  if (x >= 1) {
+    U[i] = 1;
+    return;
+  }
+  const T = P[5] as number;
+  const t = x * T;
+  if (!(t > 0)) {
+    U[i] = 0;
+    return;
+  }
+  if (t >= T) {
+    U[i] = 1;
+    return;
+  }
+  // Oscillator.basis(t).
+  const alpha = P[0] as number, beta2 = P[1] as number;
+  const z = beta2 * t * t;
+  let ec: number, es: number;
+  if (z < 1e-2 && z > -1e-2) {
+    const e = Math.exp(-alpha * t);
+    ec = e * (1 - (z / 2) * (1 - (z / 12) * (1 - (z / 30) * (1 - (z / 56) * (1 - (z / 90) * (1 - z / 132))))));
+    es = e * t * (1 - (z / 6) * (1 - (z / 20) * (1 - (z / 42) * (1 - (z / 72) * (1 - (z / 110) * (1 - z / 156))))));
+  } else if (z > 0) {
+    const beta = P[2] as number;
+    const e = Math.exp(-alpha * t);
+    const bt = beta * t;
+    ec = e * Math.cos(bt);
+    es = (e * Math.sin(bt)) / beta;
+  } else {
+    const g = P[3] as number;
+    const e1 = Math.exp(-(P[4] as number) * t);
+    const m = Math.expm1(-2 * g * t);
+    ec = e1 * (1 + (1 + m)) * 0.5;
+    es = (-e1 * m) / (2 * g);
+  }
+  const u = (P[6] as number) * (ec + alpha * es) + (P[7] as number) * es;
+  // Landing.fade(t).
+  const ts = P[8] as number;
+  let f0 = 1;
+  if (!(t <= ts)) {
+    const s = (t - ts) / (P[9] as number);
+    f0 = 1 - s * s * s * (10 - 15 * s + 6 * s * s);
+  }
+  U[i] = 1 + u * f0;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -34,6 +34,7 @@
 import { show } from '../errors.js';
 import { cubicBezierEasing, easingInputError, easings, steps, type Easing, type StepPosition } from './ease.js';
 import { describeAs } from './described.js';
+import { withInPlace } from './easing-in-place.js';
 
 // ---------------------------------------------------------------------------------------------
 // Tokens (css-syntax-3, the subset an <easing-function> can contain).
@@ -227,7 +228,7 @@ function linearPoints(stops: readonly { value: number; at: readonly number[] }[]
 /** The easing of canonical points (css-easing-2 "linear easing function output"). */
 function linearFromPoints(name: string, { inputs, outputs }: LinearPoints): Easing {
   const last = inputs.length - 1;
-  return (t) => {
+  const e = (t: number): number => {
     if (!(t === t)) throw easingInputError(name, t);
     // The last point with input <= t (binary search), else 0; never the last point itself.
     let lo = 0, hi = last;
@@ -250,6 +251,49 @@ function linearFromPoints(name: string, { inputs, outputs }: LinearPoints): Easi
     const v = Number.isFinite(dy) ? ya + u * dy : ya + 2 * (u * (yb / 2 - ya / 2));
     return v > Number.MAX_VALUE ? Number.MAX_VALUE : v < -Number.MAX_VALUE ? -Number.MAX_VALUE : v;
   };
+  // The in-place form: the same search and interpolation (`linearAt`), NaN checked first.
+  return withInPlace(e, (U, n) => {
+    for (let i = 0; i < n; i++) {
+      if (!((U[i] as number) === (U[i] as number))) throw easingInputError(name, U[i]);
+      linearAt(inputs, outputs, U, i);
+    }
+  });
+}
+
+/**
+ * `U[i]` (a number, not NaN) through the canonical points, in place: the operations of
+ * `linearFromPoints`'s easing in the same order, in one body that passes no double across a call
+ * (tested `Object.is`-equal to it).
+ */
+function linearAt(inputs: Float64Array, outputs: Float64Array, U: Float64Array, i: number): void {
+  const t = U[i] as number;
+  const last = inputs.length - 1;
+  // The last point with input <= t (binary search), else 0; never the last point itself.
+  let lo = 0, hi = last;
+  if ((inputs[0] ?? 0) <= t) {
+    while (hi - lo > 1) {
+      const mid = (lo + hi) >> 1;
+      if ((inputs[mid] ?? 0) <= t) lo = mid;
+      else hi = mid;
+    }
+    if ((inputs[last] ?? 0) <= t) lo = last - 1;
+  }
+  const xa = inputs[lo] ?? 0, xb = inputs[lo + 1] ?? 0;
+  const ya = outputs[lo] ?? 0, yb = outputs[lo + 1] ?? 0;
+  if (xa === xb) {
+    U[i] = yb;
+    return;
+  }
+  const dx = xb - xa, dy = yb - ya;
+  if (dy === 0) {
+    U[i] = ya;
+    return;
+  }
+  // NaN-free for finite t: u may be ±Infinity only where dy is a finite nonzero; differences of
+  // points beyond ±MAX_VALUE / 2 are taken in halves.
+  const u = Number.isFinite(dx) ? (t - xa) / dx : (t / 2 - xa / 2) / (xb / 2 - xa / 2);
+  const v = Number.isFinite(dy) ? ya + u * dy : ya + 2 * (u * (yb / 2 - ya / 2));
+  U[i] = v > Number.MAX_VALUE ? Number.MAX_VALUE : v < -Number.MAX_VALUE ? -Number.MAX_VALUE : v;
 }
 
 /**

@@ -24,6 +24,7 @@
  */
 import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
 import { describeAs } from './described.js';
+import { withInPlace } from './easing-in-place.js';
 import { KIND_EASE, Node, type Op } from './node.js';
 import { easeFill, withFill } from './combinator-fill.js';
 import { checkStream, type InfiniteStream, type Stream } from './stream.js';
@@ -82,12 +83,77 @@ const extended = (name: string, f: Easing, g0: number, g1: number): Easing => {
   };
 };
 
-/** The in/out/inOut variants of the in-form `f`, whose one-sided slopes are `d0` at 0 and `d1` at 1. */
-const inOf = (name: string, f: Easing, d0: number, d1: number): { in: Easing; out: Easing; inOut: Easing } => ({
-  in: extended(`easings.${name}In`, f, d0, d1),
-  out: extended(`easings.${name}Out`, (t) => 1 - f(1 - t), d1, d0),
-  inOut: extended(`easings.${name}InOut`, (t) => (t < 0.5 ? f(2 * t) / 2 : 1 - f(2 - 2 * t) / 2), d0, d0),
+/**
+ * The in/out/inOut variants of the in-form `f` (family `fam` of {@link penner}), whose one-sided
+ * slopes are `d0` at 0 and `d1` at 1, each with its in-place form.
+ */
+const inOf = (name: string, fam: number, f: Easing, d0: number, d1: number): { in: Easing; out: Easing; inOut: Easing } => ({
+  in: pennerOf(`easings.${name}In`, fam, IN, extended(`easings.${name}In`, f, d0, d1), d0, d1),
+  out: pennerOf(`easings.${name}Out`, fam, OUT, extended(`easings.${name}Out`, (t) => 1 - f(1 - t), d1, d0), d1, d0),
+  inOut: pennerOf(`easings.${name}InOut`, fam, IN_OUT, extended(`easings.${name}InOut`, (t) => (t < 0.5 ? f(2 * t) / 2 : 1 - f(2 - 2 * t) / 2), d0, d0), d0, d0),
 });
+
+// Variants and families of the in-place Penner easings (small integers: no boxing across a call).
+const IN = 0, OUT = 1, IN_OUT = 2;
+const QUAD = 0, CUBIC = 1, QUART = 2, QUINT = 3, SINE = 4, EXPO = 5, CIRC = 6, BACK = 7, ELASTIC = 8, BOUNCE = 9;
+
+/** Registers the in-place form of the Penner easing `e` (variant `variant` of family `fam`, end slopes `g0`, `g1`). */
+function pennerOf(name: string, fam: number, variant: number, e: Easing, g0: number, g1: number): Easing {
+  const K = Float64Array.of(Number.isFinite(g0) ? g0 : 0, Number.isFinite(g1) ? g1 : 0);
+  return withInPlace(e, (U, n) => penner(U, n, K, fam, variant, name));
+}
+
+/**
+ * The in-place form of every Penner easing: `U[0 .. n - 1]` through variant `variant` of family
+ * `fam`, with end slopes `K[0]` (below 0) and `K[1]` (above 1). The same operations in the same
+ * order as the plain easings (`extended` over `inOf`'s variants of the in-forms, `bounceOut`),
+ * written out in one body so no double crosses a call (tested `Object.is`-equal to them).
+ */
+function penner(U: Float64Array, n: number, K: Float64Array, fam: number, variant: number, name: string): void {
+  const s0 = K[0] as number, s1 = K[1] as number;
+  for (let i = 0; i < n; i++) {
+    const t = U[i] as number;
+    if (t > 0 && t < 1) {
+      // The in-form's argument x and its value y = f(x).
+      const x = variant === IN ? t : variant === OUT ? 1 - t : t < 0.5 ? 2 * t : 2 - 2 * t;
+      let y: number;
+      switch (fam) {
+        case QUAD: y = x * x; break;
+        case CUBIC: y = x * x * x; break;
+        case QUART: y = x * x * x * x; break;
+        case QUINT: y = x * x * x * x * x; break;
+        case SINE: y = 1 - Math.cos((x * Math.PI) / 2); break;
+        case EXPO: y = x === 0 ? 0 : 2 ** (10 * x - 10); break;
+        case CIRC: y = 1 - Math.sqrt(1 - x * x); break;
+        case BACK: y = C3 * x * x * x - C1 * x * x; break;
+        case ELASTIC: y = x === 0 ? 0 : x === 1 ? 1 : -(2 ** (10 * x - 10)) * Math.sin((x * 10 - 10.75) * W); break;
+        default: {
+          // BOUNCE: 1 - bounceOut(1 - x).
+          let b = 1 - x;
+          let o: number;
+          if (b < 1 / 2.75) o = 7.5625 * b * b;
+          else if (b < 2 / 2.75) o = 7.5625 * (b -= 1.5 / 2.75) * b + 0.75;
+          else if (b < 2.5 / 2.75) o = 7.5625 * (b -= 2.25 / 2.75) * b + 0.9375;
+          else o = 7.5625 * (b -= 2.625 / 2.75) * b + 0.984375;
+          y = 1 - o;
+        }
+      }
+      U[i] = variant === IN ? y : variant === OUT ? 1 - y : t < 0.5 ? y / 2 : 1 - y / 2;
+    } else if (t <= 0) {
+      if (t === 0 || s0 === 0) U[i] = 0;
+      else {
+        const v = s0 * t;
+        U[i] = v > MAX ? MAX : v < -MAX ? -MAX : v;
+      }
+    } else if (t >= 1) {
+      if (t === 1 || s1 === 0) U[i] = 1;
+      else {
+        const v = 1 + s1 * (t - 1);
+        U[i] = v > MAX ? MAX : v < -MAX ? -MAX : v;
+      }
+    } else throw easingInputError(name, t);
+  }
+}
 
 const C1 = 1.70158;
 const C3 = C1 + 1;
@@ -109,22 +175,23 @@ const elasticSlope = (t: number): number => {
 /** bounceOut's slope at 1 (its last parabola), = the in-form's slope at 0. */
 const BOUNCE_SLOPE = 2 * 7.5625 * (1 - 2.625 / 2.75);
 
-const quad = /* @__PURE__ */ inOf('quad', (t) => t * t, 0, 2);
-const cubic = /* @__PURE__ */ inOf('cubic', (t) => t * t * t, 0, 3);
-const quart = /* @__PURE__ */ inOf('quart', (t) => t * t * t * t, 0, 4);
-const quint = /* @__PURE__ */ inOf('quint', (t) => t * t * t * t * t, 0, 5);
-const sine = /* @__PURE__ */ inOf('sine', (t) => 1 - Math.cos((t * Math.PI) / 2), 0, Math.PI / 2);
-const expo = /* @__PURE__ */ inOf('expo', (t) => (t === 0 ? 0 : 2 ** (10 * t - 10)), 10 * Math.LN2 * 2 ** -10, 10 * Math.LN2);
+const quad = /* @__PURE__ */ inOf('quad', QUAD, (t) => t * t, 0, 2);
+const cubic = /* @__PURE__ */ inOf('cubic', CUBIC, (t) => t * t * t, 0, 3);
+const quart = /* @__PURE__ */ inOf('quart', QUART, (t) => t * t * t * t, 0, 4);
+const quint = /* @__PURE__ */ inOf('quint', QUINT, (t) => t * t * t * t * t, 0, 5);
+const sine = /* @__PURE__ */ inOf('sine', SINE, (t) => 1 - Math.cos((t * Math.PI) / 2), 0, Math.PI / 2);
+const expo = /* @__PURE__ */ inOf('expo', EXPO, (t) => (t === 0 ? 0 : 2 ** (10 * t - 10)), 10 * Math.LN2 * 2 ** -10, 10 * Math.LN2);
 // circ's tangent at 1 is vertical: the end value is held beyond it.
-const circ = /* @__PURE__ */ inOf('circ', (t) => 1 - Math.sqrt(1 - t * t), 0, Infinity);
-const back = /* @__PURE__ */ inOf('back', (t) => C3 * t * t * t - C1 * t * t, 0, 3 * C3 - 2 * C1);
+const circ = /* @__PURE__ */ inOf('circ', CIRC, (t) => 1 - Math.sqrt(1 - t * t), 0, Infinity);
+const back = /* @__PURE__ */ inOf('back', BACK, (t) => C3 * t * t * t - C1 * t * t, 0, 3 * C3 - 2 * C1);
 const elastic = /* @__PURE__ */ inOf(
   'elastic',
+  ELASTIC,
   (t) => (t === 0 ? 0 : t === 1 ? 1 : -(2 ** (10 * t - 10)) * Math.sin((t * 10 - 10.75) * W)),
   /* @__PURE__ */ elasticSlope(0),
   /* @__PURE__ */ elasticSlope(1),
 );
-const bounce = /* @__PURE__ */ inOf('bounce', (t) => 1 - bounceOut(1 - t), BOUNCE_SLOPE, 0);
+const bounce = /* @__PURE__ */ inOf('bounce', BOUNCE, (t) => 1 - bounceOut(1 - t), BOUNCE_SLOPE, 0);
 
 /**
  * The usual easing set (Penner's, as in CSS and every tweening library), each in/out/inOut.
@@ -136,10 +203,15 @@ const bounce = /* @__PURE__ */ inOf('bounce', (t) => 1 - bounceOut(1 - t), BOUNC
  * easings.circIn(1.5); // 1
  */
 export const easings = {
-  linear: ((t: number) => {
-    if (t === t) return t;
-    throw easingInputError('easings.linear', t);
-  }) as Easing,
+  linear: /* @__PURE__ */ withInPlace(
+    ((t: number) => {
+      if (t === t) return t;
+      throw easingInputError('easings.linear', t);
+    }) as Easing,
+    (U, n) => {
+      for (let i = 0; i < n; i++) if (!((U[i] as number) === (U[i] as number))) throw easingInputError('easings.linear', U[i]);
+    },
+  ),
   quadIn: quad.in, quadOut: quad.out, quadInOut: quad.inOut,
   cubicIn: cubic.in, cubicOut: cubic.out, cubicInOut: cubic.inOut,
   quartIn: quart.in, quartOut: quart.out, quartInOut: quart.inOut,
@@ -178,14 +250,28 @@ export function steps(n: number, position: StepPosition = 'jump-end'): Easing {
   const jumps = pos === 'jump-both' ? n + 1 : pos === 'jump-none' ? n - 1 : n;
   const startJump = pos === 'jump-start' || pos === 'jump-both';
   const name = `steps(${n}, ${position})`;
-  return describeAs((t: number) => {
+  const e = (t: number): number => {
     if (!(t === t)) throw easingInputError(name, t);
     let step = Math.floor(t * n);
     if (startJump) step += 1;
     if (t >= 0 && step < 0) step = 0;
     if (t <= 1 && step > jumps) step = jumps;
     return toFinite(step / jumps);
-  }, () => ({ kind: name }));
+  };
+  // The in-place form: the same steps, written out (see `easing-in-place.ts`).
+  const a = (U: Float64Array, m: number): void => {
+    for (let i = 0; i < m; i++) {
+      const t = U[i] as number;
+      if (!(t === t)) throw easingInputError(name, t);
+      let step = Math.floor(t * n);
+      if (startJump) step += 1;
+      if (t >= 0 && step < 0) step = 0;
+      if (t <= 1 && step > jumps) step = jumps;
+      const v = step / jumps;
+      U[i] = v > MAX ? MAX : v < -MAX ? -MAX : v;
+    }
+  };
+  return describeAs(withInPlace(e, a), () => ({ kind: name }));
 }
 
 /**
@@ -300,10 +386,113 @@ export function cubicBezierEasing(x1: number, y1: number, x2: number, y2: number
     }
     return (lo + hi) / 2;
   };
-  return describeAs((t: number) => {
+  // The in-place form's coefficients (`bezierAt`).
+  const P = Float64Array.of(ax, bx, cx, h1, h2, a, p, q0);
+  const e = (t: number): number => {
     if (t > 0 && t < 1) return Y(solve(t));
     if (t <= 0) return t === 0 ? 0 : below(g0, t);
     if (t >= 1) return t === 1 ? 1 : above(g1, t);
     throw easingInputError(name, t);
-  }, () => ({ kind: name }));
+  };
+  // The in-place form: the same solver, the ends written out (see `easing-in-place.ts`).
+  const inPlace = (U: Float64Array, n: number): void => {
+    for (let i = 0; i < n; i++) {
+      const t = U[i] as number;
+      if (t > 0 && t < 1) bezierAt(P, U, i);
+      else if (t <= 0) {
+        if (t === 0 || g0 === 0) U[i] = 0;
+        else {
+          const v = g0 * t;
+          U[i] = v > MAX ? MAX : v < -MAX ? -MAX : v;
+        }
+      } else if (t >= 1) {
+        if (t === 1 || g1 === 0) U[i] = 1;
+        else {
+          const v = 1 + g1 * (t - 1);
+          U[i] = v > MAX ? MAX : v < -MAX ? -MAX : v;
+        }
+      } else throw easingInputError(name, t);
+    }
+  };
+  return describeAs(withInPlace(e, inPlace), () => ({ kind: name }));
+}
+
+/**
+ * One cubic-Bézier timing value, in place: `U[i]` (an x in (0, 1)) becomes y(s) where x(s) = x.
+ * `P` holds `[ax, bx, cx, y1 / 2, y2 / 2, a, p, q0]` (see `cubicBezierEasing`). The operations of
+ * the plain easing's `solve`, `closed`, `X`, `dX` and `Y`, in the same order, written out in one
+ * body so no double crosses a call (the plain easing keeps its closures, which V8 runs faster one
+ * value at a time; the two are tested `Object.is`-equal).
+ */
+function bezierAt(P: Float64Array, U: Float64Array, i: number): void {
+  const x = U[i] as number;
+  const ax = P[0] as number, bx = P[1] as number, cx = P[2] as number;
+  // Newton from s = x first (three or four steps on most curves), trusted only where x(s) is
+  // steep enough (|x'(s)| >= 0.01) for its residual to bound the error in s.
+  let s = x;
+  let done = false;
+  for (let k = 0; k < 8; k++) {
+    const d = (3 * ax * s + 2 * bx) * s + cx;
+    if (!(Math.abs(d) >= 1e-2)) break;
+    const step = (((ax * s + bx) * s + cx) * s - x) / d;
+    s -= step;
+    if (!(s >= 0 && s <= 1)) break;
+    if (Math.abs(step) < 1e-14) {
+      done = true;
+      break;
+    }
+  }
+  if (!done) {
+    // The closed form, kept when its residual is at rounding level (near a double root, at an end
+    // where x(s) is flat, the sign of its discriminant is not reliable), then Newton-polished.
+    let c: number;
+    if (Math.abs(ax) < 1e-12) {
+      // At most quadratic: bx s^2 + cx s = x, in the form without cancellation (cx >= 0).
+      c = Math.abs(bx) < 1e-12 ? x / cx : (2 * x) / (cx + Math.sqrt(Math.max(0, cx * cx + 4 * bx * x)));
+    } else {
+      const a = P[5] as number, p = P[6] as number;
+      const q = (P[7] as number) - x / ax;
+      const disc = (q * q) / 4 + (p * p * p) / 27;
+      if (disc >= 0) {
+        const A = -Math.sign(q) * Math.cbrt(Math.abs(q) / 2 + Math.sqrt(disc));
+        c = A + (A === 0 ? 0 : -p / (3 * A)) - a / 3;
+      } else {
+        // Three real roots: the one in [0, 1] (the nearest, against rounding at the ends).
+        const r = 2 * Math.sqrt(-p / 3);
+        const phi = Math.acos(Math.min(1, Math.max(-1, (3 * q) / (p * r)))) / 3;
+        let best = NaN, gap = Infinity;
+        for (let k = 0; k < 3; k++) {
+          const root = r * Math.cos(phi - (2 * Math.PI * k) / 3) - a / 3;
+          const g = root < 0 ? -root : root > 1 ? root - 1 : 0;
+          if (g < gap) {
+            gap = g;
+            best = root;
+          }
+        }
+        c = best;
+      }
+    }
+    s = Math.min(1, Math.max(0, c));
+    if (Math.abs(((ax * s + bx) * s + cx) * s - x) <= 1e-15) {
+      for (let k = 0; k < 2; k++) {
+        const d = (3 * ax * s + 2 * bx) * s + cx;
+        if (!(Math.abs(d) > 1e-3)) break;
+        const rs = ((ax * s + bx) * s + cx) * s - x;
+        const next = s - rs / d;
+        if (!(next >= 0 && next <= 1) || !(Math.abs(((ax * next + bx) * next + cx) * next - x) <= Math.abs(rs))) break;
+        s = next;
+      }
+    } else {
+      // Else bisection to 2^-60 in s.
+      let lo = 0, hi = 1;
+      for (let k = 0; k < 60; k++) {
+        const mid = (lo + hi) / 2;
+        if (((ax * mid + bx) * mid + cx) * mid < x) lo = mid;
+        else hi = mid;
+      }
+      s = (lo + hi) / 2;
+    }
+  }
+  const r = 1 - s;
+  U[i] = 6 * s * r * (r * (P[3] as number) + s * (P[4] as number)) + s * s * s;
 }
