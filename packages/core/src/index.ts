@@ -95,6 +95,7 @@ export {
 } from './stream/combinators.js';
 export { type Easing, type EasingName, type StepPosition, ease, easings, steps, cubicBezierEasing } from './stream/ease.js';
 export { type LinearStop, cssEasing, linearEasing } from './stream/css-easing.js';
+export { type EasingInPlace, easingInPlace } from './stream/easing-in-place.js';
 export { type NumericStream, sampleInto } from './stream/sample-into.js';
 export {
   type FramePolicy,

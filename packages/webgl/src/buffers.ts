@@ -36,7 +36,7 @@
  * object, once per rendered frame) allocates.
  * @module
  */
-import { linearForm, type ActionStream, type Binding, type Easing, type Fill, type Stream, type Timeline, type TimelineGroup, makeStream, type Action } from '@kinema/core';
+import { easingInPlace, linearForm, type ActionStream, type EasingInPlace, type Binding, type Easing, type Fill, type Stream, type Timeline, type TimelineGroup, makeStream, type Action } from '@kinema/core';
 import { Matrix4, Quaternion, Vector3, type BufferAttribute, type InstancedMesh, type InterleavedBufferAttribute } from 'three';
 import { checkStream, show } from './errors.js';
 
@@ -167,6 +167,11 @@ function pointOf(fn: string, what: string, stream: unknown): (u: number) => unkn
 type Channel = (out: Float64Array) => void;
 
 const U = /* @__PURE__ */ new Float64Array(1);
+/**
+ * The eased loops' scratch: a library easing maps `EU[0]` through its in-place form
+ * (`easingInPlace`), so no double crosses the call and nothing is boxed when V8 does not inline it.
+ */
+const EU = /* @__PURE__ */ new Float64Array(1);
 const oneBase: number[] = [0];
 
 /** {@link ArrayWritable} as called here (three.js's `toArray` writes any array-like). */
@@ -277,6 +282,8 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
   const R = new Float64Array(R_STRIDE * N);
   const F = new Uint8Array(N);
   const E: (Easing | null)[] = new Array<Easing | null>(N).fill(null);
+  // The in-place forms of the library's easings (`easingInPlace`, called on `EU`); `null` for a user's easing.
+  const A: (EasingInPlace | null)[] = new Array<EasingInPlace | null>(N).fill(null);
   const G: ({ p: Channel | null; q: Channel | null; s: Channel | null } | undefined)[] = new Array(N);
   let start = Infinity;
   let end = -Infinity;
@@ -294,6 +301,7 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
     R[r] = timing.start;
     R[r + 1] = timing.inv;
     E[j] = timing.ease;
+    A[j] = timing.ease !== null ? (easingInPlace(timing.ease) ?? null) : null;
     let flags = timing.ease !== null ? F_EASED : 0;
     if (timing.start < start) start = timing.start;
     if (timing.end > end) end = timing.end;
@@ -378,7 +386,14 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
       const flags = F[j] as number;
       let u = (t - (R[r] as number)) * (R[r + 1] as number);
       u = u <= 0 ? 0 : u >= 1 ? 1 : u;
-      if ((flags & F_EASED) !== 0) u = (E[j] as Easing)(u);
+      if ((flags & F_EASED) !== 0) {
+        const a = A[j] as EasingInPlace | null;
+        if (a !== null) {
+          EU[0] = u;
+          a(EU, 1);
+          u = EU[0] as number;
+        } else u = (E[j] as Easing)(u);
+      }
       const su = 1 - u;
       const ax = R[r + 2] as number, bx = R[r + 3] as number;
       const ay = R[r + 4] as number, by = R[r + 5] as number;
@@ -558,6 +573,7 @@ export function bindAttribute(timeline: Timeline, attribute: BufferAttribute | I
   const S = new Float64Array(N);
   const I = new Float64Array(N);
   const E: (Easing | null)[] = new Array<Easing | null>(N).fill(null);
+  const A: (EasingInPlace | null)[] = new Array<EasingInPlace | null>(N).fill(null);
   let eased = false;
   const C = new Float64Array(3 * w * N);
   const G: (Channel | undefined)[] = new Array(N);
@@ -574,7 +590,10 @@ export function bindAttribute(timeline: Timeline, attribute: BufferAttribute | I
     S[j] = timing.start;
     I[j] = timing.inv;
     E[j] = timing.ease;
-    if (timing.ease !== null) eased = true;
+    if (timing.ease !== null) {
+      eased = true;
+      A[j] = easingInPlace(timing.ease) ?? null;
+    }
     if (timing.start < start) start = timing.start;
     if (timing.end > end) end = timing.end;
     const point = pointOf(fn, `item(${i}).stream`, mi.stream);
@@ -603,8 +622,15 @@ export function bindAttribute(timeline: Timeline, attribute: BufferAttribute | I
         let u = (t - (S[j] as number)) * (I[j] as number);
         u = u <= 0 ? 0 : u >= 1 ? 1 : u;
         if (eased) {
-          const e = E[j] as Easing | null;
-          if (e !== null) u = e(u);
+          const a = A[j] as EasingInPlace | null;
+          if (a !== null) {
+            EU[0] = u;
+            a(EU, 1);
+            u = EU[0] as number;
+          } else {
+            const e = E[j] as Easing | null;
+            if (e !== null) u = e(u);
+          }
         }
         if (generic !== 0 && G[j] !== undefined) {
           U[0] = u;
@@ -631,8 +657,15 @@ export function bindAttribute(timeline: Timeline, attribute: BufferAttribute | I
         let u = (t - (S[j] as number)) * (I[j] as number);
         u = u <= 0 ? 0 : u >= 1 ? 1 : u;
         if (eased) {
-          const e = E[j] as Easing | null;
-          if (e !== null) u = e(u);
+          const a = A[j] as EasingInPlace | null;
+          if (a !== null) {
+            EU[0] = u;
+            a(EU, 1);
+            u = EU[0] as number;
+          } else {
+            const e = E[j] as Easing | null;
+            if (e !== null) u = e(u);
+          }
         }
         if (generic !== 0 && G[j] !== undefined) {
           U[0] = u;

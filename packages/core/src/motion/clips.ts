@@ -39,6 +39,7 @@
 import { checkFinite, checkFunction, checkInteger, show } from '../errors.js';
 import { describeAs, describerOf, type DescribedSpec } from '../stream/described.js';
 import type { Easing } from '../stream/ease.js';
+import { easingInPlace } from '../stream/easing-in-place.js';
 import { linearCoefficientsOf } from '../stream/fill.js';
 import { kernelOf, markKernel, type BaseLike, type Kernel } from '../stream/kernel.js';
 import { checkStream, pointwise, type Fill, type NumericArray, type Stream } from '../stream/stream.js';
@@ -98,6 +99,8 @@ type Mapping = 0 | 1 | 2; // 0: clamp(t / d, 0, 1) (leaf); 1: d - t (reverse); 2
 
 function mappedFill(inner: Kernel, width: number, mapping: Mapping, d: number, ease: Easing | null = null): { fill: Fill; width: number } {
   let scratch = new Float64Array(1);
+  // A library easing maps the scratch in place (no double crosses a call).
+  const inPlace = ease !== null ? easingInPlace(ease) : undefined;
   const fill = markKernel((base: BaseLike, out: NumericArray, offset: number, stride: number) => {
     const n = base.length;
     if (scratch.length !== n) scratch = new Float64Array(n);
@@ -109,7 +112,8 @@ function mappedFill(inner: Kernel, width: number, mapping: Mapping, d: number, e
           s[i] = u <= 0 ? 0 : u >= 1 ? 1 : u;
         }
       } else for (let i = 0; i < n; i++) s[i] = (base[i] as number) >= 0 ? 1 : 0;
-      if (ease !== null) for (let i = 0; i < n; i++) s[i] = ease(s[i] as number);
+      if (inPlace !== undefined) inPlace(s, n);
+      else if (ease !== null) for (let i = 0; i < n; i++) s[i] = ease(s[i] as number);
     } else if (mapping === 1) for (let i = 0; i < n; i++) s[i] = d - (base[i] as number);
     else for (let i = 0; i < n; i++) s[i] = (base[i] as number) * d;
     inner(s, out, offset, stride);

@@ -40,6 +40,7 @@ import { checkFunction, show } from '../errors.js';
 import type { Interp } from '../interp/interp.js';
 import { describeAs } from '../stream/described.js';
 import type { Easing } from '../stream/ease.js';
+import { easingInPlace, type EasingInPlace } from '../stream/easing-in-place.js';
 import { markKernel, type BaseLike } from '../stream/kernel.js';
 import { pointwise, type NumericArray, type Stream } from '../stream/stream.js';
 
@@ -239,7 +240,8 @@ function keyframesFill<A>(I: Interp<A>, values: readonly A[], seg: Segments): { 
   flat.write(values[0] as A, F, 0);
   flat.write(values[values.length - 1] as A, L, 0);
   const eased = E.some((e) => e !== null);
-  const table: Table = { S, W, E, C, F, L, M, w, holdFirst, holdLast, eased };
+  const A = E.map((e) => (e !== null ? (easingInPlace(e) ?? null) : null));
+  const table: Table = { S, W, E, A, C, F, L, M, w, holdFirst, holdLast, eased, U: new Float64Array(1) };
   const kernel = w === 1 ? kf1 : kfN;
   return { fill: markKernel((base, out, offset, stride) => kernel(base, out, offset, stride, table)), width: w };
 }
@@ -248,6 +250,9 @@ interface Table {
   readonly S: Float64Array;
   readonly W: Float64Array;
   readonly E: readonly (Easing | null)[];
+  /** The in-place forms of the library's easings in `E` (called on `U`: no double crosses the call). */
+  readonly A: readonly (EasingInPlace | null)[];
+  readonly U: Float64Array;
   readonly C: Float64Array;
   readonly F: Float64Array;
   readonly L: Float64Array;
@@ -271,7 +276,7 @@ function walk(S: Float64Array, M: number, m: number, p: number): number {
 }
 
 function kf1(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Table): void {
-  const { S, W, E, C, M, holdFirst, holdLast, eased } = T;
+  const { S, W, E, A, U, C, M, holdFirst, holdLast, eased } = T;
   const f0 = T.F[0] as number, l0 = T.L[0] as number;
   const n = base.length;
   let m = 0;
@@ -288,8 +293,15 @@ function kf1(base: BaseLike, out: NumericArray, offset: number, stride: number, 
     m = walk(S, M, m, p);
     let u = (p - (S[m] as number)) / (W[m] as number);
     if (eased) {
-      const e = E[m] as Easing | null;
-      if (e !== null) u = e(u);
+      const a = A[m] as EasingInPlace | null;
+      if (a !== null) {
+        U[0] = u;
+        a(U, 1);
+        u = U[0] as number;
+      } else {
+        const e = E[m] as Easing | null;
+        if (e !== null) u = e(u);
+      }
     }
     const c = 3 * m;
     out[o] = u < 0.5 ? (C[c] as number) + (C[c + 2] as number) * u : (C[c + 1] as number) - (C[c + 2] as number) * (1 - u);
@@ -297,7 +309,7 @@ function kf1(base: BaseLike, out: NumericArray, offset: number, stride: number, 
 }
 
 function kfN(base: BaseLike, out: NumericArray, offset: number, stride: number, T: Table): void {
-  const { S, W, E, C, F, L, M, w, holdFirst, holdLast, eased } = T;
+  const { S, W, E, A, U, C, F, L, M, w, holdFirst, holdLast, eased } = T;
   const n = base.length;
   let m = 0;
   for (let i = 0, o = offset; i < n; i++, o += stride) {
@@ -313,8 +325,15 @@ function kfN(base: BaseLike, out: NumericArray, offset: number, stride: number, 
     m = walk(S, M, m, p);
     let u = (p - (S[m] as number)) / (W[m] as number);
     if (eased) {
-      const e = E[m] as Easing | null;
-      if (e !== null) u = e(u);
+      const a = A[m] as EasingInPlace | null;
+      if (a !== null) {
+        U[0] = u;
+        a(U, 1);
+        u = U[0] as number;
+      } else {
+        const e = E[m] as Easing | null;
+        if (e !== null) u = e(u);
+      }
     }
     if (u < 0.5) {
       for (let k = 0, c = 3 * w * m; k < w; k++, c += 3) out[o + k] = (C[c] as number) + (C[c + 2] as number) * u;

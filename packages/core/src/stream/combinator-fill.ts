@@ -20,6 +20,7 @@
  * This module imports no dictionary.
  * @module
  */
+import { easingInPlace } from './easing-in-place.js';
 import { kernelOf, markKernel, type BaseLike, type Kernel } from './kernel.js';
 import type { Fill, NumericArray, Stream } from './stream.js';
 
@@ -90,15 +91,23 @@ export function reverseFill(x: Stream<unknown>): CombinatorFill {
   return { fill, width: w };
 }
 
-/** `ease(x, e)`'s kernel: `x`'s kernel on the eased base values. */
+/**
+ * `ease(x, e)`'s kernel: `x`'s kernel on the eased base values. A library easing maps the scratch
+ * base in place with one call (`easingInPlace`: no double crosses a call, so nothing is boxed
+ * whatever V8 inlines); a user's easing is called per value.
+ */
 export function easeFill(x: Stream<unknown>, easing: (t: number) => number): CombinatorFill {
   const kx = reader(x);
   if (!kx) return {};
   const r = new Scratch();
+  const a = easingInPlace(easing);
   const fill = markKernel((base: BaseLike, out: NumericArray, offset: number, stride: number): void => {
     const n = base.length;
     const b = r.of(n);
-    for (let i = 0; i < n; i++) b[i] = easing(base[i] as number);
+    if (a !== undefined) {
+      for (let i = 0; i < n; i++) b[i] = base[i] as number;
+      a(b, n);
+    } else for (let i = 0; i < n; i++) b[i] = easing(base[i] as number);
     kx(b, out, offset, stride);
   });
   return { fill, width: x.width as number };
