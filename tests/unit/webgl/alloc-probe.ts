@@ -5,9 +5,10 @@
  * read before and after (no collection in between, so the difference is what the frames
  * allocated). Prints one JSON report: per path the frames, the GC count and the bytes per frame.
  *
- * Paths: a composed kernel (`sampleInto` of `rock(ease(bezier))`); the buffer bindings (`bindInstanceMatrices`, `bindAttribute` for positions and colours)
+ * Paths: a composed kernel (`sampleInto` of `rock(ease(bezier))`); the buffer bindings (`bindInstanceMatrices`, `bindAttribute` for positions, colours and sizes)
  * through `createTimeline().seek`; a timeline of scalar runs, tuple runs, kernel and eased
- * bindings; `seekActions` frames; `bindColor(linear(oklabInterp, …))`, `bindPosition`,
+ * bindings (the buffer bindings and the timeline eased by several different library easings in
+ * one process: `EASES`); `seekActions` frames; `bindColor(linear(oklabInterp, …))`, `bindPosition`,
  * `bindQuaternion` and `bindUniform` (a `Vector3` and a `Color` uniform) frame actions played in a
  * loop; and the `leak` control, which allocates one small object per frame and must be caught.
  *
@@ -19,6 +20,8 @@ import {
   baseWith,
   bezier,
   createTimeline,
+  cssEasing,
+  cubicBezierEasing,
   ease,
   easings,
   frames,
@@ -29,9 +32,12 @@ import {
   quatSlerpShortest,
   rock,
   sampleInto,
+  springEasing,
+  steps,
   typedBase,
   vec3Interp,
   type Action,
+  type Easing,
   type Frames,
   type Quat,
 } from '@kinema/core';
@@ -62,6 +68,12 @@ function axis(i: number): Quat {
 const N = 1000;
 const LOOP = 600;
 /**
+ * Several different library easings in one process, so the eased loops' call sites see many
+ * easings (and V8 may leave the call out of line): each must still allocate nothing.
+ */
+const EASES: readonly Easing[] = [easings.sineInOut, cubicBezierEasing(0.3, 0.1, 0.2, 1.4), cssEasing('ease-in-out'), steps(7), springEasing({ bounce: 0.4 }), easings.cubicInOut, cssEasing('linear(0, 0.3 40%, 1)'), easings.bounceOut];
+const easeOf = (i: number): Easing => EASES[i % EASES.length] as Easing;
+/**
  * Seek times, made before measuring and kept boxed (the array holds a non-number, so its elements
  * are tagged): a caller that computes a fresh non-integer time and passes it to `seek` boxes it,
  * one heap number per call, an allocation of the caller.
@@ -78,11 +90,11 @@ function instancesPath(): Path {
     scale: linear(vec3Interp, [1, 1, 1], [2, 1 + (i % 3), 1]),
     start: (i % 50) * 0.01,
     duration: 2,
-    ...(i % 3 === 0 ? { ease: easings.cubicInOut } : {}),
+    ...(i % 3 === 0 ? { ease: easeOf(i / 3) } : {}),
   }));
   // A second group with streams that have no closed form (a curve, the webgl slerp dictionary).
   const curves = new InstancedMesh(new BoxGeometry(), new MeshBasicMaterial(), 50);
-  bindInstanceMatrices(tl, curves, (i) => ({ position: bezier(vec3Interp, [0, 0, 0], [i, 1, 0], [1, i, 0], [1, 1, 1]), duration: 2 }));
+  bindInstanceMatrices(tl, curves, (i) => ({ position: bezier(vec3Interp, [0, 0, 0], [i, 1, 0], [1, i, 0], [1, 1, 1]), duration: 2, ease: easeOf(i) }));
   const a = mesh.instanceMatrix.array;
   return { name: 'instanceMatrices', frame: (i) => { tl.seek(timeOf(i)); sink[0] += (a[12] as number) + (curves.instanceMatrix.array[13] as number); } };
 }
@@ -90,7 +102,7 @@ function instancesPath(): Path {
 function attributePath(): Path {
   const tl = createTimeline();
   const points = new BufferAttribute(new Float32Array(3 * N), 3);
-  bindAttribute(tl, points, (i) => ({ stream: linear(vec3Interp, [i, 0, 0], [0, 1, i]), start: (i % 40) * 0.01, duration: 2 }));
+  bindAttribute(tl, points, (i) => ({ stream: linear(vec3Interp, [i, 0, 0], [0, 1, i]), start: (i % 40) * 0.01, duration: 2, ...(i % 2 ? { ease: easeOf(i) } : {}) }));
   const half = new BufferAttribute(new Float32Array(3 * N), 3);
   bindAttribute(tl, half, (i) => ({ stream: bezier(vec3Interp, [0, 0, 0], [i, 1, 0], [1, i, 0], [1, 1, 1]) }), { first: 0, count: N / 2 });
   return { name: 'attribute', frame: (i) => { tl.seek(timeOf(i)); sink[0] += (points.array[4] as number) + (half.array[4] as number); } };
@@ -99,18 +111,21 @@ function attributePath(): Path {
 function colorAttributePath(): Path {
   const tl = createTimeline();
   const colors = new BufferAttribute(new Float32Array(3 * N), 3);
-  bindAttribute(tl, colors, (i) => ({ stream: linear(colorInterp, new Color(i / N, 0, 1), new Color(0, 1, i / N)), start: (i % 40) * 0.01, ease: easings.quadOut }));
-  return { name: 'colorAttribute', frame: (i) => { tl.seek(timeOf(i)); sink[0] += colors.array[7] as number; } };
+  bindAttribute(tl, colors, (i) => ({ stream: linear(colorInterp, new Color(i / N, 0, 1), new Color(0, 1, i / N)), start: (i % 40) * 0.01, ease: i % 2 ? easings.quadOut : easeOf(i) }));
+  const sizes = new BufferAttribute(new Float32Array(N), 1);
+  bindAttribute(tl, sizes, (i) => ({ stream: linear(numberInterp, 1, 1 + i), start: (i % 40) * 0.01, ease: easeOf(i) }));
+  return { name: 'colorAttribute', frame: (i) => { tl.seek(timeOf(i)); sink[0] += (colors.array[7] as number) + (sizes.array[3] as number); } };
 }
 
 function timelinePath(): Path {
   const tl = createTimeline();
   const dots = Array.from({ length: N }, () => ({ x: 0, y: 0, z: 0, v: 0, w: 0 }));
-  // A scalar run, a tuple run with every other binding eased, tuple kernels (curves) and a group.
-  dots.forEach((d, i) => tl.add(linear(numberInterp, 0, i), d, 'v', { start: i * 0.001 }));
-  dots.forEach((d, i) => tl.add(linear(vec3Interp, [0, 0, 0], [i, 1, 2]), d, ['x', 'y', 'z'], { start: i * 0.001, duration: 2, ...(i % 2 ? { ease: easings.sineInOut } : {}) }));
-  for (let i = 0; i < 50; i++) tl.add(bezier(vec3Interp, [0, 0, 0], [i, 1, 0], [1, i, 0], [1, 1, 1]), dots[i] as object, ['x', 'y', 'z']);
-  for (let i = 0; i < 50; i++) tl.add(linear(quatSlerp, [1, 0, 0, 0], axis(i)), dots[i] as object, ['w', 'x', 'y', 'z']);
+  // A scalar run and a tuple run with every other binding eased (the library easings of EASES in
+  // turn), then eased and plain tuple kernels (curves, slerps: written one by one).
+  dots.forEach((d, i) => tl.add(linear(numberInterp, 0, i), d, 'v', { start: i * 0.001, ...(i % 3 === 0 ? { ease: easeOf(i) } : {}) }));
+  dots.forEach((d, i) => tl.add(linear(vec3Interp, [0, 0, 0], [i, 1, 2]), d, ['x', 'y', 'z'], { start: i * 0.001, duration: 2, ...(i % 2 ? { ease: easeOf(i >> 1) } : {}) }));
+  for (let i = 0; i < 50; i++) tl.add(bezier(vec3Interp, [0, 0, 0], [i, 1, 0], [1, i, 0], [1, 1, 1]), dots[i] as object, ['x', 'y', 'z'], i % 2 ? { ease: easeOf(i) } : {});
+  for (let i = 0; i < 50; i++) tl.add(linear(quatSlerp, [1, 0, 0, 0], axis(i)), dots[i] as object, ['w', 'x', 'y', 'z'], { ease: easeOf(i + 3) });
   return { name: 'timeline', frame: (i) => { tl.seek(timeOf(i)); sink[0] += (dots[10] as { x: number }).x; } };
 }
 

@@ -8,21 +8,20 @@
  * is followed by up to two more (code not yet optimised boxes numbers); a path that allocates per
  * frame shows collections in every window, as the control does.
  *
- * The child runs with `--no-concurrent-recompilation`: the optimising compiler then runs on the main
- * thread at the same point of every run, so what it inlines does not depend on the machine's load.
- * With concurrent compilation, a loaded machine changes the order in which functions finish
- * compiling, and with it V8's inlining decisions: in about one process in 4–10 the timeline path's
- * run loop calls `easings.sineInOut` without inlining it, and a double passed to or returned from a
- * call that is not inlined is boxed (about 6 bytes per eased binding and seek, 521 collections in
- * 10^5 frames). That can happen in a browser too: until eased runs stop passing numbers across the
- * easing call (built-in easings written into the generated loop), an eased timeline is
- * allocation-free only when V8 inlines its easing. The test measures the code under one fixed
- * compilation order, so it shows Kinema's own allocations and not the machine's load.
+ * The child runs with V8's default (concurrent) compilation, so what the optimising compiler
+ * inlines depends on the machine's load, as in a browser. The eased paths call several different
+ * library easings in one process (`EASES` in the probe: `sineInOut`, a `cubicBezierEasing`,
+ * `cssEasing('ease-in-out')`, `steps`, `springEasing`, a CSS `linear()`, …), so their easing call
+ * sites see many targets and may be left out of line; a double passed to or returned from such a
+ * call would be boxed. The library's easings are called through their in-place forms
+ * (`easingInPlace`: a `Float64Array` in, nothing returned), so the measured paths must stay
+ * allocation-free whatever is inlined. (A user's own `(t) => number` easing is called directly and
+ * may box its number when it is not inlined: the probe does not use one.)
  *
  * Kinema's paths must show no collection and less than one byte per frame (what remains is the
  * compiler's own code and feedback, not garbage of the frames): the buffer bindings
  * (`bindInstanceMatrices`, `bindAttribute` for positions, colours, and a partial range of curves),
- * `createTimeline().seek` (scalar and tuple runs with eased bindings, curve and slerp kernels),
+ * `createTimeline().seek` (scalar and tuple runs with eased bindings, eased curve and slerp kernels),
  * `seekActions`, `bindColor(linear(oklabInterp, …))`, `bindPosition`, `bindQuaternion` and
  * `bindUniform` with `Vector3` and `Color` uniforms. The `leak` control allocates one small object
  * per frame and must be caught, so the measurement is shown to be able to fail.
@@ -44,7 +43,7 @@ interface Result {
 function probe(path: string): Result {
   const r = spawnSync(
     process.execPath,
-    ['--expose-gc', '--max-semi-space-size=1', '--no-concurrent-recompilation', '--conditions=kinema-source', '--import', 'tsx', 'tests/unit/webgl/alloc-probe.ts', '--paths', path, '--frames', '100000'],
+    ['--expose-gc', '--max-semi-space-size=1', '--conditions=kinema-source', '--import', 'tsx', 'tests/unit/webgl/alloc-probe.ts', '--paths', path, '--frames', '100000'],
     { cwd: root, encoding: 'utf8', timeout: 240_000 },
   );
   expect(r.stderr).toBe('');
