@@ -29,7 +29,19 @@ import { KIND_EASE, Node, type Op } from './node.js';
 import { easeFill, withFill } from './combinator-fill.js';
 import { checkStream, type InfiniteStream, type Stream } from './stream.js';
 
-/** A map from a base value (usually in [0, 1]) to a base value. */
+/**
+ * A map from a base value (usually in [0, 1]) to a base value.
+ *
+ * Every easing the library builds ({@link easings}, {@link steps}, {@link cubicBezierEasing},
+ * `cssEasing`, `linearEasing`, `springEasing`) also carries an in-place form (`easingInPlace`),
+ * which the per-frame loops (`createTimeline`'s runs and bindings, `@kinema/webgl`'s buffer
+ * bindings, the `ease`, keyframe and clip kernels) call instead, with the same values: it passes
+ * no number across the call, so those loops allocate nothing whatever V8 inlines. A function of
+ * your own works everywhere an easing is taken, but is called as `e(u)`: where V8 does not inline
+ * that call (a loop that sees many different easings), each call boxes its number (a 16-byte heap
+ * number per call). Where that matters, use a library easing: `cssEasing('cubic-bezier(…)')` or
+ * `linearEasing([…])` approximate most custom curves.
+ */
 export type Easing = (t: number) => number;
 
 /**

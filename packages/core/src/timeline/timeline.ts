@@ -26,14 +26,14 @@
  * same loop with keyed stores is used. Other bindings go through their kernel or `point`.
  *
  * Allocation: a seek allocates nothing for runs, tuple kernels (named stores generated per key
- * set) and groups, with or without easings, as long as V8 inlines the easing into the run's loop;
- * it does for a run of many bindings, but a plan of very short runs (bindings of different key
- * sets interleaved one by one, some eased) can leave the easing call out of line, and each such
- * call boxes its number (16 bytes per eased binding and seek). Add bindings grouped by key set.
- * A long run can be hit too: in about one process in ten, the allocation probe's timeline path (a
- * run of 1000 `[x, y, z]` bindings, every other one eased with `easings.sineInOut`, then curve and
- * slerp kernels) has its run loop optimised with the easing out of line (V8's allocation sampling
- * places the numbers in the easing and in the loop), about 6 bytes per binding and seek.
+ * set) and groups, with or without easings, when the easings are the library's (`easings.*`,
+ * `steps`, `cubicBezierEasing`, `cssEasing`, `linearEasing`, `springEasing`): their in-place forms
+ * (`easingInPlace`, looked up when a binding is added) map a scratch `Float64Array`, so no double
+ * crosses the call and nothing is boxed whether or not V8 inlines the easing. A user's own easing
+ * is called as `e(u)`: where V8 leaves that call out of line (a run loop or slot loop that sees
+ * many different easings), each call boxes its number, 16 bytes per such binding and seek.
+ * Use a library easing (a `cssEasing('cubic-bezier(…)')` or `linearEasing([…])` fits most curves)
+ * where that matters.
  *
  * Groups: `attach(group)` adds a {@link TimelineGroup} that writes itself with a loop of its own
  * (buffer bindings write typed arrays this way); it is sought at its place in the binding order,
@@ -323,7 +323,9 @@ class Slot implements Binding {
 }
 
 /**
- * Creates an empty timeline of bindings.
+ * Creates an empty timeline of bindings. Seeking allocates nothing for kernel streams eased or not
+ * by the library's easings; a binding eased by a user's own function may box one number per seek
+ * where V8 does not inline the call (see the module notes and {@link Easing}).
  * @example
  * const tl = createTimeline();
  * const dots = Array.from({ length: 1000 }, () => ({ x: 0 }));
