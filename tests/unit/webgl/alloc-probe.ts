@@ -228,8 +228,11 @@ const names = arg('--paths')?.split(',') ?? Object.keys(all);
 /**
  * One measured window of `framesToRun` frames: GC count and bytes per frame. On a loaded machine
  * the optimising compiler may finish after the warm-up, and code that is not optimised yet boxes
- * numbers, so a window that shows collections or a byte per frame is followed by up to two more
- * (steady state is what is claimed); a path that allocates per frame shows it in every window.
+ * numbers (and a finished compilation adds its code to the heap), so a window that shows
+ * collections or a byte per frame is followed by more, up to `MAX_WINDOWS` in all (steady state is
+ * what is claimed); a path that allocates per frame shows it in every window. With concurrent
+ * compilation on a loaded machine, the timeline path's first window often shows about 1.5 bytes
+ * per frame and no collection (its run loops' optimised code arriving), the next ones 0.02–0.1.
  */
 async function window(p: Path): Promise<{ gcs: number; bytesPerFrame: number }> {
   (gc as () => void)();
@@ -248,18 +251,24 @@ async function window(p: Path): Promise<{ gcs: number; bytesPerFrame: number }> 
   return { gcs, bytesPerFrame: (after - before) / framesToRun };
 }
 
-async function measure(make: () => Path): Promise<{ path: string; frames: number; gcs: number; bytesPerFrame: number; windows: number; checksum: number }> {
+/** Windows measured at most (see {@link window}; `--windows N`). */
+const MAX_WINDOWS = Number(arg('--windows') ?? 5);
+
+async function measure(make: () => Path): Promise<{ path: string; frames: number; gcs: number; bytesPerFrame: number; windows: number; trail: string; checksum: number }> {
   const p = make();
   sink[0] = 0;
   // Warm-up: every frame's cached action made, every loop optimised.
   runFrames(p, 0, Math.max(3 * LOOP, 60_000));
   let w = await window(p);
   let windows = 1;
-  while ((w.gcs > 0 || w.bytesPerFrame >= 1) && windows < 3) {
+  // Every window's collections and bytes per frame, for the report.
+  const trail = [`${w.gcs}/${w.bytesPerFrame.toFixed(2)}`];
+  while ((w.gcs > 0 || w.bytesPerFrame >= 1) && windows < MAX_WINDOWS) {
     w = await window(p);
     windows++;
+    trail.push(`${w.gcs}/${w.bytesPerFrame.toFixed(2)}`);
   }
-  return { path: p.name, frames: framesToRun, gcs: w.gcs, bytesPerFrame: w.bytesPerFrame, windows, checksum: sink[0] as number };
+  return { path: p.name, frames: framesToRun, gcs: w.gcs, bytesPerFrame: w.bytesPerFrame, windows, trail: trail.join(' '), checksum: sink[0] as number };
 }
 
 /** The measured loop: a plain function (no boxed locals), nothing but the frames. */

@@ -5,7 +5,8 @@
  * frames), one child per path so no path's compilation or garbage lands in another's window. After
  * forced full collections it counts the garbage collections during the frames (a
  * `PerformanceObserver` on `gc` entries) and the growth of `heapUsed`. A window with collections
- * is followed by up to two more (code not yet optimised boxes numbers); a path that allocates per
+ * is followed by up to four more (code not yet optimised boxes numbers, compiled code lands in the
+ * heap; every window's tally is in the result's `trail`); a path that allocates per
  * frame shows collections in every window, as the control does.
  *
  * The child runs with V8's default (concurrent) compilation, so what the optimising compiler
@@ -37,6 +38,8 @@ interface Result {
   frames: number;
   gcs: number;
   bytesPerFrame: number;
+  /** Each window's `collections/bytes per frame`. */
+  trail: string;
   checksum: number;
 }
 
