@@ -7,11 +7,10 @@
  * @module
  */
 import { MAX_BASE_VALUE, checkSize, show } from '../errors.js';
+import { markSplitBase } from '../stream/fill.js';
 import type { Base } from '../stream/stream.js';
 
 const values = new WeakMap<object, Float64Array>();
-/** For the values of a typed base split at 0.5 (all below, then all at or above): the split index. */
-const splits = new WeakMap<Float64Array, number>();
 
 /** A validated, immutable base (see {@link typedBase}); `sampleInto` accepts it as a base. */
 export interface TypedBase {
@@ -48,7 +47,7 @@ export function typedBase(base: Base | Float64Array): TypedBase {
   while (h < n && (v[h] as number) < 0.5) h++;
   let split = true;
   for (let i = h; i < n && split; i++) split = (v[i] as number) >= 0.5;
-  if (split) splits.set(v, h);
+  if (split) markSplitBase(v, h);
   const tb: TypedBase = Object.freeze({
     length: n,
     at(i: number): number {
@@ -64,13 +63,4 @@ export function typedBase(base: Base | Float64Array): TypedBase {
 /** The private values of a {@link TypedBase}, or `undefined` for anything else. */
 export function typedBaseValues(b: unknown): Float64Array | undefined {
   return typeof b === 'object' && b !== null ? values.get(b) : undefined;
-}
-
-/**
- * For the values of a {@link TypedBase} that are all below 0.5 up to some index and all at or
- * above it from there (every ascending base): that index; else -1. Kernels use it to skip the
- * per-sample `t < 0.5` test of the two-sided `lerp`.
- */
-export function splitAtHalf(values: object): number {
-  return values instanceof Float64Array ? (splits.get(values) ?? -1) : -1;
 }

@@ -16,7 +16,6 @@
  * and de Casteljau round differently; `sample` stays the reference for exact endpoints).
  * @module
  */
-import { splitAtHalf } from '../fast/typed-base.js';
 import type { Interp } from '../interp/interp.js';
 import { markKernel, type BaseLike } from './kernel.js';
 import type { Base, Fill, NumericArray } from './stream.js';
@@ -52,6 +51,49 @@ function flatten<A>(I: Interp<A>, points: readonly A[]): { V: Float64Array; w: n
 
 // ---------------------------------------------------------------------------------------------
 // linear: C = [a0, b0, d0, a1, b1, d1, …] with d = b - a; exactly `lerp` per component.
+//
+// Which loops a bundle carries: a `linear` kernel runs the generic `linN` until `sampleInto`
+// (the bulk driver) has run a kernel, which calls `provideLinearLoops` first; from then on each
+// kernel runs the loop of its width (`lin1` … `lin4`). On a typed base split at 0.5, `lin1` runs
+// the split loops, which `typedBase` provides (`markSplitBase`). Every loop writes
+// exactly `lerp`, bit for bit, so this changes which code is bundled and how fast a kernel is,
+// never a value: a program that only binds `linear` streams to a timeline (which evaluates their
+// coefficients inline) carries none of the per-width loops.
+
+/** One of `linear`'s loops: writes the line with coefficients `C` (`w` components) on `base`. */
+type LinearLoop = (base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array, w: number) => void;
+
+/** {@link linearLoop}, once `sampleInto` has run a kernel (see {@link provideLinearLoops}). */
+let linearLoops: ((w: number) => LinearLoop) | undefined;
+
+/**
+ * Called by `sampleInto` before it runs a kernel: `linear` kernels run the loop of their width
+ * from then on (a call, not a module-level statement, so the module stays free of effects).
+ */
+export function provideLinearLoops(): void {
+  linearLoops = linearLoop;
+}
+
+/** The loop of `linear`'s kernel for `w` components. */
+function linearLoop(w: number): LinearLoop {
+  return w === 1 ? lin1 : w === 2 ? lin2 : w === 3 ? lin3 : w === 4 ? lin4 : linN;
+}
+
+/** For the values of a typed base split at 0.5 (all below, then all at or above): the split index. */
+const splits = new WeakMap<Float64Array, number>();
+
+/** {@link splitLerp}, once a split typed base has been made (see {@link markSplitBase}). */
+let splitLoops: typeof splitLerp | undefined;
+
+/**
+ * Records that the values of a typed base are below 0.5 before index `h` and at or above it from
+ * there, so `lin1` runs the split loops on them; `typedBase` calls it (which is what brings those
+ * loops into a bundle).
+ */
+export function markSplitBase(values: Float64Array, h: number): void {
+  splits.set(values, h);
+  splitLoops = splitLerp;
+}
 
 /** The linear kernel, for dictionaries with a flat layout or their own `prepareFill`. */
 export function linearFill<A>(I: Interp<A>, a: A, b: A): FillExtras {
@@ -75,8 +117,9 @@ export function linearFill<A>(I: Interp<A>, a: A, b: A): FillExtras {
     C[3 * k + 1] = y;
     C[3 * k + 2] = y - x;
   }
-  const kernel = w === 1 ? lin1 : w === 2 ? lin2 : w === 3 ? lin3 : w === 4 ? lin4 : linN;
-  const fill = markKernel((base, out, offset, stride) => kernel(base, out, offset, stride, C, w));
+  // The loop of this width, looked up on each call until `sampleInto` has provided the loops.
+  let loop: LinearLoop | undefined;
+  const fill = markKernel((base, out, offset, stride) => ((loop ??= linearLoops?.(w)) ?? linN)(base, out, offset, stride, C, w));
   linears.set(fill, C);
   return { fill, width: w };
 }
@@ -86,13 +129,10 @@ function lin1(base: BaseLike, out: NumericArray, offset: number, stride: number,
   const n = base.length;
   if (offset === 0 && stride === 1) {
     // Indexing both arrays by i lets the compiler drop work that a separate out index keeps.
-    const h = splitAtHalf(base);
-    if (h >= 0) {
+    const h = splitLoops !== undefined && base instanceof Float64Array ? splits.get(base) : undefined;
+    if (h !== undefined) {
       // A typed base split at 0.5: each side of lerp in a loop of its own, no test per sample.
-      // Float64Array → Float64Array (the usual case) has a copy of its own, so its loads and
-      // stores stay monomorphic whatever other arrays the kernels see.
-      if (out instanceof Float64Array) splitLin64(base as Float64Array, out, a, b, d, h, n);
-      else splitLin(base, out, a, b, d, h, n);
+      (splitLoops as typeof splitLerp)(base as Float64Array, out, a, b, d, h, n);
       return;
     }
     // Both sides computed, then selected: a conditional move instead of a branch.
@@ -108,6 +148,16 @@ function lin1(base: BaseLike, out: NumericArray, offset: number, stride: number,
     const t = base[i] as number;
     out[o] = t < 0.5 ? a + d * t : b - d * (1 - t);
   }
+}
+
+/**
+ * `lerp` on a base split at `h` (see {@link markSplitBase}). Float64Array → Float64Array (the
+ * usual case) has a copy of its own, so its loads and stores stay monomorphic whatever other
+ * arrays the kernels see.
+ */
+function splitLerp(base: Float64Array, out: NumericArray, a: number, b: number, d: number, h: number, n: number): void {
+  if (out instanceof Float64Array) splitLin64(base, out, a, b, d, h, n);
+  else splitLin(base, out, a, b, d, h, n);
 }
 
 /*

@@ -13,6 +13,7 @@
  */
 import { MAX_BASE_VALUE, checkInteger, checkSize, show } from '../errors.js';
 import { typedBaseValues, type TypedBase } from '../fast/typed-base.js';
+import { provideLinearLoops } from './fill.js';
 import { kernelOf } from './kernel.js';
 import { checkFrames, checkStream, type Base, type NumericArray, type Stream } from './stream.js';
 
@@ -103,6 +104,8 @@ export function sampleInto<T extends NumericArray>(x: NumericStream | Stream<obj
     const st = stride ?? s.width;
     checkInteger('sampleInto', 'stride', st, s.width);
     need(out, n, st, s.width, offset);
+    // The bulk driver brings `linear`'s per-width loops (see `provideLinearLoops` in `fill.ts`).
+    provideLinearLoops();
     const kernel = kernelOf(s.fill);
     if (kernel) kernel(raw, out, offset, st);
     else s.fill(raw instanceof Float64Array ? Array.from(raw) : raw, out, offset, st);
