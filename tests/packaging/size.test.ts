@@ -55,6 +55,19 @@ describe('bundle sizes (min+gzip)', () => {
     for (const absent of ['must be a clip', 'kind:"timeline"', 'finite numbers, got', 'oklab']) expect(code).not.toContain(absent);
   });
 
+  it('a tween brings none of linear\u2019s per-width loops: they come with sampleInto, the split loops with typedBase', async () => {
+    const tween = await text(CASES['a tween'].Kinema);
+    const bulk = await text(`import { baseWith, linear, sampleInto, typedBase, vec4Interp } from '@kinema/core';
+      console.log(sampleInto(linear(vec4Interp, [0, 0, 0, 0], [1, 2, 3, 4]), typedBase(baseWith(8)), new Float64Array(36)));`);
+    // The width-4 loop reads coefficient 11 (`C[11]`); the split loops are unrolled by eight (`base[i + 7]`).
+    for (const loop of [/\[11\]/, /\+7\]/]) {
+      expect(bulk).toMatch(loop);
+      expect(tween).not.toMatch(loop);
+    }
+    expect(bulk).toContain('sampleInto: out has');
+    expect(tween).not.toContain('sampleInto:');
+  });
+
   it('run on instantaneous brings no combinator', async () => {
     const code = await text(`import { baseWith, instantaneous, pointwise, run, withTime } from '@kinema/core';
       run(withTime(pointwise(() => () => {}), instantaneous), baseWith(4));`);
