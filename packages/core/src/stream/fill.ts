@@ -55,28 +55,24 @@ function flatten<A>(I: Interp<A>, points: readonly A[]): { V: Float64Array; w: n
 // Which loops a bundle carries: a `linear` kernel runs the generic `linN` until `sampleInto`
 // (the bulk driver) has run a kernel, which calls `provideLinearLoops` first; from then on each
 // kernel runs the loop of its width (`lin1` … `lin4`). On a typed base split at 0.5, `lin1` runs
-// the split loops, which `typedBase` provides (`markSplitBase`). Every loop writes
-// exactly `lerp`, bit for bit, so this changes which code is bundled and how fast a kernel is,
-// never a value: a program that only binds `linear` streams to a timeline (which evaluates their
-// coefficients inline) carries none of the per-width loops.
+// the split loops, which `typedBase` provides (`markSplitBase`). Every loop writes exactly
+// `lerp`, bit for bit, so this changes which code is bundled and how fast a kernel is, never a
+// value: a program that only binds `linear` streams to a timeline (which evaluates their
+// coefficients inline) carries none of the per-width loops. (A kernel's own first calls before
+// `sampleInto` ran keep looking the loop up, one array read per call, until it is there.)
 
 /** One of `linear`'s loops: writes the line with coefficients `C` (`w` components) on `base`. */
 type LinearLoop = (base: BaseLike, out: NumericArray, offset: number, stride: number, C: Float64Array, w: number) => void;
 
-/** {@link linearLoop}, once `sampleInto` has run a kernel (see {@link provideLinearLoops}). */
-let linearLoops: ((w: number) => LinearLoop) | undefined;
+/** The loops by width (index `w`; `linN` past 4), once `sampleInto` has run a kernel (see {@link provideLinearLoops}). */
+let linearLoops: readonly LinearLoop[] | undefined;
 
 /**
  * Called by `sampleInto` before it runs a kernel: `linear` kernels run the loop of their width
  * from then on (a call, not a module-level statement, so the module stays free of effects).
  */
 export function provideLinearLoops(): void {
-  linearLoops = linearLoop;
-}
-
-/** The loop of `linear`'s kernel for `w` components. */
-function linearLoop(w: number): LinearLoop {
-  return w === 1 ? lin1 : w === 2 ? lin2 : w === 3 ? lin3 : w === 4 ? lin4 : linN;
+  linearLoops ??= [linN, lin1, lin2, lin3, lin4];
 }
 
 /** For the values of a typed base split at 0.5 (all below, then all at or above): the split index. */
@@ -119,7 +115,7 @@ export function linearFill<A>(I: Interp<A>, a: A, b: A): FillExtras {
   }
   // The loop of this width, looked up on each call until `sampleInto` has provided the loops.
   let loop: LinearLoop | undefined;
-  const fill = markKernel((base, out, offset, stride) => ((loop ??= linearLoops?.(w)) ?? linN)(base, out, offset, stride, C, w));
+  const fill = markKernel((base, out, offset, stride) => ((loop ??= linearLoops?.[w]) ?? linN)(base, out, offset, stride, C, w));
   linears.set(fill, C);
   return { fill, width: w };
 }
