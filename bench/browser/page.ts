@@ -323,7 +323,7 @@ const api = {
   },
   /**
    * Runs `warm` frames (or fewer, once `budgetMs` has passed; but frames for `warmMs` at least), then `rounds` rounds of `frames`
-   * frames (a round ends early once it has lasted `budgetMs`); returns the script time per frame of
+   * frames, each from the start of a loop (a round ends early once it has lasted `budgetMs`); returns the script time per frame of
    * each round in ms (one `performance.now()` pair around each round's update calls, divided by the
    * frames the round ran). The budget keeps the slow peers at N = 10^5 to seconds, not minutes.
    */
@@ -337,6 +337,9 @@ const api = {
     for (let now = w0; (k < warm && now - w0 < budgetMs) || now - w0 < warmMs; k++, now = performance.now()) w.update(k);
     const out: number[] = [];
     for (let r = 0; r < rounds; r++) {
+      // Each round starts at the start of a loop (its frames are whole loops when it is not cut
+      // short by the budget), so rounds compare the same frames.
+      k = Math.ceil(k / LOOP) * LOOP;
       const t0 = performance.now();
       let f = 0;
       let t1 = t0;

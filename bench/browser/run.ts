@@ -67,9 +67,15 @@ const BUDGET_MS = 400;
 /** Shortest warm-up of one workload (ms), whatever its frame count (the same for every library). */
 const WARM_MS = quick ? 300 : 1000;
 
-/** Frames per timed round: enough that a round of the fastest library lasts well over the timer resolution. */
+/**
+ * Frames per timed round: whole loops of the animation (120 frames, 2 s), so every round sees the
+ * same mix of instances before, inside and after their intervals (a round of 12 frames at one
+ * phase of the loop did a quarter or three quarters of the work of another), and enough that a
+ * round of the fastest library lasts well over the timer resolution. A slow library's round
+ * still ends at the budget.
+ */
 function framesPerRound(n: number): number {
-  return n <= 1_000 ? 400 : n <= 10_000 ? 60 : 12;
+  return n <= 1_000 ? 480 : 120;
 }
 
 async function bundle(): Promise<void> {

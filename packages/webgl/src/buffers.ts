@@ -18,10 +18,14 @@
  * its streams at `u = clamp((t - s) / d, 0, 1)`, eased if it has an easing.
  *
  * Laws (tested): after `seek(t)`, instance `i`'s matrix equals (as `Float32`) what
- * `setMatrixAt(i, new Matrix4().compose(p, q, s))` writes for the streams' values at `u` (bit for
- * bit for `linear` over a flat dictionary and over `quatSlerp`/`quatSlerpShortest`; a curve with a
- * kernel agrees within its kernel's 1e-15); attribute item `i` equals the stream's value at `u`
- * component by component; values not bound hold what the instance had when it was bound.
+ * `setMatrixAt(i, new Matrix4().compose(p, q, s))` writes for the streams' values at `u`: bit for
+ * bit for `linear` over a flat dictionary and for `quatSlerp`/`quatSlerpShortest` at `u` = 0 and 1
+ * and in the obtuse (renormalised) case; between the ends of an acute slerp each entry is within
+ * one `Float32` ulp of it and almost always equal (the loop takes the sine inline, within 8 ulp of
+ * `Math.sin` in double, see `sine.ts`; `Math.sin` is a call out of the loop that took half its time
+ * at 10^5 instances in Chromium); a curve with a kernel agrees within its kernel's 1e-15;
+ * attribute item `i` equals the stream's value at `u` component by component; values not bound
+ * hold what the instance had when it was bound.
  *
  * How a seek is fast and allocation-free: at bind time every stream is reduced to numbers in
  * typed arrays: `linear` over a flat dictionary to its `[a, b, b - a]` triples (instance matrices:
@@ -39,6 +43,7 @@
 import { easingInPlace, linearForm, type ActionStream, type EasingInPlace, type Binding, type Easing, type Fill, type Stream, type Timeline, type TimelineGroup, makeStream, type Action } from '@kinema/core';
 import { Matrix4, Quaternion, Vector3, type BufferAttribute, type InstancedMesh, type InterleavedBufferAttribute } from 'three';
 import { checkStream, show } from './errors.js';
+import { sinQuarter } from './sine.js';
 
 /** Timing of one item or instance (as `BindingOptions` from `@kinema/core` of `Timeline.add`). */
 export interface ItemTiming {
@@ -247,9 +252,12 @@ const F_GENERIC = 4;
  * rotation or scale at bind time (`getMatrixAt` + `decompose`). Returns the group's binding
  * (`timeline.remove(binding)` detaches it).
  *
- * Fastest (about 12 ns per instance when the records fit in cache, about 20 ns at 10^5 instances): `linear(vec3Interp | vector3Interp, …)` positions and
- * scales and `linear(quatSlerp | quatSlerpShortest, …)` rotations; any other pointwise stream
- * works through its kernel or `point` (see the module notes).
+ * Fastest: `linear(vec3Interp | vector3Interp, …)` positions and scales and
+ * `linear(quatSlerp | quatSlerpShortest, …)` rotations; any other pointwise stream works through
+ * its kernel or `point` (see the module notes). Where Kinema differs from three.js on purpose:
+ * between the ends of an acute slerp the loop takes its sine inline rather than calling
+ * `Math.sin`, so a matrix entry can differ from `setMatrixAt(i, compose(…))` by one `Float32` ulp
+ * (rarely: the sine is within 8 ulp of double).
  *
  * Throws (at bind time, naming `bindInstanceMatrices` and the value) when `timeline` is not a
  * timeline, `mesh` not an `InstancedMesh`, `motion` not a function, `options.first`/`count` out
@@ -428,6 +436,10 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
       } else if (u === 1) {
         wa = 0;
         wb = 1;
+      } else if ((flags & F_RENORM) === 0) {
+        // The acute case (θ ≤ π/2, so both angles lie in [0, π/2]): the sine inline.
+        wa = sinQuarter(su * theta) / st;
+        wb = sinQuarter(u * theta) / st;
       } else {
         wa = Math.sin(su * theta) / st;
         wb = Math.sin(u * theta) / st;

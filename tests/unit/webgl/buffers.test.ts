@@ -1,8 +1,10 @@
 /**
  * Buffer bindings (`packages/webgl/src/buffers.ts`) and what they stand on in core (`linearForm`,
  * `Timeline.attach`, `oklabInterp`'s kernel): instance matrices equal three.js's
- * `setMatrixAt(i, compose(p, q, s))` bit for bit for the closed forms and within float32 rounding
- * for the other streams; attribute items equal the stream's frames; needsUpdate and update ranges;
+ * `setMatrixAt(i, compose(p, q, s))` for the closed forms (bit for bit at the ends and in the obtuse
+ * slerp case, within one float32 ulp between the ends of an acute slerp, whose sine the loop takes
+ * inline: `sine.ts`, its accuracy against `Math.sin` tested here) and within float32 rounding for
+ * the other streams; attribute items equal the stream's frames; needsUpdate and update ranges;
  * timing as the timeline's; clear errors at bind time.
  */
 import fc from 'fast-check';
@@ -29,6 +31,7 @@ import {
 import { BoxGeometry, BufferAttribute, Color, InstancedMesh, InterleavedBuffer, InterleavedBufferAttribute, Matrix4, MeshBasicMaterial, Quaternion, Vector3 } from 'three';
 import { bindAttribute, bindInstanceMatrices, colorInterp, quaternionInterp, seekActions } from '@kinema/webgl';
 import { rgba, unitQuat, vec3 } from '../arbitraries.js';
+import { sinQuarter } from '../../../packages/webgl/src/sine.js';
 
 const time = fc.double({ min: -1, max: 4, noNaN: true });
 const start = fc.double({ min: -1, max: 2, noNaN: true });
@@ -50,6 +53,36 @@ function threeMatrix(p: Vec3, q: Quat, s: Vec3): Float32Array {
   m.setMatrixAt(0, new Matrix4().compose(new Vector3(...p), new Quaternion(q[1], q[2], q[3], q[0]), new Vector3(...s)));
   return m.instanceMatrix.array.slice(0, 16) as Float32Array;
 }
+
+/** The spacing of float32 numbers at |v| (the smallest normal spacing at 0). */
+function ulp32(v: number): number {
+  const a = Math.abs(Math.fround(v));
+  return a < 2 ** -126 ? 2 ** -149 : 2 ** (Math.floor(Math.log2(a)) - 23);
+}
+
+/** Units in the last place of double at |v|. */
+function ulp64(v: number): number {
+  const a = Math.abs(v);
+  return a < 2 ** -1022 ? 2 ** -1074 : 2 ** (Math.floor(Math.log2(a)) - 52);
+}
+
+describe('sinQuarter (the instance loop\'s inline sine)', () => {
+  test('within 8 ulp of Math.sin on [0, π/2], exact at 0, and odd-polynomial small-angle exact', () => {
+    fc.assert(
+      fc.property(fc.double({ min: 0, max: Math.PI / 2, noNaN: true }), (x) => Math.abs(sinQuarter(x) - Math.sin(x)) <= 8 * ulp64(Math.sin(x))),
+      { numRuns: 20_000 },
+    );
+    // Small angles too (the slerp of nearly equal rotations), where a relative error matters.
+    fc.assert(fc.property(fc.double({ min: 1e-12, max: 1e-3, noNaN: true }), (x) => Math.abs(sinQuarter(x) - Math.sin(x)) <= 8 * ulp64(Math.sin(x))));
+    expect(Object.is(sinQuarter(0), 0)).toBe(true);
+    expect(Math.abs(sinQuarter(Math.PI / 2) - 1)).toBeLessThanOrEqual(8 * ulp64(1));
+  });
+
+  test('the bound can fail: Taylor to x^7 is caught', () => {
+    const taylor7 = (x: number): number => x - x ** 3 / 6 + x ** 5 / 120 - x ** 7 / 5040;
+    expect(Math.abs(taylor7(1.5) - Math.sin(1.5)) > 8 * ulp64(Math.sin(1.5))).toBe(true);
+  });
+});
 
 describe('linearForm', () => {
   test('a lerp form is exactly the kernel: a + d·u below 0.5, b - d·(1 - u) above', () => {
@@ -150,7 +183,7 @@ describe('Timeline.attach', () => {
 });
 
 describe('bindInstanceMatrices', () => {
-  test('closed forms: each matrix is bit for bit what setMatrixAt(compose(p, q, s)) writes', () => {
+  test('closed forms: each matrix is what setMatrixAt(compose(p, q, s)) writes (bit for bit at the ends and for obtuse slerps, within a float32 ulp between the ends of an acute one)', () => {
     fc.assert(
       fc.property(
         fc.array(fc.record({ p0: vec3, p1: vec3, q0: unitQuat, q1: unitQuat, s0: vec3, s1: vec3, start, duration, shortest: fc.boolean(), eased: fc.boolean() }), { minLength: 1, maxLength: 6 }),
@@ -178,11 +211,48 @@ describe('bindInstanceMatrices', () => {
             const s = frames(linear(vec3Interp, it.s0, it.s1), [u]).at(0);
             const want = threeMatrix(p, q, s);
             const got = m.instanceMatrix.array.slice(16 * i, 16 * i + 16);
-            return want.every((v, k) => Object.is(v, got[k]));
+            // Bit for bit at the ends and in the obtuse case (Math.sin, or no sine at all); between
+            // the ends of an acute slerp within one float32 ulp (plus 1e-14 of the scale for entries
+            // that cancel to near 0): the inline sine differs from Math.sin by a few ulp of double.
+            const form = linearForm(linear(it.shortest ? quatSlerpShortest : quatSlerp, it.q0, it.q1));
+            const exact = u === 0 || u === 1 || form?.kind !== 'slerp' || form.regime !== 'sine';
+            const scale = Math.max(...it.s0.map(Math.abs), ...it.s1.map(Math.abs));
+            return want.every((v, k) => (exact || k >= 12 ? Object.is(v, got[k]) : Math.abs(v - (got[k] as number)) <= ulp32(v) + 1e-14 * scale));
           });
         },
       ),
     );
+  });
+
+  test('between the ends of an acute slerp the matrices are almost always bit for bit three.js\'s', () => {
+    // 2000 instances at an interior u each: count the entries that differ at all from compose().
+    const n = 2000;
+    const rnd = (k: number): number => Math.sin(k * 12.9898) * 43758.5453 - Math.floor(Math.sin(k * 12.9898) * 43758.5453);
+    const items = Array.from({ length: n }, (_, i) => {
+      const axis = [rnd(4 * i) - 0.5, rnd(4 * i + 1) - 0.5, rnd(4 * i + 2) - 0.5];
+      const len = Math.hypot(...axis);
+      const angle = 3 * rnd(4 * i + 3);
+      const h = angle / 2;
+      const q1: Quat = [Math.cos(h), (Math.sin(h) * axis[0]!) / len, (Math.sin(h) * axis[1]!) / len, (Math.sin(h) * axis[2]!) / len];
+      return { q1, u: 0.01 + 0.98 * rnd(7 * i + 5) };
+    });
+    const tl = createTimeline();
+    const m = mesh(n);
+    bindInstanceMatrices(tl, m, (i) => ({ quaternion: linear(quatSlerpShortest, [1, 0, 0, 0], items[i]!.q1), start: -items[i]!.u, duration: 1 }));
+    tl.seek(0);
+    let differ = 0;
+    let worst = 0;
+    items.forEach((it, i) => {
+      const q = frames(linear(quatSlerpShortest, [1, 0, 0, 0], it.q1), [uAt(0, -it.u, 1)]).at(0);
+      const want = threeMatrix([0, 0, 0], q, [1, 1, 1]);
+      for (let k = 0; k < 16; k++) {
+        const d = Math.abs((want[k] as number) - (m.instanceMatrix.array[16 * i + k] as number));
+        if (d > 0) differ++;
+        worst = Math.max(worst, d / ulp32(want[k] as number));
+      }
+    });
+    expect(worst).toBeLessThanOrEqual(1);
+    expect(differ).toBeLessThan(0.01 * 16 * n);
   });
 
   test('other streams (a curve, three.js quaternions, a mapped stream) agree to float32 rounding', () => {
