@@ -125,7 +125,7 @@ function lin1(base: BaseLike, out: NumericArray, offset: number, stride: number,
   const n = base.length;
   if (offset === 0 && stride === 1) {
     // Indexing both arrays by i lets the compiler drop work that a separate out index keeps.
-    const h = splitLoops !== undefined && base instanceof Float64Array ? splits.get(base) : undefined;
+    const h = base instanceof Float64Array ? splits.get(base) : undefined;
     if (h !== undefined) {
       // A typed base split at 0.5: each side of lerp in a loop of its own, no test per sample.
       (splitLoops as typeof splitLerp)(base as Float64Array, out, a, b, d, h, n);

@@ -121,6 +121,11 @@ export interface StreamExtras<A> {
 export function makeStream<A>(framesOf: (base: Base) => Frames<A>, extras: StreamExtras<A> = {}): Stream<A> {
   checkFunction('makeStream', 'framesOf', framesOf);
   checkOptions('makeStream', extras);
+  return streamOf(framesOf, extras);
+}
+
+/** {@link makeStream} without its checks (for callers whose arguments pass them by construction). */
+function streamOf<A>(framesOf: (base: Base) => Frames<A>, extras: StreamExtras<A>): Stream<A> {
   const s: {
     frames: (base: Base) => Frames<A>;
     infinite: boolean;
@@ -143,7 +148,7 @@ export function makeStream<A>(framesOf: (base: Base) => Frames<A>, extras: Strea
 export function pointwise<A>(f: (t: number) => A, extras: Omit<StreamExtras<A>, 'point' | 'infinite'> = {}): Stream<A> {
   checkFunction('pointwise', 'f', f);
   checkOptions('pointwise', extras);
-  const s = makeStream((base) => new PointFrames(f, base), { ...extras, point: f });
+  const s = streamOf((base) => new PointFrames(f, base), { ...extras, point: f });
   plainPointwise.add(s);
   return s;
 }

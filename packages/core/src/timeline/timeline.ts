@@ -388,7 +388,7 @@ export function createTimeline(): Timeline {
       }
       // A kernel of the keys' width binds whatever its frames are (a struct writes its flat layout).
       const flatWidth = s.fill !== undefined && s.width === keyOrKeys.length;
-      if (!flatWidth && (typeof probe === 'number' || probe === null || typeof probe !== 'object' || probe.length !== keyOrKeys.length)) {
+      if (!flatWidth && (probe === null || typeof probe !== 'object' || probe.length !== keyOrKeys.length)) {
         throw new TypeError(`Timeline.add: keys ${show(keyOrKeys)} need frames of ${keyOrKeys.length} numbers, got ${show(probe)}`);
       }
       keys = keyOrKeys.slice();
@@ -413,7 +413,7 @@ export function createTimeline(): Timeline {
       throw new TypeError(`Timeline.attach: group must be an object with a seek function, got ${show(group)}`);
     }
     const { start, end } = group;
-    if (typeof start !== 'number' || typeof end !== 'number' || !Number.isFinite(start) || !Number.isFinite(end) || !(start <= end)) {
+    if (!Number.isFinite(start) || !Number.isFinite(end) || !(start <= end)) {
       throw new TypeError(`Timeline.attach: group.start and group.end must be finite with start <= end, got ${show(start)} and ${show(end)}`);
     }
     if (slots.some((s) => s instanceof GroupSlot && s.group === group)) throw new TypeError('Timeline.attach: this group is already attached to this timeline');
