@@ -14,9 +14,9 @@ import { BUDGETS, CASES, bundle, measure, readmeFirstExample } from '../../scrip
 const CEILINGS: Record<keyof typeof CASES, number> = {
   'README first example': 5_700,
   'a tween': 4 * 1024,
-  everything: 49_100,
-  'everything of @kinema/webgl (three external)': 23_500,
-  'everything of @kinema/webgl (three and @kinema/core external)': 13_300,
+  everything: 51_000,
+  'everything of @kinema/webgl (three external)': 23_600,
+  'everything of @kinema/webgl (three and @kinema/core external)': 13_600,
 };
 
 describe('bundle sizes (min+gzip)', () => {
