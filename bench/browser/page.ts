@@ -228,7 +228,11 @@ function initial(p: PeerTargets): PeerTargets {
 function gsapWorkload(kind: CaseName, n: number): Workload {
   const p = initial(peerTargets(kind, n));
   const tl = gsap.timeline({ paused: true });
-  for (const [target, from, to, start, duration] of p.tweens) tl.fromTo(target, { ...from }, { ...to, duration, ease: 'none' }, start);
+  // Added in order of start time (a stable sort: equal starts keep their order): a GSAP timeline
+  // keeps its children in a list sorted by start and inserts each from the end, so the data's
+  // starts, which cycle every 100 objects, made building 3·10^5 tweens quadratic (over ten
+  // minutes). Each tween animates its own target, so the order changes no value.
+  for (const [target, from, to, start, duration] of [...p.tweens].sort((a, b) => a[3] - b[3])) tl.fromTo(target, { ...from }, { ...to, duration, ease: 'none' }, start);
   const seek = (t: number): void => {
     tl.seek(t);
     p.write();
