@@ -56,8 +56,16 @@ interface BrowserRatio {
   readonly ratio: { readonly median: number; readonly min: number; readonly max: number } | null;
   readonly kinemaRuns: readonly number[];
 }
+interface BrowserPart {
+  readonly date: string;
+  readonly loadAverage?: readonly number[];
+  readonly sizes?: readonly number[];
+  readonly cases?: readonly string[];
+  readonly runs: number;
+  readonly seconds?: number;
+}
 interface BrowserResults {
-  readonly meta: { readonly date: string; readonly browser: string; readonly runs: number; readonly quick: boolean; readonly rounds: number; readonly loadAverage?: readonly number[]; readonly seconds?: number };
+  readonly meta: { readonly date: string; readonly browser: string; readonly runs: number; readonly quick: boolean; readonly rounds: number; readonly loadAverage?: readonly number[]; readonly seconds?: number; readonly parts?: readonly BrowserPart[] };
   readonly ratios: readonly BrowserRatio[];
   readonly rows: readonly BrowserRow[];
 }
@@ -105,7 +113,9 @@ const CASES: Record<string, string> = { object3d: 'Object3D positions', instance
 export function browserTable(r: BrowserResults): string {
   const m = r.meta;
   const lines = [
-    `${m.browser}, headless, ${m.date.slice(0, 16).replace('T', ' ')} UTC, ${m.runs} run${m.runs === 1 ? '' : 's'}${m.quick ? ' (--quick)' : ''} of ${m.rounds} rounds${m.loadAverage ? `, load average ${m.loadAverage.map((x) => x.toFixed(1)).join(' / ')} (1 / 5 / 15 min) at the start` : ''}${m.seconds ? `, ${Math.round(m.seconds)} s` : ''}; ms of script per frame, median over runs of each run's median:`,
+    m.parts && m.parts.length > 1
+      ? `${m.browser}, headless, ${m.rounds} rounds per run${m.quick ? ' (--quick)' : ''}, in ${m.parts.length} parts: ${m.parts.map((p) => `${p.cases && p.cases.length < Object.keys(CASES).length ? `${p.cases.map((c) => CASES[c] ?? c).join(', ')} ` : ''}${p.sizes ? `N = ${p.sizes.map((n) => n.toLocaleString('en')).join(', ')}` : 'all N'} at ${p.date.slice(0, 16).replace('T', ' ')} UTC, ${p.runs} run${p.runs === 1 ? '' : 's'}${p.loadAverage ? `, load average ${p.loadAverage.map((x) => x.toFixed(1)).join(' / ')} at the start` : ''}${p.seconds ? `, ${Math.round(p.seconds)} s` : ''}`).join('; ')}; ms of script per frame, median over runs of each run's median:`
+      : `${m.browser}, headless, ${m.date.slice(0, 16).replace('T', ' ')} UTC, ${m.runs} run${m.runs === 1 ? '' : 's'}${m.quick ? ' (--quick)' : ''} of ${m.rounds} rounds${m.loadAverage ? `, load average ${m.loadAverage.map((x) => x.toFixed(1)).join(' / ')} (1 / 5 / 15 min) at the start` : ''}${m.seconds ? `, ${Math.round(m.seconds)} s` : ''}; ms of script per frame, median over runs of each run's median:`,
     '',
     '| case | N | Kinema (runs: min–max) | GSAP | anime.js | Motion | fastest peer / Kinema, median (min–max over runs) |',
     '| --- | ---: | ---: | ---: | ---: | ---: | ---: |',

@@ -20,10 +20,13 @@
  * browser session and report the spread of the medians across runs), `--soak` (Kinema only: 10^6
  * frames of each case at N = 10^3, the heap after a forced GC every 10^5 frames, and its slope),
  * `--cases a,b`, `--libs a,b`, `--sizes 1000,10000`, `--profile` (a CPU profile of one more round of
- * each timed workload, in `bench/.out/profiles/`, and its top functions by self time).
+ * each timed workload, in `bench/.out/profiles/`, and its top functions by self time), `--update`
+ * (keep the rows of `bench/browser-results.json` for the cases and sizes not measured now, and
+ * record each part's date and load in `meta.parts`: a long run at large N and a later one at small
+ * N make one table).
  */
 import { createServer, type Server } from 'node:http';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { build } from 'esbuild';
@@ -58,6 +61,7 @@ const quick = flag('--quick');
 const soak = flag('--soak');
 const profile = flag('--profile');
 const runs = Number(arg('--runs') ?? 1);
+const update = flag('--update');
 const CASES: CaseName[] = (arg('--cases')?.split(',') as CaseName[] | undefined) ?? ['object3d', 'instanced', 'points', 'colors'];
 const LIBS: Lib[] = (arg('--libs')?.split(',') as Lib[] | undefined) ?? ['kinema', 'gsap', 'anime', 'motion'];
 const SIZES: number[] = arg('--sizes')?.split(',').map(Number) ?? [1_000, 10_000, 100_000];
@@ -234,29 +238,35 @@ interface Ratio {
   readonly kinemaRuns: readonly number[];
 }
 
+const CASE_ORDER: readonly CaseName[] = ['object3d', 'instanced', 'points', 'colors'];
+
+/** Each (case, N) of `rows` with the ratio of its fastest peer to Kinema in each of its runs. */
 function ratios(rows: readonly Row[]): Ratio[] {
   const outRows: Ratio[] = [];
-  for (const kind of CASES) {
-    for (const n of SIZES) {
-      const per: number[] = [];
-      const kin: number[] = [];
-      let fastest: Lib | null = null;
-      let peerMs: number | null = null;
-      for (let r = 0; r < runs; r++) {
-        const mine = rows.filter((x) => x.run === r && x.case === kind && x.n === n);
-        const k = mine.find((x) => x.lib === 'kinema')?.perFrameMs?.median;
-        const peers = mine.filter((x) => x.lib !== 'kinema' && x.perFrameMs !== null).sort((a, b) => (a.perFrameMs as Stats).median - (b.perFrameMs as Stats).median);
-        const best = peers[0];
-        if (k === undefined) continue;
-        kin.push(k);
-        if (best) {
-          per.push((best.perFrameMs as Stats).median / k);
-          fastest = best.lib;
-          peerMs = (best.perFrameMs as Stats).median;
-        }
+  const pairs = [...new Set(rows.map((x) => `${x.case} ${x.n}`))]
+    .map((k) => k.split(' ') as [CaseName, string])
+    .map(([c, n]) => [c, Number(n)] as const)
+    .sort((a, b) => CASE_ORDER.indexOf(a[0]) - CASE_ORDER.indexOf(b[0]) || a[1] - b[1]);
+  for (const [kind, n] of pairs) {
+    const per: number[] = [];
+    const kin: number[] = [];
+    let fastest: Lib | null = null;
+    let peerMs: number | null = null;
+    const pairRows = rows.filter((x) => x.case === kind && x.n === n);
+    for (const r of [...new Set(pairRows.map((x) => x.run))].sort((a, b) => a - b)) {
+      const mine = pairRows.filter((x) => x.run === r);
+      const k = mine.find((x) => x.lib === 'kinema')?.perFrameMs?.median;
+      const peers = mine.filter((x) => x.lib !== 'kinema' && x.perFrameMs !== null).sort((a, b) => (a.perFrameMs as Stats).median - (b.perFrameMs as Stats).median);
+      const best = peers[0];
+      if (k === undefined) continue;
+      kin.push(k);
+      if (best) {
+        per.push((best.perFrameMs as Stats).median / k);
+        fastest = best.lib;
+        peerMs = (best.perFrameMs as Stats).median;
       }
-      outRows.push({ case: kind, n, kinemaMs: kin.length ? stats(kin).median : NaN, fastestPeer: fastest, peerMs, ratios: per, ratio: per.length ? stats(per) : null, kinemaRuns: kin });
     }
+    outRows.push({ case: kind, n, kinemaMs: kin.length ? stats(kin).median : NaN, fastestPeer: fastest, peerMs, ratios: per, ratio: per.length ? stats(per) : null, kinemaRuns: kin });
   }
   return outRows;
 }
@@ -350,9 +360,22 @@ async function main(): Promise<void> {
         process.stderr.write(`run ${r + 1} of ${runs}\n`);
         rows.push(...(await suite(page, r)));
       }
-      const rs = ratios(rows);
-      writeFileSync(`${root}bench/browser-results.json`, `${JSON.stringify({ meta: { ...meta, runs, seconds: (Date.now() - t0) / 1000, loadAverageAtEnd: loadavg() }, ratios: rs, rows }, null, 2)}\n`);
-      process.stdout.write(`${table(rows, rs)}\n`);
+      const file = `${root}bench/browser-results.json`;
+      const part = { date: meta.date, loadAverage: meta.loadAverage, loadAverageAtEnd: loadavg(), cases: CASES, sizes: SIZES, libs: LIBS, runs, seconds: (Date.now() - t0) / 1000 };
+      let all = rows;
+      let parts = [part];
+      if (update && existsSync(file)) {
+        const old = JSON.parse(readFileSync(file, 'utf8')) as { meta: { parts?: (typeof part)[] } & typeof part; rows: Row[] };
+        const measured = (x: Row): boolean => CASES.includes(x.case) && SIZES.includes(x.n);
+        all = [...old.rows.filter((x) => !measured(x)), ...rows];
+        // Parts that still have rows in the table (a part re-measured in full is dropped).
+        const legacy = { ...old.meta, cases: [...new Set(old.rows.map((x) => x.case))], sizes: [...new Set(old.rows.map((x) => x.n))] };
+        const oldParts = (old.meta.parts ?? [legacy]).filter((p) => (p.cases ?? CASE_ORDER).some((c) => (p.sizes ?? []).some((n) => all.some((x) => x.case === c && x.n === n && !rows.includes(x)))));
+        parts = [...oldParts, part];
+      }
+      const rs = ratios(all);
+      writeFileSync(file, `${JSON.stringify({ meta: { ...meta, runs, seconds: part.seconds, loadAverageAtEnd: part.loadAverageAtEnd, parts }, ratios: rs, rows: all }, null, 2)}\n`);
+      process.stdout.write(`${table(all, rs)}\n`);
     }
     if (errors.length) throw new Error(`bench:browser: the page reported errors:\n${errors.join('\n')}`);
   } finally {
