@@ -23,7 +23,9 @@
  * each timed workload, in `bench/.out/profiles/`, and its top functions by self time), `--update`
  * (keep the rows of `bench/browser-results.json` for the cases and sizes not measured now, and
  * record each part's date and load in `meta.parts`: a long run at large N and a later one at small
- * N make one table).
+ * N make one table), `--append` (as `--update`, but the rows of the cases and sizes measured now
+ * are kept too and the new runs numbered after them: runs at large N, which take many minutes each,
+ * can be made one at a time).
  */
 import { createServer, type Server } from 'node:http';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -61,7 +63,8 @@ const quick = flag('--quick');
 const soak = flag('--soak');
 const profile = flag('--profile');
 const runs = Number(arg('--runs') ?? 1);
-const update = flag('--update');
+const update = flag('--update') || flag('--append');
+const append = flag('--append');
 const CASES: CaseName[] = (arg('--cases')?.split(',') as CaseName[] | undefined) ?? ['object3d', 'instanced', 'points', 'colors'];
 const LIBS: Lib[] = (arg('--libs')?.split(',') as Lib[] | undefined) ?? ['kinema', 'gsap', 'anime', 'motion'];
 const SIZES: number[] = arg('--sizes')?.split(',').map(Number) ?? [1_000, 10_000, 100_000];
@@ -367,7 +370,10 @@ async function main(): Promise<void> {
       if (update && existsSync(file)) {
         const old = JSON.parse(readFileSync(file, 'utf8')) as { meta: { parts?: (typeof part)[] } & typeof part; rows: Row[] };
         const measured = (x: Row): boolean => CASES.includes(x.case) && SIZES.includes(x.n);
-        all = [...old.rows.filter((x) => !measured(x)), ...rows];
+        if (append) {
+          const next = (x: Row): number => 1 + Math.max(-1, ...old.rows.filter((o) => o.case === x.case && o.n === x.n).map((o) => o.run));
+          all = [...old.rows, ...rows.map((x) => ({ ...x, run: x.run + next(x) }))];
+        } else all = [...old.rows.filter((x) => !measured(x)), ...rows];
         // Parts that still have rows in the table (a part re-measured in full is dropped).
         const legacy = { ...old.meta, cases: [...new Set(old.rows.map((x) => x.case))], sizes: [...new Set(old.rows.map((x) => x.n))] };
         const oldParts = (old.meta.parts ?? [legacy]).filter((p) => (p.cases ?? CASE_ORDER).some((c) => (p.sizes ?? []).some((n) => all.some((x) => x.case === c && x.n === n && !rows.includes(x)))));
