@@ -436,8 +436,9 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
       } else if (u === 1) {
         wa = 0;
         wb = 1;
-      } else if ((flags & F_RENORM) === 0) {
-        // The acute case (θ ≤ π/2, so both angles lie in [0, π/2]): the sine inline.
+      } else if ((flags & F_RENORM) === 0 && u > 0 && u < 1) {
+        // The acute case (θ ≤ π/2) inside the interval, so both angles lie in [0, π/2]: the sine
+        // inline. An easing that overshoots (u outside [0, 1]) takes Math.sin.
         wa = sinQuarter(su * theta) / st;
         wb = sinQuarter(u * theta) / st;
       } else {

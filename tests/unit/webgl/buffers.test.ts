@@ -215,7 +215,7 @@ describe('bindInstanceMatrices', () => {
             // the ends of an acute slerp within one float32 ulp (plus 1e-14 of the scale for entries
             // that cancel to near 0): the inline sine differs from Math.sin by a few ulp of double.
             const form = linearForm(linear(it.shortest ? quatSlerpShortest : quatSlerp, it.q0, it.q1));
-            const exact = u === 0 || u === 1 || form?.kind !== 'slerp' || form.regime !== 'sine';
+            const exact = !(u > 0 && u < 1) || form?.kind !== 'slerp' || form.regime !== 'sine';
             const scale = Math.max(...it.s0.map(Math.abs), ...it.s1.map(Math.abs));
             return want.every((v, k) => (exact || k >= 12 ? Object.is(v, got[k]) : Math.abs(v - (got[k] as number)) <= ulp32(v) + 1e-14 * scale));
           });
@@ -253,6 +253,22 @@ describe('bindInstanceMatrices', () => {
     });
     expect(worst).toBeLessThanOrEqual(1);
     expect(differ).toBeLessThan(0.01 * 16 * n);
+  });
+
+  test('an easing that overshoots (u outside [0, 1]) takes Math.sin: bit for bit three.js\'s compose', () => {
+    fc.assert(
+      fc.property(unitQuat, unitQuat, fc.double({ min: 0.05, max: 0.95, noNaN: true }), (q0, q1, t) => {
+        const tl = createTimeline();
+        const m = mesh(2);
+        bindInstanceMatrices(tl, m, (i) => ({ quaternion: linear(quatSlerpShortest, q0, q1), ease: i === 0 ? easings.backIn : easings.backOut }));
+        tl.seek(t);
+        return [easings.backIn, easings.backOut].every((e, i) => {
+          const q = frames(linear(quatSlerpShortest, q0, q1), [e(t)]).at(0);
+          const want = threeMatrix([0, 0, 0], q, [1, 1, 1]);
+          return want.every((v, k) => Object.is(v, m.instanceMatrix.array[16 * i + k]));
+        });
+      }),
+    );
   });
 
   test('other streams (a curve, three.js quaternions, a mapped stream) agree to float32 rounding', () => {
