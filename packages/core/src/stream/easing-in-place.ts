@@ -53,3 +53,17 @@ export function withInPlace<E extends (t: number) => number>(easing: E, a: Easin
 export function easingInPlace(easing: (t: number) => number): EasingInPlace | undefined {
   return forms.get(easing);
 }
+
+/**
+ * {@link easingInPlace} of `easing`, or for a user's function a loop calling it (`U[i] =
+ * easing(U[i])`: the same values, but its number is boxed where V8 does not inline that call). For
+ * the library's per-frame loops, which then call every easing one way.
+ */
+export function inPlaceOf(easing: (t: number) => number): EasingInPlace {
+  return (
+    forms.get(easing) ??
+    ((U, n) => {
+      for (let i = 0; i < n; i++) U[i] = easing(U[i] as number);
+    })
+  );
+}

@@ -30,8 +30,9 @@
  * `steps`, `cubicBezierEasing`, `cssEasing`, `linearEasing`, `springEasing`): their in-place forms
  * (`easingInPlace`, looked up when a binding is added) map a scratch `Float64Array`, so no double
  * crosses the call and nothing is boxed whether or not V8 inlines the easing. A user's own easing
- * is called as `e(u)`: where V8 leaves that call out of line (a run loop or slot loop that sees
- * many different easings), each call boxes its number, 16 bytes per such binding and seek.
+ * is called as `e(u)` (from a small in-place wrapper, `inPlaceOf`): where V8 leaves that call out
+ * of line (it sees many different easings), each call boxes its number, 16 bytes per such binding
+ * and seek.
  * Use a library easing (a `cssEasing('cubic-bezier(…)')` or `linearEasing([…])` fits most curves)
  * where that matters.
  *
@@ -43,7 +44,7 @@
 import { MAX_SIZE, checkFinite, checkFunction, checkOptions, show } from '../errors.js';
 import type { DescribedSpec } from '../stream/described.js';
 import type { Easing } from '../stream/ease.js';
-import { easingInPlace, type EasingInPlace } from '../stream/easing-in-place.js';
+import { inPlaceOf, type EasingInPlace } from '../stream/easing-in-place.js';
 import { linearCoefficientsOf } from '../stream/fill.js';
 import { kernelOf, type Kernel } from '../stream/kernel.js';
 import { checkStream, type Fill, type Stream } from '../stream/stream.js';
@@ -132,7 +133,7 @@ export interface Timeline {
 type Target = Record<string, unknown>;
 
 /** The loop of a linear run (see the module notes): writes the `n` bindings of a run at time `t`. */
-type RunWriter = (t: number, n: number, R: Float64Array, T: Target[], E: (Easing | null)[], A: (EasingInPlace | null)[], U: Float64Array) => void;
+type RunWriter = (t: number, n: number, R: Float64Array, T: Target[], E: (EasingInPlace | null)[], U: Float64Array) => void;
 
 /**
  * Consecutive linear bindings with the same keys. A run without eased bindings uses the loop
@@ -157,9 +158,8 @@ interface LinearRun {
    */
   R: Float64Array;
   readonly T: Target[];
-  readonly E: (Easing | null)[];
-  /** The in-place forms of the library's easings in `E` (`null` for none or a user's), called with the scratch `U`. */
-  readonly A: (EasingInPlace | null)[];
+  /** The bindings' easings in their in-place forms (`inPlaceOf`; `null`: none), called on a scratch. */
+  readonly E: (EasingInPlace | null)[];
 }
 
 function grown(a: Float64Array, size: number): Float64Array {
@@ -230,28 +230,24 @@ function runWriter(keys: readonly string[], eased: boolean, signature: string): 
     });
     // The loop's source, without spaces (it ships in the bundle as a string, which no minifier
     // shrinks): per binding, u = clamp((t - start) * inverse duration, 0, 1), eased if the run is, then lerp.
-    // An eased binding calls its easing's in-place form on U (no double crosses the call), a
-    // user's easing directly.
-    const body = `"use strict";for(let i=0,r=0;i<n;i++,r+=${2 + 3 * w}){let u=(t-R[r])*R[r+1];u=u<=0?0:u>=1?1:u;${eased ? 'const a=A[i];if(a!==null){U[0]=u;a(U,1);u=U[0]}else{const e=E[i];if(e!==null)u=e(u)}' : ''}const o=T[i];if(u<0.5){${lo.join('')}}else{const s=1-u;${hi.join('')}}}`;
+    // An eased binding calls its easing's in-place form on U: no double crosses the call.
+    const body = `"use strict";for(let i=0,r=0;i<n;i++,r+=${2 + 3 * w}){let u=(t-R[r])*R[r+1];u=u<=0?0:u>=1?1:u;${eased ? 'const e=E[i];if(e){U[0]=u;e(U,1);u=U[0]}' : ''}const o=T[i];if(u<0.5){${lo.join('')}}else{const s=1-u;${hi.join('')}}}`;
     try {
-      write = new Function('t', 'n', 'R', 'T', 'E', 'A', 'U', body) as RunWriter;
+      write = new Function('t', 'n', 'R', 'T', 'E', 'U', body) as RunWriter;
       generated = true;
     } catch {
       generated = false;
     }
   }
-  write ??= (t, n, R, T, E, A, U) => {
+  write ??= (t, n, R, T, E, U) => {
     for (let i = 0, r = 0; i < n; i++, r += 2 + 3 * w) {
       let u = (t - (R[r] as number)) * (R[r + 1] as number);
       u = u <= 0 ? 0 : u >= 1 ? 1 : u;
-      const a = A[i] as EasingInPlace | null;
-      if (a !== null) {
+      const e = E[i] as EasingInPlace | null;
+      if (e !== null) {
         U[0] = u;
-        a(U, 1);
+        e(U, 1);
         u = U[0] as number;
-      } else {
-        const e = E[i] as Easing | null;
-        if (e !== null) u = e(u);
       }
       const o = T[i] as Target;
       for (let k = 0, c = r + 2; k < w; k++, c += 3) {
@@ -294,7 +290,7 @@ class Slot implements Binding {
   index: number;
   /** The named stores of a tuple binding's keys (`null`: keyed stores). */
   store: Store | null = null;
-  /** The in-place form of `ease` when the library built it (see `stream/easing-in-place.ts`). */
+  /** `ease` in its in-place form (`inPlaceOf`: the library's own, or a loop calling a user's). */
   readonly easeInPlace: EasingInPlace | null;
   readonly inv: number;
   readonly end: number;
@@ -313,7 +309,7 @@ class Slot implements Binding {
     index: number,
   ) {
     this.index = index;
-    this.easeInPlace = ease !== null ? (easingInPlace(ease) ?? null) : null;
+    this.easeInPlace = ease !== null ? inPlaceOf(ease) : null;
     this.inv = 1 / duration;
     this.end = start + duration;
   }
@@ -442,7 +438,7 @@ export function createTimeline(): Timeline {
     if (last !== undefined && last.linear && last.signature === signature) run = last;
     else {
       const w = slot.keys.length;
-      run = { linear: true, signature, write: runWriter(slot.keys, eased, `${eased ? 'e' : 'p'}${signature}`), eased, w, n: 0, R: new Float64Array(8 * (2 + 3 * w)), T: [], E: [], A: [] };
+      run = { linear: true, signature, write: runWriter(slot.keys, eased, `${eased ? 'e' : 'p'}${signature}`), eased, w, n: 0, R: new Float64Array(8 * (2 + 3 * w)), T: [], E: [] };
       plan.push(run);
     }
     if (eased && !run.eased) {
@@ -456,8 +452,7 @@ export function createTimeline(): Timeline {
     run.R[r + 1] = slot.inv;
     run.R.set(slot.linear, r + 2);
     run.T.push(slot.target);
-    run.E.push(slot.ease);
-    run.A.push(slot.easeInPlace);
+    run.E.push(slot.easeInPlace);
   }
 
   /** The plan of runs, rebuilt after a removal. */
@@ -491,7 +486,7 @@ export function createTimeline(): Timeline {
     checkFinite('Timeline.seek', 't', t);
     time[0] = t;
     for (const run of plan()) {
-      if (run.linear) run.write(t, run.n, run.R, run.T, run.E, run.A, one);
+      if (run.linear) run.write(t, run.n, run.R, run.T, run.E, one);
       else if (run.linear === false) writeSlots(run.slots, t);
       else run.group.seek(t);
     }
@@ -507,7 +502,7 @@ export function createTimeline(): Timeline {
         one[0] = u;
         s.easeInPlace(one, 1);
         u = one[0] as number;
-      } else if (s.ease !== null) u = s.ease(u);
+      }
       if (s.width === 0) {
         s.target[s.key] = s.point(u);
       } else if (s.kernel !== null) {
