@@ -69,6 +69,11 @@ describe('bundle sizes (min+gzip)', () => {
     expect(tween).not.toContain('sampleInto:');
   });
 
+  it('an un-eased tween brings no easing: only the registry of in-place forms the timeline asks', async () => {
+    const code = await text(CASES['a tween'].Kinema);
+    for (const absent of ['easings.', 'cubicBezierEasing', 'springEasing', 'input must be a number', 'steps(']) expect(code).not.toContain(absent);
+  });
+
   it('run on instantaneous brings no combinator', async () => {
     const code = await text(`import { baseWith, instantaneous, pointwise, run, withTime } from '@kinema/core';
       run(withTime(pointwise(() => () => {}), instantaneous), baseWith(4));`);
