@@ -1,12 +1,13 @@
 /**
  * Buffer bindings eased by the library's easings (called through their in-place forms) and by a
- * user's function: for every library easing with random parameters, instance matrices are bit for
- * bit what `setMatrixAt(compose(p, q, s))` writes for the streams at `e(u)`, and attribute items
+ * user's function: for every library easing with random parameters, instance matrices are what
+ * `setMatrixAt(compose(p, q, s))` writes for the streams at `e(u)` (bit for bit, but within one
+ * float32 ulp between the ends of an acute slerp, as buffers.ts states), and attribute items
  * (widths 1 to 4, closed forms and curves) are the streams' frames at `e(u)` as float32.
  */
 import fc from 'fast-check';
 import { describe, test } from 'vitest';
-import { bezier, createTimeline, frames, linear, quatSlerp, sampleInto, vec2Interp, vec3Interp, vec4Interp, numberInterp, type Easing, type Quat, type Vec3 } from '@kinema/core';
+import { bezier, createTimeline, frames, linear, linearForm, quatSlerp, sampleInto, vec2Interp, vec3Interp, vec4Interp, numberInterp, type Easing, type Quat, type Vec3 } from '@kinema/core';
 import { BoxGeometry, BufferAttribute, InstancedMesh, Matrix4, MeshBasicMaterial, Quaternion, Vector3 } from 'three';
 import { bindAttribute, bindInstanceMatrices } from '@kinema/webgl';
 import { unitQuat, vec3 } from '../arbitraries.js';
@@ -29,6 +30,12 @@ function options(it: Timing): { start: number; duration: number; ease?: Easing }
   return { start: it.start, duration: it.duration, ease: it.user ? (t: number) => e(t) : e };
 }
 
+/** The spacing of float32 numbers at |v| (the smallest normal spacing at 0). */
+function ulp32(v: number): number {
+  const a = Math.abs(Math.fround(v));
+  return a < 2 ** -126 ? 2 ** -149 : 2 ** (Math.floor(Math.log2(a)) - 23);
+}
+
 function threeMatrix(p: Vec3, q: Quat, s: Vec3): Float32Array {
   const m = new InstancedMesh(new BoxGeometry(), new MeshBasicMaterial(), 1);
   m.setMatrixAt(0, new Matrix4().compose(new Vector3(...p), new Quaternion(q[1], q[2], q[3], q[0]), new Vector3(...s)));
@@ -39,17 +46,10 @@ function threeMatrix(p: Vec3, q: Quat, s: Vec3): Float32Array {
 const sane = (items: readonly Timing[], t: number): boolean => items.every((it) => Math.abs(uAt(t, it)) <= 2 ** 52);
 
 describe('eased buffer bindings write the streams at e(u)', () => {
-  test('instance matrices (closed forms and a curve position): bit for bit what setMatrixAt writes', () => {
+  test("instance matrices (closed forms and a curve position): what setMatrixAt writes, within a float32 ulp only between the ends of an acute slerp", () => {
     fc.assert(
       fc.property(fc.array(fc.record({ timing, p0: vec3, p1: vec3, q0: unitQuat, q1: unitQuat, s0: vec3, s1: vec3, curve: fc.boolean() }), { minLength: 1, maxLength: 6 }), time, (items, t) => {
         fc.pre(sane(items.map((it) => it.timing), t));
-        // Known, and not about easing: at a tiny nonzero base value (|u| below about 1e-290, e.g.
-        // t = 5e-324 with start 0, no easing) the closed-form slerp of the instance loop and core's
-        // quatSlerp kernel can differ in a float32 bit (seed -995612941); left out here.
-        // Also left out: an overshooting easing's u outside [0, 1], where the instance loop's slerp
-        // and core's quatSlerp frames have been seen to differ (e.g. cssEasing('linear(1, -1 20%, 2)')
-        // between quaternions [0, 1, 0, 0] and [-1, 0, 0, 0]); the attribute test below covers it.
-        fc.pre(items.every((it) => { const u = uAt(t, it.timing); return u === 0 || (u >= 1e-200 && u <= 1); }));
         const tl = createTimeline();
         const m = new InstancedMesh(new BoxGeometry(), new MeshBasicMaterial(), items.length);
         const position = items.map((it) => (it.curve ? bezier(vec3Interp, it.p0, it.p1, it.p0, it.p1) : linear(vec3Interp, it.p0, it.p1)));
@@ -67,7 +67,13 @@ describe('eased buffer bindings write the streams at e(u)', () => {
           const s = frames(linear(vec3Interp, it.s0, it.s1), [u]).at(0);
           const want = threeMatrix(p, q, s);
           const got = m.instanceMatrix.array.slice(16 * i, 16 * i + 16);
-          return want.every((v, k) => Object.is(v, got[k]));
+          // Bit for bit, except between the ends of an acute slerp, where the loop takes its sine
+          // inline (within 8 ulp of Math.sin): there within one float32 ulp, plus 1e-14 of the
+          // scale for entries that cancel to near 0 (buffers.ts's law).
+          const form = linearForm(linear(quatSlerp, it.q0, it.q1));
+          const inline = u > 0 && u < 1 && form?.kind === 'slerp' && form.regime === 'sine';
+          const scale = Math.max(...it.s0.map(Math.abs), ...it.s1.map(Math.abs));
+          return want.every((v, k) => (inline && k < 12 ? Math.abs(v - (got[k] as number)) <= ulp32(v) + 1e-14 * scale : Object.is(v, got[k])));
         });
       }),
       { numRuns: 150 },
