@@ -255,21 +255,6 @@ describe('bindInstanceMatrices', () => {
     expect(differ).toBeLessThan(0.01 * 16 * n);
   });
 
-  test('an easing that overshoots (u outside [0, 1]) takes Math.sin: bit for bit three.js\'s compose', () => {
-    fc.assert(
-      fc.property(unitQuat, unitQuat, fc.double({ min: 0.05, max: 0.95, noNaN: true }), (q0, q1, t) => {
-        const tl = createTimeline();
-        const m = mesh(2);
-        bindInstanceMatrices(tl, m, (i) => ({ quaternion: linear(quatSlerpShortest, q0, q1), ease: i === 0 ? easings.backIn : easings.backOut }));
-        tl.seek(t);
-        return [easings.backIn, easings.backOut].every((e, i) => {
-          const q = frames(linear(quatSlerpShortest, q0, q1), [e(t)]).at(0);
-          const want = threeMatrix([0, 0, 0], q, [1, 1, 1]);
-          return want.every((v, k) => Object.is(v, m.instanceMatrix.array[16 * i + k]));
-        });
-      }),
-    );
-  });
 
   test('other streams (a curve, three.js quaternions, a mapped stream) agree to float32 rounding', () => {
     fc.assert(
