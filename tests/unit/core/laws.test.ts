@@ -162,8 +162,10 @@ describe.each(dicts)('dictionary laws: $name', (c) => {
           const target = c.name === 'quatSlerpShortest' && d < 0 ? q.map((v) => -v) : q;
           // Exact on the sine formula; within the guard's reach (sin θ < 1e-9: the normalised lerp
           // and the antipodal great circle, which ends at -p) when the inputs are (anti)parallel.
+          // The guard's end is ±p, and ends whose dot product rounds to ±1 can still be up to
+          // sqrt(2 · 2^-53) ≈ 1.5e-8 apart (seed -900242644: p 1.0e-8 from -q, dot exactly -1).
           if (Math.abs(d) < 0.999) expect(same(at1, target)).toBe(true);
-          else expect(near(at1, target, 1e-8)).toBe(true);
+          else expect(near(at1, target, 2e-8)).toBe(true);
         }
       }),
       RUNS,
