@@ -132,12 +132,17 @@ describe('products', () => {
     let sum = 0;
     // Warm up (compilation allocates), then measure.
     for (let i = 0; i < 20_000; i++) sum += step(out, i / 20_000).pos[0];
-    const before = getHeapStatistics().used_heap_size;
-    for (let i = 0; i < N; i++) sum += step(out, i / N).q[1];
-    const after = getHeapStatistics().used_heap_size;
     // A fresh { pos, q, c } per call would be about 10^6 × (3 arrays + 1 object) ≈ 200 MB; a
     // young-generation scavenge could hide some, so the bound is generous but far below that.
-    expect(after - before).toBeLessThan(4_000_000);
+    // Up to three windows: on a loaded machine the optimised code can arrive during the first (the
+    // interpreter boxes numbers); a path that allocates per call grows the heap in every window.
+    let least = Infinity;
+    for (let w = 0; w < 3 && !(least < 4_000_000); w++) {
+      const before = getHeapStatistics().used_heap_size;
+      for (let i = 0; i < N; i++) sum += step(out, i / N).q[1];
+      least = Math.min(least, getHeapStatistics().used_heap_size - before);
+    }
+    expect(least).toBeLessThan(4_000_000);
     expect(Number.isFinite(sum)).toBe(true);
     expect(out).toEqual(S.interp((N - 1) / N, a, b));
   });
