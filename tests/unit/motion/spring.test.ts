@@ -119,6 +119,16 @@ describe('spring over a vector space', () => {
       { numRuns: 100 },
     );
   });
+
+  it('a start whose distance to the target rounds to 0 lasts 0 s and is on the target for u > 0, in sample and sampleInto alike (seed 1416963954)', () => {
+    const s = spring(numberInterp, 5e-324, 0, { stiffness: 1, mass: 1, damping: 2 });
+    expect(s.duration).toBe(0);
+    const base = [0, 0.25, 0.5, 1];
+    expect(sample(s, base)).toEqual([5e-324, 0, 0, 0]);
+    const out = new Float64Array(base.length);
+    sampleInto(s, base, out);
+    expect(Array.from(out)).toEqual([5e-324, 0, 0, 0]);
+  });
 });
 
 describe('spring over the vecN dictionaries', () => {

@@ -524,7 +524,9 @@ function motionOf<A>(S: Space<A>, pieces: readonly Piece<A>[]): Spring<A> {
     const p = pieceAt(t);
     return p.velocity(t - p.t0, c);
   };
-  const point = (u: number): A => (u <= 0 ? first.a : u >= 1 ? last.b : valueAt(u * D));
+  // A motion of duration 0 (at rest, or a start so close to the target that its norm rounds to 0)
+  // is on its target for every u > 0, as the kernel below writes it.
+  const point = (u: number): A => (u <= 0 ? first.a : u >= 1 || D === 0 ? last.b : valueAt(u * D));
   const extras: { fill?: Fill; width?: number } = {};
   if (componentwise(S)) {
     const flat = (S as unknown as { flat: FlatLayout<A> }).flat;
