@@ -177,6 +177,45 @@ const U = /* @__PURE__ */ new Float64Array(1);
  * (`easingInPlace`), so no double crosses the call and nothing is boxed when V8 does not inline it.
  */
 const EU = /* @__PURE__ */ new Float64Array(1);
+
+/**
+ * Settled states of a group's items, as a timeline's (see `@kinema/core`'s timeline notes): what
+ * an item last wrote (`SETTLED_START`: u = 0, `SETTLED_END`: u = 1, `MOVING`: other or nothing
+ * yet), or'ed with `SHARED` when another group writes the same elements (then never skipped).
+ */
+const SETTLED_START = 0;
+const SETTLED_END = 1;
+const MOVING = 2;
+const SHARED = 4;
+
+/**
+ * The element ranges bound by each live group, per written array: groups whose ranges overlap are
+ * SHARED. Held weakly (a dropped timeline's groups leave the list at the next bind).
+ */
+const writers = /* @__PURE__ */ new WeakMap<object, { readonly from: number; readonly to: number; readonly states: WeakRef<Uint8Array> }[]>();
+
+/**
+ * The settled states of `n` items of a group writing elements `[from, to)` of `array`, marked
+ * SHARED (for good) when another live group writes any of those elements.
+ */
+function statesOf(array: object, from: number, to: number, n: number): Uint8Array {
+  const S = new Uint8Array(n).fill(MOVING);
+  const live = (writers.get(array) ?? []).filter((other) => other.states.deref() !== undefined);
+  for (const other of live) {
+    const T = other.states.deref();
+    if (T === undefined || !(other.from < to && from < other.to)) continue;
+    for (let j = 0; j < T.length; j++) T[j] = (T[j] as number) | SHARED;
+    S.fill(MOVING | SHARED);
+  }
+  if (to > from) live.push({ from, to, states: new WeakRef(S) });
+  writers.set(array, live);
+  return S;
+}
+
+/** Makes every item of `S` write at the next seek (keeping SHARED). */
+function invalidateStates(S: Uint8Array): void {
+  for (let j = 0; j < S.length; j++) S[j] = MOVING | ((S[j] as number) & SHARED);
+}
 const oneBase: number[] = [0];
 
 /** {@link ArrayWritable} as called here (three.js's `toArray` writes any array-like). */
@@ -237,7 +276,7 @@ const XYZW = [0, 1, 2, 3] as const;
 // Instance matrices
 
 /** Numbers per instance in the seek loop's record (see `bindInstanceMatrices`). */
-const R_STRIDE = 24;
+const R_STRIDE = 22;
 /** Flags of an instance: an easing, quatSlerp's renormalised (obtuse) case, a channel without a closed form. */
 const F_EASED = 1;
 const F_RENORM = 2;
@@ -248,7 +287,10 @@ const F_GENERIC = 4;
  * rotation and a scale stream, each optional, and the instance's timing) and attaches the group
  * to `timeline`: each `timeline.seek(t)` composes the 4×4 matrices straight into
  * `mesh.instanceMatrix.array` (column-major, 16 numbers per instance, as `Matrix4.compose`) and
- * sets `mesh.instanceMatrix.needsUpdate`. A missing stream holds the instance's position,
+ * sets `mesh.instanceMatrix.needsUpdate` when it wrote any. An instance that is settled (before
+ * its start or past its end) and was so at the group's previous seek is not rewritten, as the
+ * timeline's own bindings (see `Timeline.invalidate` after writing its matrices yourself); groups
+ * whose instances overlap on one mesh are always written. A missing stream holds the instance's position,
  * rotation or scale at bind time (`getMatrixAt` + `decompose`). Returns the group's binding
  * (`timeline.remove(binding)` detaches it).
  *
@@ -288,6 +330,7 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
   // F holds the rare cases per instance (renormalised slerp, an easing, a stream without a closed
   // form), so the common instance costs one test of F.
   const R = new Float64Array(R_STRIDE * N);
+  const TI = new Float64Array(2 * N);
   const F = new Uint8Array(N);
   const E: (Easing | null)[] = new Array<Easing | null>(N).fill(null);
   // The in-place forms of the library's easings (`easingInPlace`, called on `EU`); `null` for a user's easing.
@@ -306,8 +349,8 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
     const mi = mo as InstanceMotion;
     const timing = timingOf(fn, i, mi);
     const r = R_STRIDE * j;
-    R[r] = timing.start;
-    R[r + 1] = timing.inv;
+    TI[2 * j] = timing.start;
+    TI[2 * j + 1] = timing.inv;
     E[j] = timing.ease;
     A[j] = timing.ease !== null ? (easingInPlace(timing.ease) ?? null) : null;
     let flags = timing.ease !== null ? F_EASED : 0;
@@ -340,11 +383,11 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
       }
       return channelOf(stream as Stream<unknown>, point, 3, XYZ);
     };
-    const gp = vec('position', r + 2, p0);
-    const gs = vec('scale', r + 8, s0);
+    const gp = vec('position', r, p0);
+    const gs = vec('scale', r + 6, s0);
     let gq: Channel | null = null;
     const qs = mi.quaternion;
-    const o = r + 14;
+    const o = r + 12;
     if (qs === undefined) {
       // Held: both ends are the held value and theta = 0 marks it (the seek loop takes weights (1, 0)).
       R[o] = R[o + 4] = q0.x;
@@ -387,13 +430,27 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
   const touch = touchOf(attribute, 16 * first, 16 * count, 16 * mesh.count);
   const tmp = new Float64Array(4);
   const offset = 16 * first;
+  const S = statesOf(array, offset, offset + 16 * N, N);
 
   const seek = (t: number): void => {
     const M = array;
+    let wrote = false;
     for (let j = 0, r = 0, k = offset; j < N; j++, r += R_STRIDE, k += 16) {
+      let u = (t - (TI[2 * j] as number)) * (TI[2 * j + 1] as number);
+      // Settled (u clamped to 0 or 1) and written so at the last seek: the matrix is already there.
+      let c = MOVING;
+      if (u <= 0) {
+        u = 0;
+        c = SETTLED_START;
+      } else if (u >= 1) {
+        u = 1;
+        c = SETTLED_END;
+      }
+      const p = S[j] as number;
+      if (c < MOVING && p === c) continue;
+      S[j] = c | (p & SHARED);
+      wrote = true;
       const flags = F[j] as number;
-      let u = (t - (R[r] as number)) * (R[r + 1] as number);
-      u = u <= 0 ? 0 : u >= 1 ? 1 : u;
       if ((flags & F_EASED) !== 0) {
         const a = A[j] as EasingInPlace | null;
         if (a !== null) {
@@ -403,12 +460,12 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
         } else u = (E[j] as Easing)(u);
       }
       const su = 1 - u;
-      const ax = R[r + 2] as number, bx = R[r + 3] as number;
-      const ay = R[r + 4] as number, by = R[r + 5] as number;
-      const az = R[r + 6] as number, bz = R[r + 7] as number;
-      const fx = R[r + 8] as number, gx = R[r + 9] as number;
-      const fy = R[r + 10] as number, gy = R[r + 11] as number;
-      const fz = R[r + 12] as number, gz = R[r + 13] as number;
+      const ax = R[r] as number, bx = R[r + 1] as number;
+      const ay = R[r + 2] as number, by = R[r + 3] as number;
+      const az = R[r + 4] as number, bz = R[r + 5] as number;
+      const fx = R[r + 6] as number, gx = R[r + 7] as number;
+      const fy = R[r + 8] as number, gy = R[r + 9] as number;
+      const fz = R[r + 10] as number, gz = R[r + 11] as number;
       let px: number, py: number, pz: number, sx: number, sy: number, sz: number;
       if (u < 0.5) {
         px = ax + (bx - ax) * u;
@@ -425,8 +482,8 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
         sy = gy - (gy - fy) * su;
         sz = gz - (gz - fz) * su;
       }
-      const theta = R[r + 22] as number;
-      const st = R[r + 23] as number;
+      const theta = R[r + 20] as number;
+      const st = R[r + 21] as number;
       // At u = 0 and u = 1 (an instance before its start or after its end) the sine weights are
       // exactly (1, 0) and (0, 1): sin θ / sin θ is 1 and sin 0 is 0, so no sine is taken.
       let wa: number, wb: number;
@@ -439,16 +496,17 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
       } else if ((flags & F_RENORM) === 0 && u > 0 && u < 1) {
         // The acute case (θ ≤ π/2) inside the interval, so both angles lie in [0, π/2]: the sine
         // inline. An easing that overshoots (u outside [0, 1]) takes Math.sin.
-        wa = sinQuarter(su * theta) / st;
-        wb = sinQuarter(u * theta) / st;
+        const is = 1 / st;
+        wa = sinQuarter(su * theta) * is;
+        wb = sinQuarter(u * theta) * is;
       } else {
         wa = Math.sin(su * theta) / st;
         wb = Math.sin(u * theta) / st;
       }
-      let x = wa * (R[r + 14] as number) + wb * (R[r + 18] as number);
-      let y = wa * (R[r + 15] as number) + wb * (R[r + 19] as number);
-      let z = wa * (R[r + 16] as number) + wb * (R[r + 20] as number);
-      let w = wa * (R[r + 17] as number) + wb * (R[r + 21] as number);
+      let x = wa * (R[r + 12] as number) + wb * (R[r + 16] as number);
+      let y = wa * (R[r + 13] as number) + wb * (R[r + 17] as number);
+      let z = wa * (R[r + 14] as number) + wb * (R[r + 18] as number);
+      let w = wa * (R[r + 15] as number) + wb * (R[r + 19] as number);
       if (flags > F_EASED) {
         if ((flags & F_RENORM) !== 0 && u !== 0 && u !== 1) {
           // quatSlerp's obtuse case: its `qnormalize` (a division per component, as core's kernel).
@@ -506,13 +564,13 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
       M[k + 14] = pz;
       M[k + 15] = 1;
     }
-    touch();
+    if (wrote) touch();
   };
-  return timeline.attach(groupOf(seek, N === 0 ? 0 : start, N === 0 ? 0 : end, ['instanceMatrix']));
+  return timeline.attach(groupOf(seek, () => invalidateStates(S), N === 0 ? 0 : start, N === 0 ? 0 : end, ['instanceMatrix']));
 }
 
-function groupOf(seek: (t: number) => void, start: number, end: number, keys: readonly string[]): TimelineGroup {
-  return { seek, start, end, keys };
+function groupOf(seek: (t: number) => void, invalidate: () => void, start: number, end: number, keys: readonly string[]): TimelineGroup {
+  return { seek, invalidate, start, end, keys };
 }
 
 /**
@@ -550,7 +608,8 @@ function touchOf(attribute: BufferAttribute | InterleavedBufferAttribute, offset
  * `itemSize` numbers per frame, or of numbers when `itemSize` is 1, and the item's timing) and
  * attaches the group to `timeline`: each `timeline.seek(t)` writes item `i`'s value at
  * `array[i * itemSize + k]` (an interleaved attribute: at its stride and offset) and sets
- * `needsUpdate` (on the interleaved buffer for an interleaved attribute). Colours: a
+ * `needsUpdate` (on the interleaved buffer for an interleaved attribute) when it wrote any. Settled
+ * items already written so are skipped, as in {@link bindInstanceMatrices}. Colours: a
  * `colorInterp` stream writes working-space `[r, g, b]` (three.js's colour-attribute layout).
  * Returns the group's binding (`timeline.remove(binding)` detaches it).
  *
@@ -583,7 +642,7 @@ export function bindAttribute(timeline: Timeline, attribute: BufferAttribute | I
   const stride = interleaved ? (a.data as InterleavedBufferAttribute['data']).stride : w;
   const base = interleaved ? (a.offset as number) : 0;
   const N = count;
-  const S = new Float64Array(N);
+  const T0 = new Float64Array(N);
   const I = new Float64Array(N);
   const E: (Easing | null)[] = new Array<Easing | null>(N).fill(null);
   const A: (EasingInPlace | null)[] = new Array<EasingInPlace | null>(N).fill(null);
@@ -600,7 +659,7 @@ export function bindAttribute(timeline: Timeline, attribute: BufferAttribute | I
     if (typeof mo !== 'object' || mo === null) throw new TypeError(`${fn}: item(${i}) must be an object { stream, start?, duration?, ease? }, got ${show(mo)}`);
     const mi = mo as ItemMotion;
     const timing = timingOf(fn, i, mi);
-    S[j] = timing.start;
+    T0[j] = timing.start;
     I[j] = timing.inv;
     E[j] = timing.ease;
     if (timing.ease !== null) {
@@ -623,6 +682,8 @@ export function bindAttribute(timeline: Timeline, attribute: BufferAttribute | I
   }
   const touch = touchOf(attribute, interleaved ? 0 : first * w, interleaved ? (a.data as InterleavedBufferAttribute['data']).array.length : count * w, interleaved ? (a.data as InterleavedBufferAttribute['data']).array.length : total * w);
   const tmp = new Float64Array(w);
+  const from = base + first * stride;
+  const S = statesOf(array, from, from + (N === 0 ? 0 : (N - 1) * stride + w), N);
   const writeGeneric = (j: number, o: number): void => {
     (G[j] as Channel)(tmp);
     for (let k = 0; k < w; k++) array[o + k] = tmp[k] as number;
@@ -631,9 +692,21 @@ export function bindAttribute(timeline: Timeline, attribute: BufferAttribute | I
   let seek: (t: number) => void;
   if (w === 3) {
     seek = (t) => {
+      let wrote = false;
       for (let j = 0, o = base + first * stride; j < N; j++, o += stride) {
-        let u = (t - (S[j] as number)) * (I[j] as number);
-        u = u <= 0 ? 0 : u >= 1 ? 1 : u;
+        let u = (t - (T0[j] as number)) * (I[j] as number);
+        let state = MOVING;
+        if (u <= 0) {
+          u = 0;
+          state = SETTLED_START;
+        } else if (u >= 1) {
+          u = 1;
+          state = SETTLED_END;
+        }
+        const p = S[j] as number;
+        if (state < MOVING && p === state) continue;
+        S[j] = state | (p & SHARED);
+        wrote = true;
         if (eased) {
           const a = A[j] as EasingInPlace | null;
           if (a !== null) {
@@ -662,13 +735,25 @@ export function bindAttribute(timeline: Timeline, attribute: BufferAttribute | I
           array[o + 2] = (C[c + 7] as number) - (C[c + 8] as number) * s;
         }
       }
-      touch();
+      if (wrote) touch();
     };
   } else {
     seek = (t) => {
+      let wrote = false;
       for (let j = 0, o = base + first * stride; j < N; j++, o += stride) {
-        let u = (t - (S[j] as number)) * (I[j] as number);
-        u = u <= 0 ? 0 : u >= 1 ? 1 : u;
+        let u = (t - (T0[j] as number)) * (I[j] as number);
+        let state = MOVING;
+        if (u <= 0) {
+          u = 0;
+          state = SETTLED_START;
+        } else if (u >= 1) {
+          u = 1;
+          state = SETTLED_END;
+        }
+        const p = S[j] as number;
+        if (state < MOVING && p === state) continue;
+        S[j] = state | (p & SHARED);
+        wrote = true;
         if (eased) {
           const a = A[j] as EasingInPlace | null;
           if (a !== null) {
@@ -690,10 +775,10 @@ export function bindAttribute(timeline: Timeline, attribute: BufferAttribute | I
           array[o + k] = u < 0.5 ? (C[c] as number) + (C[c + 2] as number) * u : (C[c + 1] as number) - (C[c + 2] as number) * s;
         }
       }
-      touch();
+      if (wrote) touch();
     };
   }
-  return timeline.attach(groupOf(seek, N === 0 ? 0 : start, N === 0 ? 0 : end, [interleaved ? 'data' : 'array']));
+  return timeline.attach(groupOf(seek, () => invalidateStates(S), N === 0 ? 0 : start, N === 0 ? 0 : end, [interleaved ? 'data' : 'array']));
 }
 
 // ---------------------------------------------------------------------------------------------

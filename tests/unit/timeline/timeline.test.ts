@@ -95,6 +95,93 @@ describe('seek writes the stream values at the tween time', () => {
   });
 });
 
+describe('settled bindings are not rewritten', () => {
+  /** A target that counts the writes to x (a setter works with the generated named stores). */
+  const counter = () => {
+    const o = { writes: 0, value: NaN };
+    Object.defineProperty(o, 'x', {
+      set(v: number) {
+        o.writes++;
+        o.value = v;
+      },
+      get() {
+        return o.value;
+      },
+    });
+    return o as typeof o & { x: number };
+  };
+
+  test.each([
+    ['a linear run', () => linear(numberInterp, 0, 10)],
+    ['bindings written one by one', () => map(linear(numberInterp, 0, 1), (v: number) => v * 10)],
+  ])('%s: written once per settled state, again when moving or invalidated', (_, make) => {
+    const tl = createTimeline();
+    const os = Array.from({ length: 50 }, () => counter());
+    os.forEach((o, i) => tl.add(make(), o, 'x', { start: i * 0.01, duration: 1 }));
+    tl.seek(-1);
+    expect(os.map((o) => [o.writes, o.x])).toEqual(os.map(() => [1, 0]));
+    tl.seek(-0.5); // still before every start
+    expect(os.every((o) => o.writes === 1)).toBe(true);
+    tl.seek(5);
+    tl.seek(6); // past every end: the second seek writes nothing
+    expect(os.map((o) => [o.writes, o.x])).toEqual(os.map(() => [2, 10]));
+    tl.seek(0.5); // moving (i < 50 starts by 0.49): every one written
+    expect(os.every((o) => o.writes === 3)).toBe(true);
+    tl.seek(0.5); // moving bindings are written on every seek
+    expect(os.every((o) => o.writes === 4)).toBe(true);
+    os[7]!.value = 99; // a write from outside the timeline
+    tl.seek(9);
+    tl.seek(9);
+    expect(os.every((o) => o.writes === 5)).toBe(true);
+    os[7]!.value = 99;
+    tl.seek(9);
+    expect(os[7]!.x).toBe(99);
+    tl.invalidate();
+    tl.seek(9);
+    expect(os.map((o) => [o.writes, o.x])).toEqual(os.map(() => [6, 10]));
+  });
+
+  test('bindings of one timeline that share a key on a target are always written, so the later one wins as before', () => {
+    const tl = createTimeline();
+    const o = { x: NaN, y: NaN, z: NaN };
+    tl.add(linear(numberInterp, 0, 1), o, 'x', { start: 0, duration: 1 });
+    tl.add(linear(vec3Interp, [5, 6, 7], [8, 9, 10]), o, ['x', 'y', 'z'], { start: 2, duration: 1 });
+    const other = { x: NaN };
+    tl.add(linear(numberInterp, 0, 1), other, 'x', { start: 0, duration: 1 });
+    for (const t of [0.5, 0.6, 5, 5, 0.5, -1, -1]) {
+      o.x = NaN; // scribbled, yet rewritten: o's bindings share x
+      tl.seek(t);
+      expect(o.x).toBe(5 + 3 * u(t, 2, 1)); // the later binding, settled or not
+      expect(other.x).toBe(u(t, 0, 1)); // alone on its key: skipped when settled, still right
+    }
+    other.x = NaN;
+    tl.seek(-1); // settled at its start since the last seek: not rewritten
+    expect(other.x).toBe(NaN);
+    o.x = NaN;
+    tl.seek(-1);
+    expect(o.x).toBe(5);
+  });
+
+  test('after a removal the next seek writes every binding; a re-added key shares with the bound ones only', () => {
+    const tl = createTimeline();
+    const o = { x: NaN };
+    const a = tl.add(linear(numberInterp, 0, 1), o, 'x', { duration: 1 });
+    const b = tl.add(linear(numberInterp, 5, 6), o, 'x', { start: 2, duration: 1 });
+    tl.remove(b);
+    tl.seek(9);
+    expect(o.x).toBe(1);
+    o.x = 42;
+    tl.seek(9);
+    expect(o.x).toBe(42); // a alone on x again: settled, not rewritten
+    tl.add(linear(numberInterp, 7, 8), o, 'x', { start: 3, duration: 1 });
+    for (const t of [9, 9, 0.5, 0.5]) {
+      tl.seek(t);
+      expect(o.x).toBe(7 + u(t, 3, 1)); // the new one shares x with a: both written, the later wins
+    }
+    expect(tl.remove(a)).toBe(true);
+  });
+});
+
 describe('remove and clear', () => {
   test('a removed binding is never written again; the others keep working', () => {
     const tl = createTimeline();
@@ -175,7 +262,8 @@ describe('runs of linear bindings', () => {
         fc.array(binding, { minLength: 1, maxLength: 30 }),
         fc.array(fc.nat(29), { maxLength: 6 }),
         fc.array(fc.double({ min: -1, max: 7, noNaN: true }), { minLength: 1, maxLength: 5 }),
-        (bs, removals, times) => {
+        fc.array(fc.boolean(), { minLength: 5, maxLength: 5 }),
+        (bs, removals, times, scribbles) => {
           const tl = createTimeline();
           const objs = [0, 1, 2, 3].map(() => ({ x: NaN, y: NaN, z: NaN }) as Record<string, number>);
           const handles = bs.map((b) => {
@@ -188,14 +276,21 @@ describe('runs of linear bindings', () => {
           tl.seek(times[0]!); // builds the plan before the removals
           const kept = bs.filter((_, i) => !removals.includes(i));
           for (const i of new Set(removals)) if (i < handles.length) tl.remove(handles[i]!);
-          return times.every((t) => {
-            for (const o of objs) o['x'] = o['y'] = o['z'] = NaN;
+          return times.every((t, q) => {
+            // Settled bindings are not rewritten, so the targets keep what the last seek wrote;
+            // after a write from outside, invalidate() makes the next seek write everything.
+            if (scribbles[q]) {
+              for (const o of objs) o['x'] = o['y'] = o['z'] = NaN;
+              tl.invalidate();
+            }
             tl.seek(t);
             const want = reference(kept, t);
             return objs.every((o, j) =>
               (['x', 'y', 'z'] as const).every((k) => {
                 const got = o[k]!;
                 const w = want[j]![k]!;
+                // A key no kept binding writes holds what a removed one last wrote, until a scribble.
+                if (Number.isNaN(w) && !scribbles.slice(0, q + 1).some(Boolean)) return true;
                 return Object.is(got, w) || Math.abs(got - w) <= 1e-12; // exact for linear, 1e-15-ish for the Bézier kernel
               }),
             );

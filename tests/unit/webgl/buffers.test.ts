@@ -367,6 +367,98 @@ describe('bindAttribute', () => {
   });
 });
 
+describe('settled items are not rewritten (instance matrices and attributes)', () => {
+  const item = fc.record({ p0: vec3, p1: vec3, q0: unitQuat, q1: unitQuat, start, duration, eased: fc.boolean(), curve: fc.boolean() });
+  type Item = typeof item extends fc.Arbitrary<infer T> ? T : never;
+  const bindBoth = (tl: ReturnType<typeof createTimeline>, items: readonly Item[]) => {
+    const m = mesh(items.length);
+    bindInstanceMatrices(tl, m, (i) => {
+      const it = items[i]!;
+      return {
+        position: it.curve ? bezier(vec3Interp, it.p0, it.p1, it.p0, it.p1) : linear(vec3Interp, it.p0, it.p1),
+        quaternion: linear(quatSlerpShortest, it.q0, it.q1),
+        start: it.start,
+        duration: it.duration,
+        ...(it.eased ? { ease: easings.backOut } : {}),
+      };
+    });
+    const points = new BufferAttribute(new Float32Array(3 * items.length), 3);
+    bindAttribute(tl, points, (i) => {
+      const it = items[i]!;
+      return { stream: it.curve ? map(linear(vec3Interp, it.p0, it.p1), (v) => [v[1], v[0], v[2]] as Vec3) : linear(vec3Interp, it.p1, it.p0), start: it.start, duration: it.duration };
+    });
+    return { m, points };
+  };
+
+  test('after any sequence of seeks each array is what a fresh timeline seeking the last time writes, bit for bit', () => {
+    fc.assert(
+      fc.property(fc.array(item, { minLength: 1, maxLength: 8 }), fc.array(time, { minLength: 1, maxLength: 8 }), (items, times) => {
+        const tl = createTimeline();
+        const { m, points } = bindBoth(tl, items);
+        return times.every((t) => {
+          tl.seek(t);
+          const fresh = createTimeline();
+          const want = bindBoth(fresh, items);
+          fresh.seek(t);
+          return (
+            m.instanceMatrix.array.every((v, k) => Object.is(v, want.m.instanceMatrix.array[k])) &&
+            points.array.every((v, k) => Object.is(v, want.points.array[k]))
+          );
+        });
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  test('a seek with every item settled as before writes nothing and asks for no upload; invalidate() writes them again', () => {
+    const tl = createTimeline();
+    const m = mesh(3);
+    bindInstanceMatrices(tl, m, (i) => ({ position: linear(vec3Interp, [0, 0, 0], [i, 1, 2]), start: i, duration: 1 }));
+    const points = new BufferAttribute(new Float32Array(6), 3);
+    bindAttribute(tl, points, (i) => ({ stream: linear(vec3Interp, [0, 0, 0], [1, 2, 3 + i]) }));
+    tl.seek(9);
+    const mv = m.instanceMatrix.version, pv = points.version;
+    m.instanceMatrix.array[12] = -7;
+    points.array[0] = -7;
+    tl.seek(9);
+    tl.seek(10);
+    expect([m.instanceMatrix.version, points.version]).toEqual([mv, pv]);
+    expect([m.instanceMatrix.array[12], points.array[0]]).toEqual([-7, -7]);
+    tl.invalidate();
+    tl.seek(10);
+    expect([m.instanceMatrix.version, points.version]).toEqual([mv + 1, pv + 1]);
+    expect([m.instanceMatrix.array[12], points.array[0]]).toEqual([0, 1]);
+    // One instance moving: written, and an upload asked for.
+    tl.seek(2.5);
+    expect(m.instanceMatrix.version).toBe(mv + 2);
+    expect(m.instanceMatrix.array[2 * 16 + 12]).toBe(1);
+  });
+
+  test('groups whose elements overlap (on one mesh, from two timelines too) are always written, as before', () => {
+    const m = mesh(4);
+    const a = createTimeline();
+    const b = createTimeline();
+    bindInstanceMatrices(a, m, () => ({ position: linear(vec3Interp, [0, 0, 0], [1, 0, 0]) }), { first: 0, count: 3 });
+    bindInstanceMatrices(b, m, () => ({ position: linear(vec3Interp, [5, 0, 0], [6, 0, 0]) }), { first: 2, count: 2 });
+    // A third group on other elements of another mesh stays skippable.
+    const other = mesh(1);
+    const c = createTimeline();
+    bindInstanceMatrices(c, other, () => ({ position: linear(vec3Interp, [0, 0, 0], [3, 0, 0]) }));
+    for (let round = 0; round < 2; round++) {
+      a.seek(5);
+      b.seek(5);
+      expect(m.instanceMatrix.array[2 * 16 + 12]).toBe(6);
+      b.seek(5);
+      a.seek(5); // a settled since its last seek, yet written: it shares instance 2 with b
+      expect(m.instanceMatrix.array[2 * 16 + 12]).toBe(1);
+      c.seek(5);
+      other.instanceMatrix.array[12] = -1;
+      c.seek(5);
+      expect(other.instanceMatrix.array[12]).toBe(-1);
+    }
+  });
+});
+
 describe('seekActions', () => {
   test('frame i seeks the timeline to base[i] seconds; actions are reused', () => {
     const tl = createTimeline();

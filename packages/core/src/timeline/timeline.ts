@@ -18,6 +18,15 @@
  * as `sampleInto` does); bindings are written in the order they were added; a removed binding is
  * never written again.
  *
+ * Settled bindings are not rewritten: a binding whose clamped progress `u` is 0 or 1 and was the
+ * same at the binding's previous write (it is before its start or past its end, and was at the
+ * last seek) is skipped, as GSAP skips the tweens a playhead does not cross. Its target still
+ * holds that value, so the law above holds whatever the order of seeks, as long as nothing else
+ * writes the target: bindings of this timeline that share a (target, key) are always written (so
+ * the later one still wins), and after writing a bound property yourself, or from another timeline
+ * or library, call {@link Timeline.invalidate} to have the next seek write everything again. A
+ * 10^5-object frame where half the objects are settled costs about half.
+ *
  * How a seek is fast: consecutive `linear` bindings over a flat dictionary with the same keys
  * (the tween case) form a run whose starts, inverse durations and coefficients sit in flat arrays;
  * one loop per run evaluates `lerp` inline and stores each key by name. The loop is generated once
@@ -83,8 +92,13 @@ export interface Binding {
  * `t` (the timeline checks `t`).
  */
 export interface TimelineGroup {
-  /** Writes every value of the group for time `t` (seconds). */
+  /**
+   * Writes the group's values for time `t` (seconds). It may skip values that are settled and
+   * were written at the group's previous seek (see the module notes), until `invalidate`.
+   */
   seek(t: number): void;
+  /** Makes the next `seek` write every value of the group (see {@link Timeline.invalidate}); optional. */
+  invalidate?(): void;
   /** The earliest start of the group's bindings, in seconds. */
   readonly start: number;
   /** The latest end of the group's bindings, in seconds. */
@@ -120,8 +134,28 @@ export interface Timeline {
   remove(binding: Binding): boolean;
   /** Removes every binding. */
   clear(): void;
-  /** Writes every binding's value at time `t` (seconds); allocation-free for kernel streams. */
+  /**
+   * Writes every binding's value at time `t` (seconds), skipping settled bindings already written
+   * with the same value (see the module notes); allocation-free for kernel streams.
+   */
   seek(t: number): void;
+  /**
+   * Makes the next {@link Timeline.seek} write every binding (and every value of every attached
+   * group with an `invalidate`), settled or not: call it after writing a bound property from
+   * outside this timeline.
+   * @example
+   * const tl = createTimeline();
+   * const dot = { x: 0 };
+   * tl.add(linear(numberInterp, 0, 10), dot, 'x');
+   * tl.seek(2);
+   * dot.x = 99;
+   * tl.seek(3); // settled since the last seek: not rewritten
+   * dot.x; // 99
+   * tl.invalidate();
+   * tl.seek(3);
+   * dot.x; // 10
+   */
+  invalidate(): void;
   /** The time of the latest {@link Timeline.seek} (0 before any). */
   readonly time: number;
   /** The latest end of any binding, in seconds (0 when empty). */
@@ -133,7 +167,18 @@ export interface Timeline {
 type Target = Record<string, unknown>;
 
 /** The loop of a linear run (see the module notes): writes the `n` bindings of a run at time `t`. */
-type RunWriter = (t: number, n: number, R: Float64Array, T: Target[], E: (EasingInPlace | null)[], U: Float64Array) => void;
+type RunWriter = (t: number, n: number, R: Float64Array, T: Target[], E: (EasingInPlace | null)[], U: Float64Array, S: Uint8Array) => void;
+
+/**
+ * A binding's settled state, one byte per binding: what it last wrote (`SETTLED_START`: u = 0,
+ * `SETTLED_END`: u = 1, `MOVING`: anything else or nothing yet), or'ed with `SHARED` when it must
+ * always be written (another binding of the timeline writes one of its keys on the same target).
+ * A binding is skipped when its new u is 0 or 1 and equals the state (a `SHARED` state never does).
+ */
+const SETTLED_START = 0;
+const SETTLED_END = 1;
+const MOVING = 2;
+const SHARED = 4;
 
 /**
  * Consecutive linear bindings with the same keys. A run without eased bindings uses the loop
@@ -157,6 +202,8 @@ interface LinearRun {
    * loop about 30 % slower than fresh ones).
    */
   R: Float64Array;
+  /** The bindings' settled states (see `MOVING`), grown with `R`. */
+  S: Uint8Array;
   readonly T: Target[];
   /** The bindings' easings in their in-place forms (`inPlaceOf`; `null`: none), called on a scratch. */
   readonly E: (EasingInPlace | null)[];
@@ -164,6 +211,12 @@ interface LinearRun {
 
 function grown(a: Float64Array, size: number): Float64Array {
   const b = new Float64Array(Math.max(size, 2 * a.length));
+  b.set(a);
+  return b;
+}
+
+function grownBytes(a: Uint8Array, size: number): Uint8Array {
+  const b = new Uint8Array(Math.max(size, 2 * a.length));
   b.set(a);
   return b;
 }
@@ -229,20 +282,31 @@ function runWriter(keys: readonly string[], eased: boolean, signature: string): 
       hi.push(`o[${name}]=R[r+${3 * k + 3}]-R[r+${3 * k + 4}]*s;`);
     });
     // The loop's source, without spaces (it ships in the bundle as a string, which no minifier
-    // shrinks): per binding, u = clamp((t - start) * inverse duration, 0, 1), eased if the run is, then lerp.
+    // shrinks): per binding, u = clamp((t - start) * inverse duration, 0, 1) and its settled state
+    // c (skip when it is what the binding last wrote), eased if the run is, then lerp.
     // An eased binding calls its easing's in-place form on U: no double crosses the call.
-    const body = `"use strict";for(let i=0,r=0;i<n;i++,r+=${2 + 3 * w}){let u=(t-R[r])*R[r+1];u=u<=0?0:u>=1?1:u;${eased ? 'const e=E[i];if(e){U[0]=u;e(U,1);u=U[0]}' : ''}const o=T[i];if(u<0.5){${lo.join('')}}else{const s=1-u;${hi.join('')}}}`;
+    const body = `"use strict";for(let i=0,r=0;i<n;i++,r+=${2 + 3 * w}){let u=(t-R[r])*R[r+1],c=2;if(u<=0){u=0;c=0}else if(u>=1){u=1;c=1}const p=S[i];if(c<2&&p===c)continue;S[i]=c|p&4;${eased ? 'const e=E[i];if(e){U[0]=u;e(U,1);u=U[0]}' : ''}const o=T[i];if(u<0.5){${lo.join('')}}else{const s=1-u;${hi.join('')}}}`;
     try {
-      write = new Function('t', 'n', 'R', 'T', 'E', 'U', body) as RunWriter;
+      write = new Function('t', 'n', 'R', 'T', 'E', 'U', 'S', body) as RunWriter;
       generated = true;
     } catch {
       generated = false;
     }
   }
-  write ??= (t, n, R, T, E, U) => {
+  write ??= (t, n, R, T, E, U, S) => {
     for (let i = 0, r = 0; i < n; i++, r += 2 + 3 * w) {
       let u = (t - (R[r] as number)) * (R[r + 1] as number);
-      u = u <= 0 ? 0 : u >= 1 ? 1 : u;
+      let c = MOVING;
+      if (u <= 0) {
+        u = 0;
+        c = SETTLED_START;
+      } else if (u >= 1) {
+        u = 1;
+        c = SETTLED_END;
+      }
+      const p = S[i] as number;
+      if (c < MOVING && p === c) continue;
+      S[i] = c | (p & SHARED);
       const e = E[i] as EasingInPlace | null;
       if (e !== null) {
         U[0] = u;
@@ -294,6 +358,12 @@ class Slot implements Binding {
   readonly easeInPlace: EasingInPlace | null;
   readonly inv: number;
   readonly end: number;
+  /** Settled state (see `MOVING`) when the slot is written one by one. */
+  state = MOVING;
+  /** Where a linear run holds this slot's state (`null`: the slot holds it). */
+  run: LinearRun | null = null;
+  /** This slot's index in `run`. */
+  runIndex = 0;
   constructor(
     readonly start: number,
     readonly duration: number,
@@ -342,6 +412,14 @@ export function createTimeline(): Timeline {
   const time = new Float64Array(1);
   // Null after a removal until the next seek rebuilds it.
   let runs: Run[] | null = [];
+  // The bindings of each (target, key): a second bound binding of the same pair makes them SHARED.
+  let owners = new WeakMap<object, Map<string, Slot[]>>();
+
+  /** Marks `slot` as always written (it shares a key on its target). */
+  function share(slot: Slot): void {
+    slot.state |= SHARED;
+    if (slot.run !== null) slot.run.S[slot.runIndex] = (slot.run.S[slot.runIndex] as number) | SHARED;
+  }
 
   function add(stream: Stream<number> | Stream<ArrayLike<number>> | Stream<object>, target: object, keyOrKeys: string | readonly string[], options: BindingOptions = {}): Binding {
     checkStream('Timeline.add', 'stream', stream);
@@ -399,6 +477,17 @@ export function createTimeline(): Timeline {
     const slot = new Slot(start, duration, ease, point, fill, kernel, width, linear, target as Target, key, keys, slots.length);
     boundStreams.set(slot, s);
     if (width > 0 && linear === null) slot.store = storeFor(keys);
+    let owned = owners.get(target);
+    if (owned === undefined) owners.set(target, (owned = new Map()));
+    for (const k of keys) {
+      const list = (owned.get(k) ?? []).filter((other) => other.bound);
+      if (list.length > 0) {
+        for (const other of list) share(other);
+        slot.state |= SHARED;
+      }
+      list.push(slot);
+      owned.set(k, list);
+    }
     slots.push(slot);
     if (runs !== null) place(runs, slot);
     return slot;
@@ -427,7 +516,10 @@ export function createTimeline(): Timeline {
       return;
     }
     const last = plan[plan.length - 1];
+    // A slot placed anew (a rebuilt plan) writes at the next seek.
+    slot.state = MOVING | (slot.state & SHARED);
     if (slot.linear === null) {
+      slot.run = null;
       if (last !== undefined && last.linear === false) last.slots.push(slot);
       else plan.push({ linear: false, slots: [slot] });
       return;
@@ -438,7 +530,7 @@ export function createTimeline(): Timeline {
     if (last !== undefined && last.linear && last.signature === signature) run = last;
     else {
       const w = slot.keys.length;
-      run = { linear: true, signature, write: runWriter(slot.keys, eased, `${eased ? 'e' : 'p'}${signature}`), eased, w, n: 0, R: new Float64Array(8 * (2 + 3 * w)), T: [], E: [] };
+      run = { linear: true, signature, write: runWriter(slot.keys, eased, `${eased ? 'e' : 'p'}${signature}`), eased, w, n: 0, R: new Float64Array(8 * (2 + 3 * w)), S: new Uint8Array(8), T: [], E: [] };
       plan.push(run);
     }
     if (eased && !run.eased) {
@@ -446,8 +538,13 @@ export function createTimeline(): Timeline {
       run.write = runWriter(slot.keys, true, `e${signature}`);
     }
     const stride = 2 + 3 * run.w;
-    const r = stride * run.n++;
+    const j = run.n++;
+    const r = stride * j;
     if (r + stride > run.R.length) run.R = grown(run.R, r + stride);
+    if (j >= run.S.length) run.S = grownBytes(run.S, j + 1);
+    run.S[j] = slot.state;
+    slot.run = run;
+    slot.runIndex = j;
     run.R[r] = slot.start;
     run.R[r + 1] = slot.inv;
     run.R.set(slot.linear, r + 2);
@@ -472,6 +569,7 @@ export function createTimeline(): Timeline {
     slots.splice(i, 1);
     for (let j = i; j < slots.length; j++) (slots[j] as Slot | GroupSlot).index = j;
     binding.index = -1;
+    if (binding instanceof Slot) unshare(binding);
     runs = null;
     return true;
   }
@@ -480,13 +578,42 @@ export function createTimeline(): Timeline {
     for (const s of slots) s.index = -1;
     slots.length = 0;
     runs = [];
+    owners = new WeakMap();
+  }
+
+  /** After `removed` left: a binding that no longer shares any key with another stops being SHARED. */
+  function unshare(removed: Slot): void {
+    const owned = owners.get(removed.target);
+    if (owned === undefined) return;
+    const near = new Set<Slot>();
+    for (const k of removed.keys) {
+      const list = (owned.get(k) ?? []).filter((other) => other.bound);
+      owned.set(k, list);
+      for (const other of list) near.add(other);
+    }
+    for (const other of near) {
+      if (other.keys.every((k) => (owned.get(k) ?? []).filter((x) => x.bound).length <= 1)) other.state &= ~SHARED;
+    }
+  }
+
+  function invalidate(): void {
+    for (const slot of slots) {
+      if (slot instanceof GroupSlot) slot.group.invalidate?.();
+      else slot.state = MOVING | (slot.state & SHARED);
+    }
+    if (runs === null) return;
+    for (const run of runs) {
+      if (run.linear !== true) continue;
+      const S = run.S;
+      for (let i = 0; i < run.n; i++) S[i] = MOVING | ((S[i] as number) & SHARED);
+    }
   }
 
   function seek(t: number): void {
     checkFinite('Timeline.seek', 't', t);
     time[0] = t;
     for (const run of plan()) {
-      if (run.linear) run.write(t, run.n, run.R, run.T, run.E, one);
+      if (run.linear) run.write(t, run.n, run.R, run.T, run.E, one, run.S);
       else if (run.linear === false) writeSlots(run.slots, t);
       else run.group.seek(t);
     }
@@ -497,7 +624,17 @@ export function createTimeline(): Timeline {
     for (let i = 0; i < n; i++) {
       const s = list[i] as Slot;
       let u = (t - s.start) * s.inv;
-      u = u <= 0 ? 0 : u >= 1 ? 1 : u;
+      let c = MOVING;
+      if (u <= 0) {
+        u = 0;
+        c = SETTLED_START;
+      } else if (u >= 1) {
+        u = 1;
+        c = SETTLED_END;
+      }
+      const p = s.state;
+      if (c < MOVING && p === c) continue;
+      s.state = c | (p & SHARED);
       if (s.easeInPlace !== null) {
         one[0] = u;
         s.easeInPlace(one, 1);
@@ -535,6 +672,7 @@ export function createTimeline(): Timeline {
     remove,
     clear,
     seek,
+    invalidate,
     get time() {
       return time[0] as number;
     },
