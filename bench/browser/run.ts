@@ -8,7 +8,8 @@
  *
  * 1. builds Kinema's workload and keeps its values at several times; builds each peer's and checks
  *    its values equal Kinema's within {@link TOLERANCE} (a peer that differs is reported and not
- *    timed);
+ *    timed); each library's workload is built and timed in a freshly loaded page (a new
+ *    JavaScript context), so none runs in the garbage or the hidden classes of another;
  * 2. times rounds of frames: script time per frame = one `performance.now()` pair around a round's
  *    update calls / frames (the libraries' update for the frame plus the writes into three.js, no
  *    rendering); reports the median over rounds and the min–max spread;
@@ -195,6 +196,12 @@ async function profileRounds(page: Page, name: string, frames: number): Promise<
   process.stderr.write(`  profile ${name} (${total} samples):\n${top.map(([k, c]) => `    ${((100 * c) / total).toFixed(1)}% ${k}`).join('\n')}\n`);
 }
 
+/** Reloads the page: a fresh JavaScript context, so no workload runs in the heap or hidden classes another left. */
+async function fresh(page: Page): Promise<void> {
+  await page.reload();
+  await page.waitForFunction(() => 'kinemaBench' in globalThis && (globalThis as unknown as { crossOriginIsolated: boolean }).crossOriginIsolated === true, { timeout: 60_000 });
+}
+
 async function suite(page: Page, run: number): Promise<Row[]> {
   const rows: Row[] = [];
   for (const kind of CASES) {
@@ -202,6 +209,16 @@ async function suite(page: Page, run: number): Promise<Row[]> {
       // Kinema first: its values are the reference of the check.
       const libs: Lib[] = ['kinema', ...LIBS.filter((l) => l !== 'kinema')];
       for (const lib of libs) {
+        // Each library in a fresh page: after a peer's 10^5 animations, the next workload on the
+        // same page ran up to 4.8× slower (its garbage collected during the timed rounds, and field
+        // representations of three.js classes generalised by another library's writes).
+        await fresh(page);
+        if (lib !== 'kinema') {
+          // The reference: Kinema's values, built in this page (the peer's setup disposes the
+          // workload, and the forced GC before the timed rounds collects it).
+          await call(page, 'setup', kind, 'kinema', n);
+          await call(page, 'keepReference');
+        }
         const setupMs = await call(page, 'setup', kind, lib, n);
         let check: Row['check'] = null;
         if (lib === 'kinema') await call(page, 'keepReference');

@@ -141,6 +141,39 @@ describe('settled bindings are not rewritten', () => {
     expect(os.map((o) => [o.writes, o.x])).toEqual(os.map(() => [6, 10]));
   });
 
+  test('blocks of settled bindings are skipped whole, and every seek of any sequence still leaves each target at its value', () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 1, max: 90 }),
+        fc.boolean(),
+        fc.array(fc.double({ min: -1, max: 4, noNaN: true }), { minLength: 1, maxLength: 12 }),
+        fc.nat(89),
+        fc.integer({ min: -1, max: 11 }),
+        (n, sorted, times, late, invalidateAt) => {
+          const tl = createTimeline();
+          const objs = Array.from({ length: n + 1 }, () => ({ x: NaN, y: NaN, z: NaN }));
+          const timing = (i: number) => ({ start: sorted ? i * 0.03 : ((i * 37) % 23) * 0.1 - 0.5, duration: 0.05 + ((i * 13) % 7) * 0.2 });
+          const streamOf = (i: number) => linear(vec3Interp, [i, -i, 0.5], [2 * i + 1, i / 3, -4]);
+          for (let i = 0; i < n; i++) tl.add(streamOf(i), objs[i]!, ['x', 'y', 'z'], timing(i));
+          return times.every((t, q) => {
+            if (q === 1 && late < n) tl.add(streamOf(n), objs[n]!, ['x', 'y', 'z'], timing(late)); // joins the last block after a seek
+            if (q === invalidateAt) tl.invalidate();
+            tl.seek(t);
+            const count = q >= 1 && late < n ? n + 1 : n;
+            for (let i = 0; i < count; i++) {
+              const { start, duration } = timing(i === n ? late : i);
+              const want = at(streamOf(i), u(t, start, duration));
+              const o = objs[i]!;
+              if (!Object.is(o.x, want[0]) || !Object.is(o.y, want[1]) || !Object.is(o.z, want[2])) return false;
+            }
+            return true;
+          });
+        },
+      ),
+      { numRuns: 150 },
+    );
+  });
+
   test('bindings of one timeline that share a key on a target are always written, so the later one wins as before', () => {
     const tl = createTimeline();
     const o = { x: NaN, y: NaN, z: NaN };

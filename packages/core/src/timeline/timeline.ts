@@ -167,7 +167,34 @@ export interface Timeline {
 type Target = Record<string, unknown>;
 
 /** The loop of a linear run (see the module notes): writes the `n` bindings of a run at time `t`. */
-type RunWriter = (t: number, n: number, R: Float64Array, T: Target[], E: (EasingInPlace | null)[], U: Float64Array, S: Uint8Array) => void;
+type RunWriter = (t: number, n: number, R: Float64Array, T: Target[], E: (EasingInPlace | null)[], U: Float64Array, S: Uint8Array, B: Float64Array, F: Uint8Array) => void;
+
+/**
+ * Bindings per block of a linear run. A block keeps its earliest start and the latest time from
+ * which all its bindings are settled at their end (`B`), and flags (`F`): `BLOCK_START` when every
+ * binding of it was last written at u = 0, `BLOCK_END` at u = 1, `BLOCK_SHARED` when one is SHARED.
+ * A seek at or before the block's earliest start with `BLOCK_START` set (or at or after its end
+ * time with `BLOCK_END`) skips the whole block without reading its records: staggered tweens that
+ * have not started or have ended cost nothing, and the bindings keep their order.
+ */
+const BLOCK = 16;
+const BLOCK_START = 1;
+const BLOCK_END = 2;
+const BLOCK_SHARED = 4;
+
+/**
+ * The earliest time from which a binding is settled at its end: the least `e >= end` found with
+ * `(e - start) * inv >= 1` (u is non-decreasing in t, both roundings being monotonic), or
+ * Infinity when none is found within a few steps up (the block is then never skipped at its end).
+ */
+function settledEndOf(start: number, inv: number, end: number): number {
+  let e = end;
+  for (let k = 0; k < 64; k++) {
+    if ((e - start) * inv >= 1) return e;
+    e = e + Math.abs(e) * 2.220446049250313e-16 + 5e-324;
+  }
+  return Infinity;
+}
 
 /**
  * A binding's settled state, one byte per binding: what it last wrote (`SETTLED_START`: u = 0,
@@ -204,6 +231,10 @@ interface LinearRun {
   R: Float64Array;
   /** The bindings' settled states (see `MOVING`), grown with `R`. */
   S: Uint8Array;
+  /** Per block of `BLOCK` bindings: its earliest start and its settled-end time (see `BLOCK`). */
+  B: Float64Array;
+  /** Per block: `BLOCK_START | BLOCK_END | BLOCK_SHARED` flags. */
+  F: Uint8Array;
   readonly T: Target[];
   /** The bindings' easings in their in-place forms (`inPlaceOf`; `null`: none), called on a scratch. */
   readonly E: (EasingInPlace | null)[];
@@ -285,16 +316,33 @@ function runWriter(keys: readonly string[], eased: boolean, signature: string): 
     // shrinks): per binding, u = clamp((t - start) * inverse duration, 0, 1) and its settled state
     // c (skip when it is what the binding last wrote), eased if the run is, then lerp.
     // An eased binding calls its easing's in-place form on U: no double crosses the call.
-    const body = `"use strict";for(let i=0,r=0;i<n;i++,r+=${2 + 3 * w}){let u=(t-R[r])*R[r+1],c=2;if(u<=0){u=0;c=0}else if(u>=1){u=1;c=1}const p=S[i];if(c<2&&p===c)continue;S[i]=c|p&4;${eased ? 'const e=E[i];if(e){U[0]=u;e(U,1);u=U[0]}' : ''}const o=T[i];if(u<0.5){${lo.join('')}}else{const s=1-u;${hi.join('')}}}`;
+    // Blocks of BLOCK bindings: a settled block already written so is skipped whole (see BLOCK).
+    const stride = 2 + 3 * w;
+    const body = `"use strict";for(let b=0,j=0;j<n;b++,j+=${BLOCK}){const f=F[b],b0=B[2*b],b1=B[2*b+1];if(f<4&&(f&1&&t<=b0||f&2&&t>=b1))continue;const m=j+${BLOCK}<n?j+${BLOCK}:n;for(let i=j,r=j*${stride};i<m;i++,r+=${stride}){let u=(t-R[r])*R[r+1],c=2;if(u<=0){u=0;c=0}else if(u>=1){u=1;c=1}const p=S[i];if(c<2&&p===c)continue;S[i]=c|p&4;${eased ? 'const e=E[i];if(e){U[0]=u;e(U,1);u=U[0]}' : ''}const o=T[i];if(u<0.5){${lo.join('')}}else{const s=1-u;${hi.join('')}}}F[b]=f&4|(t<=b0?1:0)|(t>=b1?2:0)}`;
     try {
-      write = new Function('t', 'n', 'R', 'T', 'E', 'U', 'S', body) as RunWriter;
+      write = new Function('t', 'n', 'R', 'T', 'E', 'U', 'S', 'B', 'F', body) as RunWriter;
       generated = true;
     } catch {
       generated = false;
     }
   }
-  write ??= (t, n, R, T, E, U, S) => {
-    for (let i = 0, r = 0; i < n; i++, r += 2 + 3 * w) {
+  write ??= (t, n, R, T, E, U, S, B, F) => {
+    for (let b = 0, j = 0; j < n; b++, j += BLOCK) {
+      const f = F[b] as number, b0 = B[2 * b] as number, b1 = B[2 * b + 1] as number;
+      if (f < BLOCK_SHARED && (((f & BLOCK_START) !== 0 && t <= b0) || ((f & BLOCK_END) !== 0 && t >= b1))) continue;
+      writeRange(t, j, Math.min(j + BLOCK, n), R, T, E, U, S, keys);
+      F[b] = (f & BLOCK_SHARED) | (t <= b0 ? BLOCK_START : 0) | (t >= b1 ? BLOCK_END : 0);
+    }
+  };
+  if (generate) writers.set(signature, write);
+  return write;
+}
+
+/** The keyed-store loop over bindings `[from, to)` of a run (when code generation is off). */
+function writeRange(t: number, from: number, to: number, R: Float64Array, T: Target[], E: (EasingInPlace | null)[], U: Float64Array, S: Uint8Array, keys: readonly string[]): void {
+  const w = keys.length;
+  {
+    for (let i = from, r = from * (2 + 3 * w); i < to; i++, r += 2 + 3 * w) {
       let u = (t - (R[r] as number)) * (R[r + 1] as number);
       let c = MOVING;
       if (u <= 0) {
@@ -318,9 +366,7 @@ function runWriter(keys: readonly string[], eased: boolean, signature: string): 
         o[keys[k] as string] = u < 0.5 ? (R[c] as number) + (R[c + 2] as number) * u : (R[c + 1] as number) - (R[c + 2] as number) * (1 - u);
       }
     }
-  };
-  if (generate) writers.set(signature, write);
-  return write;
+  }
 }
 
 /** Stores a tuple kernel's frame `B[0 .. w - 1]` into `o` by name (see {@link storeFor}). */
@@ -418,7 +464,11 @@ export function createTimeline(): Timeline {
   /** Marks `slot` as always written (it shares a key on its target). */
   function share(slot: Slot): void {
     slot.state |= SHARED;
-    if (slot.run !== null) slot.run.S[slot.runIndex] = (slot.run.S[slot.runIndex] as number) | SHARED;
+    if (slot.run !== null) {
+      slot.run.S[slot.runIndex] = (slot.run.S[slot.runIndex] as number) | SHARED;
+      const b = Math.floor(slot.runIndex / BLOCK);
+      slot.run.F[b] = (slot.run.F[b] as number) | BLOCK_SHARED;
+    }
   }
 
   function add(stream: Stream<number> | Stream<ArrayLike<number>> | Stream<object>, target: object, keyOrKeys: string | readonly string[], options: BindingOptions = {}): Binding {
@@ -530,7 +580,7 @@ export function createTimeline(): Timeline {
     if (last !== undefined && last.linear && last.signature === signature) run = last;
     else {
       const w = slot.keys.length;
-      run = { linear: true, signature, write: runWriter(slot.keys, eased, `${eased ? 'e' : 'p'}${signature}`), eased, w, n: 0, R: new Float64Array(8 * (2 + 3 * w)), S: new Uint8Array(8), T: [], E: [] };
+      run = { linear: true, signature, write: runWriter(slot.keys, eased, `${eased ? 'e' : 'p'}${signature}`), eased, w, n: 0, R: new Float64Array(8 * (2 + 3 * w)), S: new Uint8Array(8), B: new Float64Array(2), F: new Uint8Array(1), T: [], E: [] };
       plan.push(run);
     }
     if (eased && !run.eased) {
@@ -545,6 +595,19 @@ export function createTimeline(): Timeline {
     run.S[j] = slot.state;
     slot.run = run;
     slot.runIndex = j;
+    const b = Math.floor(j / BLOCK);
+    if (2 * b + 2 > run.B.length) run.B = grown(run.B, 2 * b + 2);
+    if (b >= run.F.length) run.F = grownBytes(run.F, b + 1);
+    if (j % BLOCK === 0) {
+      run.B[2 * b] = Infinity;
+      run.B[2 * b + 1] = -Infinity;
+      run.F[b] = 0;
+    }
+    if (slot.start < (run.B[2 * b] as number)) run.B[2 * b] = slot.start;
+    const settled = settledEndOf(slot.start, slot.inv, slot.end);
+    if (settled > (run.B[2 * b + 1] as number)) run.B[2 * b + 1] = settled;
+    // The new binding has written nothing yet; a SHARED one is never skipped.
+    run.F[b] = ((run.F[b] as number) & BLOCK_SHARED) | ((slot.state & SHARED) !== 0 ? BLOCK_SHARED : 0);
     run.R[r] = slot.start;
     run.R[r + 1] = slot.inv;
     run.R.set(slot.linear, r + 2);
@@ -606,6 +669,8 @@ export function createTimeline(): Timeline {
       if (run.linear !== true) continue;
       const S = run.S;
       for (let i = 0; i < run.n; i++) S[i] = MOVING | ((S[i] as number) & SHARED);
+      const F = run.F;
+      for (let b = 0; b < F.length; b++) F[b] = (F[b] as number) & BLOCK_SHARED;
     }
   }
 
@@ -613,7 +678,7 @@ export function createTimeline(): Timeline {
     checkFinite('Timeline.seek', 't', t);
     time[0] = t;
     for (const run of plan()) {
-      if (run.linear) run.write(t, run.n, run.R, run.T, run.E, one, run.S);
+      if (run.linear) run.write(t, run.n, run.R, run.T, run.E, one, run.S, run.B, run.F);
       else if (run.linear === false) writeSlots(run.slots, t);
       else run.group.seek(t);
     }
