@@ -212,6 +212,42 @@ function statesOf(array: object, from: number, to: number, n: number): Uint8Arra
   return S;
 }
 
+/**
+ * Items per block of a group's loop. Each block keeps its earliest start and the time from which
+ * all its items are settled at their end, and flags: `BLOCK_START` when every item of it was last
+ * written at u = 0, `BLOCK_END` at u = 1 (never set in a SHARED group). A seek at or before the
+ * block's start with `BLOCK_START` (or at or after its end time with `BLOCK_END`) skips the block
+ * without reading its records.
+ */
+const BLOCK = 16;
+const BLOCK_START = 1;
+const BLOCK_END = 2;
+
+/**
+ * Block bounds and flags for `n` items whose starts and inverse durations are `TI[2j]`,
+ * `TI[2j + 1]`. The end time of an item is the least `e >= start + 1 / inv` found with
+ * `(e - start) * inv >= 1` (u is non-decreasing in t), else Infinity.
+ */
+function blocksOf(TI: Float64Array, n: number): { bounds: Float64Array; flags: Uint8Array } {
+  const nb = Math.ceil(n / BLOCK);
+  const bounds = new Float64Array(2 * nb);
+  for (let b = 0; b < nb; b++) {
+    let lo = Infinity, hi = -Infinity;
+    for (let j = b * BLOCK; j < Math.min(n, (b + 1) * BLOCK); j++) {
+      const s = TI[2 * j] as number, inv = TI[2 * j + 1] as number;
+      let e = s + 1 / inv;
+      let k = 0;
+      for (; k < 64 && !((e - s) * inv >= 1); k++) e = e + Math.abs(e) * 2.220446049250313e-16 + 5e-324;
+      if (k === 64) e = Infinity;
+      if (s < lo) lo = s;
+      if (e > hi) hi = e;
+    }
+    bounds[2 * b] = lo;
+    bounds[2 * b + 1] = hi;
+  }
+  return { bounds, flags: new Uint8Array(nb) };
+}
+
 /** Makes every item of `S` write at the next seek (keeping SHARED). */
 function invalidateStates(S: Uint8Array): void {
   for (let j = 0; j < S.length; j++) S[j] = MOVING | ((S[j] as number) & SHARED);
@@ -431,142 +467,154 @@ export function bindInstanceMatrices(timeline: Timeline, mesh: InstancedMesh, mo
   const tmp = new Float64Array(4);
   const offset = 16 * first;
   const S = statesOf(array, offset, offset + 16 * N, N);
+  const { bounds: BB, flags: BF } = blocksOf(TI, N);
 
   const seek = (t: number): void => {
     const M = array;
     let wrote = false;
-    for (let j = 0, r = 0, k = offset; j < N; j++, r += R_STRIDE, k += 16) {
-      let u = (t - (TI[2 * j] as number)) * (TI[2 * j + 1] as number);
-      // Settled (u clamped to 0 or 1) and written so at the last seek: the matrix is already there.
-      let c = MOVING;
-      if (u <= 0) {
-        u = 0;
-        c = SETTLED_START;
-      } else if (u >= 1) {
-        u = 1;
-        c = SETTLED_END;
-      }
-      const p = S[j] as number;
-      if (c < MOVING && p === c) continue;
-      S[j] = c | (p & SHARED);
-      wrote = true;
-      const flags = F[j] as number;
-      if ((flags & F_EASED) !== 0) {
-        const a = A[j] as EasingInPlace | null;
-        if (a !== null) {
-          EU[0] = u;
-          a(EU, 1);
-          u = EU[0] as number;
-        } else u = (E[j] as Easing)(u);
-      }
-      const su = 1 - u;
-      const ax = R[r] as number, bx = R[r + 1] as number;
-      const ay = R[r + 2] as number, by = R[r + 3] as number;
-      const az = R[r + 4] as number, bz = R[r + 5] as number;
-      const fx = R[r + 6] as number, gx = R[r + 7] as number;
-      const fy = R[r + 8] as number, gy = R[r + 9] as number;
-      const fz = R[r + 10] as number, gz = R[r + 11] as number;
-      let px: number, py: number, pz: number, sx: number, sy: number, sz: number;
-      if (u < 0.5) {
-        px = ax + (bx - ax) * u;
-        py = ay + (by - ay) * u;
-        pz = az + (bz - az) * u;
-        sx = fx + (gx - fx) * u;
-        sy = fy + (gy - fy) * u;
-        sz = fz + (gz - fz) * u;
-      } else {
-        px = bx - (bx - ax) * su;
-        py = by - (by - ay) * su;
-        pz = bz - (bz - az) * su;
-        sx = gx - (gx - fx) * su;
-        sy = gy - (gy - fy) * su;
-        sz = gz - (gz - fz) * su;
-      }
-      const theta = R[r + 20] as number;
-      const st = R[r + 21] as number;
-      // At u = 0 and u = 1 (an instance before its start or after its end) the sine weights are
-      // exactly (1, 0) and (0, 1): sin θ / sin θ is 1 and sin 0 is 0, so no sine is taken.
-      let wa: number, wb: number;
-      if (theta === 0 || u === 0) {
-        wa = 1;
-        wb = 0;
-      } else if (u === 1) {
-        wa = 0;
-        wb = 1;
-      } else if ((flags & F_RENORM) === 0 && u > 0 && u < 1) {
-        // The acute case (θ ≤ π/2) inside the interval, so both angles lie in [0, π/2]: the sine
-        // inline. An easing that overshoots (u outside [0, 1]) takes Math.sin.
-        const is = 1 / st;
-        wa = sinQuarter(su * theta) * is;
-        wb = sinQuarter(u * theta) * is;
-      } else {
-        wa = Math.sin(su * theta) / st;
-        wb = Math.sin(u * theta) / st;
-      }
-      let x = wa * (R[r + 12] as number) + wb * (R[r + 16] as number);
-      let y = wa * (R[r + 13] as number) + wb * (R[r + 17] as number);
-      let z = wa * (R[r + 14] as number) + wb * (R[r + 18] as number);
-      let w = wa * (R[r + 15] as number) + wb * (R[r + 19] as number);
-      if (flags > F_EASED) {
-        if ((flags & F_RENORM) !== 0 && u !== 0 && u !== 1) {
-          // quatSlerp's obtuse case: its `qnormalize` (a division per component, as core's kernel).
-          const len = Math.sqrt(w * w + x * x + y * y + z * z);
-          w /= len;
-          x /= len;
-          y /= len;
-          z /= len;
+    for (let b = 0, j0 = 0; j0 < N; b++, j0 += BLOCK) {
+      // A block of settled instances all written so at an earlier seek: skipped whole.
+      const bf = BF[b] as number, b0 = BB[2 * b] as number, b1 = BB[2 * b + 1] as number;
+      if (((bf & BLOCK_START) !== 0 && t <= b0) || ((bf & BLOCK_END) !== 0 && t >= b1)) continue;
+      const j1 = j0 + BLOCK < N ? j0 + BLOCK : N;
+      for (let j = j0, r = j0 * R_STRIDE, k = offset + 16 * j0; j < j1; j++, r += R_STRIDE, k += 16) {
+        let u = (t - (TI[2 * j] as number)) * (TI[2 * j + 1] as number);
+        // Settled (u clamped to 0 or 1) and written so at the last seek: the matrix is already there.
+        let c = MOVING;
+        if (u <= 0) {
+          u = 0;
+          c = SETTLED_START;
+        } else if (u >= 1) {
+          u = 1;
+          c = SETTLED_END;
         }
-        const g = G[j];
-        if (g !== undefined) {
-          if (g.p !== null) {
-            U[0] = u;
-            g.p(tmp);
-            px = tmp[0] as number;
-            py = tmp[1] as number;
-            pz = tmp[2] as number;
+        const p = S[j] as number;
+        if (c < MOVING && p === c) continue;
+        S[j] = c | (p & SHARED);
+        wrote = true;
+        const flags = F[j] as number;
+        if ((flags & F_EASED) !== 0) {
+          const a = A[j] as EasingInPlace | null;
+          if (a !== null) {
+            EU[0] = u;
+            a(EU, 1);
+            u = EU[0] as number;
+          } else u = (E[j] as Easing)(u);
+        }
+        const su = 1 - u;
+        const ax = R[r] as number, bx = R[r + 1] as number;
+        const ay = R[r + 2] as number, by = R[r + 3] as number;
+        const az = R[r + 4] as number, bz = R[r + 5] as number;
+        const fx = R[r + 6] as number, gx = R[r + 7] as number;
+        const fy = R[r + 8] as number, gy = R[r + 9] as number;
+        const fz = R[r + 10] as number, gz = R[r + 11] as number;
+        let px: number, py: number, pz: number, sx: number, sy: number, sz: number;
+        if (u < 0.5) {
+          px = ax + (bx - ax) * u;
+          py = ay + (by - ay) * u;
+          pz = az + (bz - az) * u;
+          sx = fx + (gx - fx) * u;
+          sy = fy + (gy - fy) * u;
+          sz = fz + (gz - fz) * u;
+        } else {
+          px = bx - (bx - ax) * su;
+          py = by - (by - ay) * su;
+          pz = bz - (bz - az) * su;
+          sx = gx - (gx - fx) * su;
+          sy = gy - (gy - fy) * su;
+          sz = gz - (gz - fz) * su;
+        }
+        const theta = R[r + 20] as number;
+        const st = R[r + 21] as number;
+        // At u = 0 and u = 1 (an instance before its start or after its end) the sine weights are
+        // exactly (1, 0) and (0, 1): sin θ / sin θ is 1 and sin 0 is 0, so no sine is taken.
+        let wa: number, wb: number;
+        if (theta === 0 || u === 0) {
+          wa = 1;
+          wb = 0;
+        } else if (u === 1) {
+          wa = 0;
+          wb = 1;
+        } else if ((flags & F_RENORM) === 0 && u > 0 && u < 1) {
+          // The acute case (θ ≤ π/2) inside the interval, so both angles lie in [0, π/2]: the sine
+          // inline. An easing that overshoots (u outside [0, 1]) takes Math.sin.
+          const is = 1 / st;
+          wa = sinQuarter(su * theta) * is;
+          wb = sinQuarter(u * theta) * is;
+        } else {
+          wa = Math.sin(su * theta) / st;
+          wb = Math.sin(u * theta) / st;
+        }
+        let x = wa * (R[r + 12] as number) + wb * (R[r + 16] as number);
+        let y = wa * (R[r + 13] as number) + wb * (R[r + 17] as number);
+        let z = wa * (R[r + 14] as number) + wb * (R[r + 18] as number);
+        let w = wa * (R[r + 15] as number) + wb * (R[r + 19] as number);
+        if (flags > F_EASED) {
+          if ((flags & F_RENORM) !== 0 && u !== 0 && u !== 1) {
+            // quatSlerp's obtuse case: its `qnormalize` (a division per component, as core's kernel).
+            const len = Math.sqrt(w * w + x * x + y * y + z * z);
+            w /= len;
+            x /= len;
+            y /= len;
+            z /= len;
           }
-          if (g.s !== null) {
-            U[0] = u;
-            g.s(tmp);
-            sx = tmp[0] as number;
-            sy = tmp[1] as number;
-            sz = tmp[2] as number;
-          }
-          if (g.q !== null) {
-            U[0] = u;
-            g.q(tmp);
-            x = tmp[0] as number;
-            y = tmp[1] as number;
-            z = tmp[2] as number;
-            w = tmp[3] as number;
+          const g = G[j];
+          if (g !== undefined) {
+            if (g.p !== null) {
+              U[0] = u;
+              g.p(tmp);
+              px = tmp[0] as number;
+              py = tmp[1] as number;
+              pz = tmp[2] as number;
+            }
+            if (g.s !== null) {
+              U[0] = u;
+              g.s(tmp);
+              sx = tmp[0] as number;
+              sy = tmp[1] as number;
+              sz = tmp[2] as number;
+            }
+            if (g.q !== null) {
+              U[0] = u;
+              g.q(tmp);
+              x = tmp[0] as number;
+              y = tmp[1] as number;
+              z = tmp[2] as number;
+              w = tmp[3] as number;
+            }
           }
         }
+        // Matrix4.compose, term for term.
+        const x2 = x + x, y2 = y + y, z2 = z + z;
+        const xx = x * x2, xy = x * y2, xz = x * z2;
+        const yy = y * y2, yz = y * z2, zz = z * z2;
+        const wx = w * x2, wy = w * y2, wz = w * z2;
+        M[k] = (1 - (yy + zz)) * sx;
+        M[k + 1] = (xy + wz) * sx;
+        M[k + 2] = (xz - wy) * sx;
+        M[k + 3] = 0;
+        M[k + 4] = (xy - wz) * sy;
+        M[k + 5] = (1 - (xx + zz)) * sy;
+        M[k + 6] = (yz + wx) * sy;
+        M[k + 7] = 0;
+        M[k + 8] = (xz + wy) * sz;
+        M[k + 9] = (yz - wx) * sz;
+        M[k + 10] = (1 - (xx + yy)) * sz;
+        M[k + 11] = 0;
+        M[k + 12] = px;
+        M[k + 13] = py;
+        M[k + 14] = pz;
+        M[k + 15] = 1;
       }
-      // Matrix4.compose, term for term.
-      const x2 = x + x, y2 = y + y, z2 = z + z;
-      const xx = x * x2, xy = x * y2, xz = x * z2;
-      const yy = y * y2, yz = y * z2, zz = z * z2;
-      const wx = w * x2, wy = w * y2, wz = w * z2;
-      M[k] = (1 - (yy + zz)) * sx;
-      M[k + 1] = (xy + wz) * sx;
-      M[k + 2] = (xz - wy) * sx;
-      M[k + 3] = 0;
-      M[k + 4] = (xy - wz) * sy;
-      M[k + 5] = (1 - (xx + zz)) * sy;
-      M[k + 6] = (yz + wx) * sy;
-      M[k + 7] = 0;
-      M[k + 8] = (xz + wy) * sz;
-      M[k + 9] = (yz - wx) * sz;
-      M[k + 10] = (1 - (xx + yy)) * sz;
-      M[k + 11] = 0;
-      M[k + 12] = px;
-      M[k + 13] = py;
-      M[k + 14] = pz;
-      M[k + 15] = 1;
+      BF[b] = ((S[j0] as number) & SHARED) !== 0 ? 0 : (t <= b0 ? BLOCK_START : 0) | (t >= b1 ? BLOCK_END : 0);
     }
     if (wrote) touch();
   };
-  return timeline.attach(groupOf(seek, () => invalidateStates(S), N === 0 ? 0 : start, N === 0 ? 0 : end, ['instanceMatrix']));
+  const invalidate = (): void => {
+    invalidateStates(S);
+    BF.fill(0);
+  };
+  return timeline.attach(groupOf(seek, invalidate, N === 0 ? 0 : start, N === 0 ? 0 : end, ['instanceMatrix']));
 }
 
 function groupOf(seek: (t: number) => void, invalidate: () => void, start: number, end: number, keys: readonly string[]): TimelineGroup {

@@ -392,7 +392,8 @@ describe('settled items are not rewritten (instance matrices and attributes)', (
 
   test('after any sequence of seeks each array is what a fresh timeline seeking the last time writes, bit for bit', () => {
     fc.assert(
-      fc.property(fc.array(item, { minLength: 1, maxLength: 8 }), fc.array(time, { minLength: 1, maxLength: 8 }), (items, times) => {
+      // Up to 40 items: several blocks of the loop (16 items each), skipped whole when settled.
+      fc.property(fc.array(item, { minLength: 1, maxLength: 40 }), fc.array(time, { minLength: 1, maxLength: 8 }), (items, times) => {
         const tl = createTimeline();
         const { m, points } = bindBoth(tl, items);
         return times.every((t) => {
@@ -406,7 +407,7 @@ describe('settled items are not rewritten (instance matrices and attributes)', (
           );
         });
       }),
-      { numRuns: 60 },
+      { numRuns: 50 },
     );
   });
 
