@@ -24,8 +24,9 @@
  * holds that value, so the law above holds whatever the order of seeks, as long as nothing else
  * writes the target: bindings of this timeline that share a (target, key) are always written (so
  * the later one still wins), and after writing a bound property yourself, or from another timeline
- * or library, call {@link Timeline.invalidate} to have the next seek write everything again. A
- * 10^5-object frame where half the objects are settled costs about half.
+ * or library, call {@link Timeline.invalidate} to have the next seek write everything again.
+ * Whole blocks of 16 settled bindings are skipped without reading their records (see `BLOCK`), so
+ * a frame where half of 10^5 staggered tweens have not started or have ended costs about half.
  *
  * How a seek is fast: consecutive `linear` bindings over a flat dictionary with the same keys
  * (the tween case) form a run whose starts, inverse durations and coefficients sit in flat arrays;
