@@ -2,21 +2,21 @@
  * Bundle-size guard: every Kinema case of `npm run size` (scripts/size.ts) is measured the way
  * the script measures it and held to a ceiling. The ceilings are the sizes of the current code
  * plus a small margin, so a change that makes users download more must raise them on purpose.
- * The issue's targets (`BUDGETS`) are printed beside the figures by `npm run size`; the tween's
- * is met, and its ceiling is that budget; the others are not yet (see the report in
- * docs/architecture.md, "Bundle size"). The probes at the end check the
+ * The issue's targets (`BUDGETS`) are printed beside the figures by `npm run size`; none is met
+ * (the tween's was, at 3.92 KB, until the timeline skipped settled bindings: 4.68 KB; see the
+ * report in docs/architecture.md, "Bundle size"). The probes at the end check the
  * layout that keeps small programs small: code a program does not use is absent from its bundle.
  */
 import { describe, expect, it } from 'vitest';
 import { BUDGETS, CASES, bundle, measure, readmeFirstExample } from '../../scripts/size.js';
 
-/** Ceilings in gzipped bytes, per case: the size of the current code plus about 4 %, and never above a budget that is met. */
+/** Ceilings in gzipped bytes, per case: the size of the current code plus about 2–4 %, and never above a budget that is met. */
 const CEILINGS: Record<keyof typeof CASES, number> = {
   'README first example': 5_700,
-  'a tween': 4 * 1024,
-  everything: 51_000,
-  'everything of @kinema/webgl (three external)': 23_600,
-  'everything of @kinema/webgl (three and @kinema/core external)': 13_600,
+  'a tween': 4_950,
+  everything: 51_500,
+  'everything of @kinema/webgl (three external)': 24_300,
+  'everything of @kinema/webgl (three and @kinema/core external)': 14_450,
 };
 
 describe('bundle sizes (min+gzip)', () => {

@@ -32,8 +32,8 @@
  * (the tween case) form a run whose starts, inverse durations and coefficients sit in flat arrays;
  * one loop per run evaluates `lerp` inline and stores each key by name. The loop is generated once
  * per key set with `new Function`, so every store is a monomorphic named store rather than a
- * keyed store through a variable key; where a Content-Security-Policy forbids `new Function`, the
- * same loop with keyed stores is used. Other bindings go through their kernel or `point`.
+ * keyed store through a variable key; where a Content-Security-Policy forbids `new Function`, linear
+ * bindings are written one by one through their kernels, as other bindings are (kernel or `point`).
  *
  * Allocation: a seek allocates nothing for runs, tuple kernels (named stores generated per key
  * set) and groups, with or without easings, when the easings are the library's (`easings.*`,
@@ -294,12 +294,15 @@ class GroupSlot implements Binding {
 }
 
 const writers = new Map<string, RunWriter>();
-/** Generated loops kept at most (key sets are few in practice; past this, keyed-store loops). */
+/** Generated loops kept at most (key sets are few in practice; past this, bindings are written one by one). */
 const MAX_GENERATED = 256;
 let generated: boolean | undefined;
 
-/** The loop for `keys`, generated once per key set (keyed stores when code generation is off). */
-function runWriter(keys: readonly string[], eased: boolean, signature: string): RunWriter {
+/**
+ * The loop for `keys`, generated once per key set; `undefined` where code generation is off (a
+ * Content-Security-Policy) or past `MAX_GENERATED` key sets: those bindings are written one by one.
+ */
+function runWriter(keys: readonly string[], eased: boolean, signature: string): RunWriter | undefined {
   const known = writers.get(signature);
   if (known) return known;
   const w = keys.length;
@@ -327,47 +330,8 @@ function runWriter(keys: readonly string[], eased: boolean, signature: string): 
       generated = false;
     }
   }
-  write ??= (t, n, R, T, E, U, S, B, F) => {
-    for (let b = 0, j = 0; j < n; b++, j += BLOCK) {
-      const f = F[b] as number, b0 = B[2 * b] as number, b1 = B[2 * b + 1] as number;
-      if (f < BLOCK_SHARED && (((f & BLOCK_START) !== 0 && t <= b0) || ((f & BLOCK_END) !== 0 && t >= b1))) continue;
-      writeRange(t, j, Math.min(j + BLOCK, n), R, T, E, U, S, keys);
-      F[b] = (f & BLOCK_SHARED) | (t <= b0 ? BLOCK_START : 0) | (t >= b1 ? BLOCK_END : 0);
-    }
-  };
-  if (generate) writers.set(signature, write);
+  if (write !== undefined) writers.set(signature, write);
   return write;
-}
-
-/** The keyed-store loop over bindings `[from, to)` of a run (when code generation is off). */
-function writeRange(t: number, from: number, to: number, R: Float64Array, T: Target[], E: (EasingInPlace | null)[], U: Float64Array, S: Uint8Array, keys: readonly string[]): void {
-  const w = keys.length;
-  {
-    for (let i = from, r = from * (2 + 3 * w); i < to; i++, r += 2 + 3 * w) {
-      let u = (t - (R[r] as number)) * (R[r + 1] as number);
-      let c = MOVING;
-      if (u <= 0) {
-        u = 0;
-        c = SETTLED_START;
-      } else if (u >= 1) {
-        u = 1;
-        c = SETTLED_END;
-      }
-      const p = S[i] as number;
-      if (c < MOVING && p === c) continue;
-      S[i] = c | (p & SHARED);
-      const e = E[i] as EasingInPlace | null;
-      if (e !== null) {
-        U[0] = u;
-        e(U, 1);
-        u = U[0] as number;
-      }
-      const o = T[i] as Target;
-      for (let k = 0, c = r + 2; k < w; k++, c += 3) {
-        o[keys[k] as string] = u < 0.5 ? (R[c] as number) + (R[c + 2] as number) * u : (R[c + 1] as number) - (R[c + 2] as number) * (1 - u);
-      }
-    }
-  }
 }
 
 /** Stores a tuple kernel's frame `B[0 .. w - 1]` into `o` by name (see {@link storeFor}). */
@@ -569,25 +533,26 @@ export function createTimeline(): Timeline {
     const last = plan[plan.length - 1];
     // A slot placed anew (a rebuilt plan) writes at the next seek.
     slot.state = MOVING | (slot.state & SHARED);
-    if (slot.linear === null) {
+    const eased = slot.ease !== null;
+    const signature = JSON.stringify(slot.keys);
+    const joins = slot.linear !== null && last !== undefined && last.linear === true && last.signature === signature ? last : null;
+    // A run's loop (the eased one once an eased binding joins), or none: written one by one.
+    const write = slot.linear === null ? undefined : joins === null || (eased && !joins.eased) ? runWriter(slot.keys, eased || (joins?.eased ?? false), `${eased || joins?.eased ? 'e' : 'p'}${signature}`) : joins.write;
+    if (write === undefined) {
       slot.run = null;
       if (last !== undefined && last.linear === false) last.slots.push(slot);
       else plan.push({ linear: false, slots: [slot] });
       return;
     }
-    const eased = slot.ease !== null;
-    const signature = JSON.stringify(slot.keys);
     let run: LinearRun;
-    if (last !== undefined && last.linear && last.signature === signature) run = last;
+    if (joins !== null) run = joins;
     else {
       const w = slot.keys.length;
-      run = { linear: true, signature, write: runWriter(slot.keys, eased, `${eased ? 'e' : 'p'}${signature}`), eased, w, n: 0, R: new Float64Array(8 * (2 + 3 * w)), S: new Uint8Array(8), B: new Float64Array(2), F: new Uint8Array(1), T: [], E: [] };
+      run = { linear: true, signature, write, eased, w, n: 0, R: new Float64Array(8 * (2 + 3 * w)), S: new Uint8Array(8), B: new Float64Array(2), F: new Uint8Array(1), T: [], E: [] };
       plan.push(run);
     }
-    if (eased && !run.eased) {
-      run.eased = true;
-      run.write = runWriter(slot.keys, true, `e${signature}`);
-    }
+    run.write = write;
+    if (eased) run.eased = true;
     const stride = 2 + 3 * run.w;
     const j = run.n++;
     const r = stride * j;
@@ -611,7 +576,7 @@ export function createTimeline(): Timeline {
     run.F[b] = ((run.F[b] as number) & BLOCK_SHARED) | ((slot.state & SHARED) !== 0 ? BLOCK_SHARED : 0);
     run.R[r] = slot.start;
     run.R[r + 1] = slot.inv;
-    run.R.set(slot.linear, r + 2);
+    run.R.set(slot.linear as Float64Array, r + 2);
     run.T.push(slot.target);
     run.E.push(slot.easeInPlace);
   }
