@@ -200,10 +200,12 @@ const writers = /* @__PURE__ */ new WeakMap<object, { readonly from: number; rea
  */
 function statesOf(array: object, from: number, to: number, n: number): Uint8Array {
   const S = new Uint8Array(n).fill(MOVING);
-  const live = (writers.get(array) ?? []).filter((other) => other.states.deref() !== undefined);
-  for (const other of live) {
+  const live: { readonly from: number; readonly to: number; readonly states: WeakRef<Uint8Array> }[] = [];
+  for (const other of writers.get(array) ?? []) {
     const T = other.states.deref();
-    if (T === undefined || !(other.from < to && from < other.to)) continue;
+    if (T === undefined) continue;
+    live.push(other);
+    if (!(other.from < to && from < other.to)) continue;
     for (let j = 0; j < T.length; j++) T[j] = (T[j] as number) | SHARED;
     S.fill(MOVING | SHARED);
   }
