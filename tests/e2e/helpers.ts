@@ -124,6 +124,21 @@ export function compareImages(a: Buffer, b: Buffer): ImageDiff {
   return { differing, total, same: differing <= PIXEL_BUDGET * total, sizeMismatch: null, diffPng: PNG.sync.write(diff) };
 }
 
+/** Writes `images` to `__output__/<name>.<key>.png`, for a failure to be looked at. */
+export function keepImages(name: string, images: Record<string, Buffer>): void {
+  mkdirSync(OUTPUT_DIR, { recursive: true });
+  for (const [key, png] of Object.entries(images)) writeFileSync(join(OUTPUT_DIR, `${name}.${key}.png`), png);
+}
+
+/** The mean colour of a PNG as `rgba(r, g, b, a)`, rounded (for failure messages). */
+export function meanColour(png: Buffer): string {
+  const { data } = PNG.sync.read(png);
+  const sum = [0, 0, 0, 0];
+  for (let i = 0; i < data.length; i++) sum[i % 4] = (sum[i % 4] as number) + (data[i] as number);
+  const n = data.length / 4;
+  return `rgba(${sum.map((v) => Math.round(v / n)).join(', ')})`;
+}
+
 /** Width and height of a PNG. */
 export function pngSize(png: Buffer): { width: number; height: number } {
   const image = PNG.sync.read(png);

@@ -9,7 +9,7 @@
 import LZString from 'lz-string';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Browser, Frame, Page } from 'puppeteer';
-import { compareImages, EVENT_TIMEOUT, gotoReady, launchBrowser, openPage, boxOf, settledBoxOf, type Box, runnerFrame } from './helpers.js';
+import { compareImages, EVENT_TIMEOUT, keepImages, meanColour, gotoReady, launchBrowser, openPage, boxOf, settledBoxOf, type Box, runnerFrame } from './helpers.js';
 import { colourProgram as program, editorText, pasteProgram, setField } from './editor-helpers.js';
 
 const base = inject('playgroundUrl');
@@ -113,7 +113,20 @@ describe('export leaves the visible canvas as it was', () => {
     // The dialog floats beside the runner: it must not overlap the canvas for the screenshots.
     const dialog = await boxOf(page, '[data-testid="export-dialog"]');
     expect(dialog.x + dialog.width).toBeLessThan(frameBox0.x);
-    const shot = async (): Promise<Buffer> => Buffer.from(await page.screenshot({ type: 'png', clip: frameBox0 }));
+    // What the user sees of the runner: taken once the runner has painted a frame (two animation
+    // frames in it), and without `captureBeyondViewport` (the clip is inside the viewport), which
+    // would resize the page for the capture and ask the busy runner for a frame at a new size.
+    const shot = async (): Promise<Buffer> => {
+      await runner.evaluate(() => new Promise<void>((done) => requestAnimationFrame(() => requestAnimationFrame(() => done()))));
+      return Buffer.from(await page.screenshot({ type: 'png', clip: frameBox0, captureBeyondViewport: false }));
+    };
+    /** What was over the canvas, for a failure's message. */
+    const onScreen = (): Promise<string> =>
+      runner.evaluate(() => {
+        const still = document.querySelector('[data-export-still]');
+        const gl = document.querySelector('canvas')?.getContext('webgl2');
+        return `still ${still ? 'shown' : 'absent'}, context ${gl ? (gl.isContextLost() ? 'lost' : 'live') : 'none'}`;
+      });
     const before = await shot();
     await page.$eval('[data-testid="export-dialog"]', (d) => {
       const w = window as unknown as { __atProgress?: number[] };
@@ -136,7 +149,8 @@ describe('export leaves the visible canvas as it was', () => {
     expect(duringBuffer).toEqual([480, 480]); // the export draws at its size into the drawing buffer …
     expect(duringCanvas).toEqual(canvas0); // … the canvas's box is unchanged …
     const seen = compareImages(before, during);
-    expect(seen.same, `${seen.differing} of ${seen.total} pixels changed on screen during the export`).toBe(true); // … and so is what it shows
+    if (!seen.same) keepImages('export-during', { before, during });
+    expect(seen.same, `${seen.differing} of ${seen.total} pixels changed on screen during the export (mean colour ${meanColour(before)} before, ${meanColour(during)} during; ${await onScreen()}; images in __output__/export-during.*)`).toBe(true); // … and so is what it shows
     expect(await runner.evaluate(() => document.documentElement.dataset.exporting)).toBe('true');
     await page.click('[data-testid="export-cancel"]');
     await page.waitForFunction(() => (document.querySelector('[data-testid="export-status"]') as HTMLElement).dataset.state === 'cancelled', { timeout: EVENT_TIMEOUT, polling: 50 });
@@ -144,8 +158,10 @@ describe('export leaves the visible canvas as it was', () => {
     expect(await canvasBox()).toEqual(canvas0);
     expect(await runner.$eval('canvas', (c) => [(c as HTMLCanvasElement).width, (c as HTMLCanvasElement).height])).toEqual([640, 400]);
     expect(await runner.$$eval('canvas', (cs) => cs.length)).toBe(1);
-    const after = compareImages(before, await shot());
-    expect(after.same, `${after.differing} pixels differ after the export`).toBe(true);
+    const afterShot = await shot();
+    const after = compareImages(before, afterShot);
+    if (!after.same) keepImages('export-after', { before, after: afterShot });
+    expect(after.same, `${after.differing} pixels differ after the export (mean colour ${meanColour(before)} before, ${meanColour(afterShot)} after; images in __output__/export-after.*)`).toBe(true);
     expect((await state()).frame).toBe(12);
     await page.click('[data-testid="export-cancel"]'); // closes the dialog
     expect(errors).toEqual([]);
