@@ -223,8 +223,10 @@ interface LinearRun {
   /** Bindings in the run; the record array has room for more (grown by doubling). */
   n: number;
   /**
-   * One record of `2 + 3 * w` numbers per binding, read front to back by the loop: the start, the
-   * inverse duration, then the coefficients (see `linearCoefficientsOf`). One array instead of
+   * One record of `2 + 2 * w` numbers per binding, read front to back by the loop: the start, the
+   * inverse duration, then `a` and `b` of each component (of `linearCoefficientsOf`'s `[a, b, b - a]`:
+   * the loop computes `b - a`, the same double, so a record is 8 numbers for a vec3, not 11, and a
+   * seek of 10^5 bindings reads 2.4 MB less). One array instead of
    * three parallel ones: the loop reads one stream of memory, and its speed no longer depends on
    * where three separately grown arrays happen to lie (parallel arrays grown by doubling made the
    * loop about 30 % slower than fresh ones).
@@ -313,15 +315,17 @@ function runWriter(keys: readonly string[], eased: boolean, signature: string): 
     const hi: string[] = [];
     keys.forEach((key, k) => {
       const name = JSON.stringify(key);
-      lo.push(`o[${name}]=R[r+${3 * k + 2}]+R[r+${3 * k + 4}]*u;`);
-      hi.push(`o[${name}]=R[r+${3 * k + 3}]-R[r+${3 * k + 4}]*s;`);
+      const a = `R[r+${2 * k + 2}]`;
+      const b = `R[r+${2 * k + 3}]`;
+      lo.push(`o[${name}]=${a}+(${b}-${a})*u;`);
+      hi.push(`o[${name}]=${b}-(${b}-${a})*s;`);
     });
     // The loop's source, without spaces (it ships in the bundle as a string, which no minifier
     // shrinks): per binding, u = clamp((t - start) * inverse duration, 0, 1) and its settled state
     // c (skip when it is what the binding last wrote), eased if the run is, then lerp.
     // An eased binding calls its easing's in-place form on U: no double crosses the call.
     // Blocks of BLOCK bindings: a settled block already written so is skipped whole (see BLOCK).
-    const stride = 2 + 3 * w;
+    const stride = 2 + 2 * w;
     const body = `"use strict";for(let b=0,j=0;j<n;b++,j+=${BLOCK}){const f=F[b],b0=B[2*b],b1=B[2*b+1];if(f<4&&(f&1&&t<=b0||f&2&&t>=b1))continue;const m=j+${BLOCK}<n?j+${BLOCK}:n;for(let i=j,r=j*${stride};i<m;i++,r+=${stride}){let u=(t-R[r])*R[r+1],c=2;if(u<=0){u=0;c=0}else if(u>=1){u=1;c=1}const p=S[i];if(c<2&&p===c)continue;S[i]=c|p&4;${eased ? 'const e=E[i];if(e){U[0]=u;e(U,1);u=U[0]}' : ''}const o=T[i];if(u<0.5){${lo.join('')}}else{const s=1-u;${hi.join('')}}}F[b]=f&4|(t<=b0?1:0)|(t>=b1?2:0)}`;
     try {
       write = new Function('t', 'n', 'R', 'T', 'E', 'U', 'S', 'B', 'F', body) as RunWriter;
@@ -548,12 +552,12 @@ export function createTimeline(): Timeline {
     if (joins !== null) run = joins;
     else {
       const w = slot.keys.length;
-      run = { linear: true, signature, write, eased, w, n: 0, R: new Float64Array(8 * (2 + 3 * w)), S: new Uint8Array(8), B: new Float64Array(2), F: new Uint8Array(1), T: [], E: [] };
+      run = { linear: true, signature, write, eased, w, n: 0, R: new Float64Array(8 * (2 + 2 * w)), S: new Uint8Array(8), B: new Float64Array(2), F: new Uint8Array(1), T: [], E: [] };
       plan.push(run);
     }
     run.write = write;
     if (eased) run.eased = true;
-    const stride = 2 + 3 * run.w;
+    const stride = 2 + 2 * run.w;
     const j = run.n++;
     const r = stride * j;
     if (r + stride > run.R.length) run.R = grown(run.R, r + stride);
@@ -576,7 +580,13 @@ export function createTimeline(): Timeline {
     run.F[b] = ((run.F[b] as number) & BLOCK_SHARED) | ((slot.state & SHARED) !== 0 ? BLOCK_SHARED : 0);
     run.R[r] = slot.start;
     run.R[r + 1] = slot.inv;
-    run.R.set(slot.linear as Float64Array, r + 2);
+    // `[a, b]` per component: the loop computes `b - a` itself, the same double the coefficients
+    // hold, and reads a third less memory per binding.
+    const C = slot.linear as Float64Array;
+    for (let k = 0; k < run.w; k++) {
+      run.R[r + 2 + 2 * k] = C[3 * k] as number;
+      run.R[r + 3 + 2 * k] = C[3 * k + 1] as number;
+    }
     run.T.push(slot.target);
     run.E.push(slot.easeInPlace);
   }
