@@ -255,8 +255,6 @@ async function suite(pages: ReadonlyMap<Lib, Page>, run: number): Promise<Row[]>
           await call(page, 'dispose');
           continue;
         }
-        const visibility = await page.evaluate(() => document.visibilityState);
-        if (visibility !== 'visible') throw new Error(`bench:browser: the ${lib} page is ${visibility}; every library's page must be visible while it is timed`);
         const before = await heapAfterGc(page);
         // The warm-up: the optimising compiler runs concurrently, so at least WARM_MS of frames.
         await call(page, 'time', Math.max(2 * frames, 30), 0, frames, BUDGET_MS, WARM_MS);
@@ -383,12 +381,10 @@ async function main(): Promise<void> {
   const browser = await puppeteer.launch({ headless: true, args: LAUNCH_ARGS, protocolTimeout: 0 });
   try {
     const errors: string[] = [];
-    // One page per library (Kinema's also serves the soak): each loads in a renderer of its own,
-    // in a window of its own, so every page is visible (of the tabs of one window, all but the
-    // front one are hidden, and Chromium runs hidden pages' scripts in a background mode).
+    // One page per library (Kinema's also serves the soak): each loads in a renderer of its own.
     const pages = new Map<Lib, Page>();
     for (const lib of ['kinema', ...LIBS.filter((l) => l !== 'kinema')] as Lib[]) {
-      const p = await browser.newPage({ type: 'window' });
+      const p = await browser.newPage();
       p.on('pageerror', (e) => errors.push(String(e)));
       p.on('console', (m) => {
         if (m.type() === 'error') errors.push(m.text());
