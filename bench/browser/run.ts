@@ -8,12 +8,11 @@
  *
  * 1. builds Kinema's workload and keeps its values at several times; builds each peer's and checks
  *    its values equal Kinema's within {@link TOLERANCE} (a peer that differs is reported and not
- *    timed); each library's workload is built and timed in its own freshly loaded page (a
- *    renderer process of its own), so none runs in the garbage or the hidden classes of another;
- * 2. times rounds of frames, one round of each library in turn (see `suite`): script time per
- *    frame = one `performance.now()` pair around a round's update calls / frames (the libraries'
- *    update for the frame plus the writes into three.js, no rendering); reports the median over
- *    rounds and the min–max spread;
+ *    timed); each library's workload is built and timed in a freshly loaded page (a new
+ *    JavaScript context), so none runs in the garbage or the hidden classes of another;
+ * 2. times rounds of frames: script time per frame = one `performance.now()` pair around a round's
+ *    update calls / frames (the libraries' update for the frame plus the writes into three.js, no
+ *    rendering); reports the median over rounds and the min–max spread;
  * 3. reads the heap (CDP `HeapProfiler.collectGarbage` + `Runtime.getHeapUsage`) after a forced GC
  *    before and after the timed rounds.
  *
@@ -53,10 +52,6 @@ const LAUNCH_ARGS = [
   '--disable-sync',
   '--use-angle=swiftshader',
   '--enable-unsafe-swiftshader',
-  // Every library's page stays open while the others take their rounds: none is deprioritised.
-  '--disable-renderer-backgrounding',
-  '--disable-background-timer-throttling',
-  '--disable-backgrounding-occluded-windows',
 ];
 
 function arg(name: string): string | undefined {
@@ -207,34 +202,16 @@ async function fresh(page: Page): Promise<void> {
   await page.waitForFunction(() => 'kinemaBench' in globalThis && (globalThis as unknown as { crossOriginIsolated: boolean }).crossOriginIsolated === true, { timeout: 60_000 });
 }
 
-/** A library's page for one (case, N): its setup and check done, its rounds still to take. */
-interface Entry {
-  readonly lib: Lib;
-  readonly page: Page;
-  readonly setupMs: number;
-  readonly check: Row['check'];
-  readonly before: number;
-  readonly rounds: number[];
-}
-
-/**
- * One run of every (case, N): each library in its own freshly loaded page (a renderer process of
- * its own, so none runs in the heap or the hidden classes another left), and the timed rounds
- * taken in turn, one round of each library after another (the order rotated each round), so the
- * slow spells of a shared machine, which last seconds, fall on every library alike instead of on
- * whichever one was being timed then. Each round is preceded by a loop's worth of untimed frames
- * of its own workload, which warms the caches the other pages' rounds used.
- */
-async function suite(pages: ReadonlyMap<Lib, Page>, run: number): Promise<Row[]> {
+async function suite(page: Page, run: number): Promise<Row[]> {
   const rows: Row[] = [];
   for (const kind of CASES) {
     for (const n of SIZES) {
       // Kinema first: its values are the reference of the check.
       const libs: Lib[] = ['kinema', ...LIBS.filter((l) => l !== 'kinema')];
-      const frames = framesPerRound(n);
-      const timed: Entry[] = [];
       for (const lib of libs) {
-        const page = pages.get(lib) as Page;
+        // Each library in a fresh page: after a peer's 10^5 animations, the next workload on the
+        // same page ran up to 4.8× slower (its garbage collected during the timed rounds, and field
+        // representations of three.js classes generalised by another library's writes).
         await fresh(page);
         if (lib !== 'kinema') {
           // The reference: Kinema's values, built in this page (the peer's setup disposes the
@@ -252,27 +229,17 @@ async function suite(pages: ReadonlyMap<Lib, Page>, run: number): Promise<Row[]>
         if ((check !== null && !check.ok) || !LIBS.includes(lib)) {
           rows.push({ run, case: kind, n, lib, setupMs, check, rounds: [], perFrameMs: null, heap: null });
           if (check !== null && !check.ok) process.stderr.write(`bench:browser: ${lib} ${kind} N=${n} differs from Kinema by ${check.maxDiff} (at t=${check.at}, value ${check.index}: ${check.got} vs ${check.want}); not timed\n`);
-          await call(page, 'dispose');
           continue;
         }
+        const frames = framesPerRound(n);
         const before = await heapAfterGc(page);
-        // The warm-up: the optimising compiler runs concurrently, so at least WARM_MS of frames.
-        await call(page, 'time', Math.max(2 * frames, 30), 0, frames, BUDGET_MS, WARM_MS);
-        timed.push({ lib, page, setupMs, check, before, rounds: [] });
+        const rounds = await call(page, 'time', Math.max(2 * frames, 30), ROUNDS, frames, BUDGET_MS, WARM_MS);
+        const after = await heapAfterGc(page);
+        if (profile) await profileRounds(page, `${kind}-${n}-${lib}`, frames);
+        rows.push({ run, case: kind, n, lib, setupMs, check, rounds, perFrameMs: stats(rounds), heap: { before, after } });
+        process.stderr.write(`  ${kind} N=${n} ${lib}: ${stats(rounds).median.toFixed(4)} ms/frame${check ? ` (max diff ${check.maxDiff.toExponential(1)})` : ''}\n`);
       }
-      for (let r = 0; r < ROUNDS; r++) {
-        for (let k = 0; k < timed.length; k++) {
-          const e = timed[(r + k) % timed.length] as Entry;
-          e.rounds.push(...(await call(e.page, 'time', frames, 1, frames, BUDGET_MS)));
-        }
-      }
-      for (const e of timed) {
-        const after = await heapAfterGc(e.page);
-        if (profile) await profileRounds(e.page, `${kind}-${n}-${e.lib}`, frames);
-        rows.push({ run, case: kind, n, lib: e.lib, setupMs: e.setupMs, check: e.check, rounds: e.rounds, perFrameMs: stats(e.rounds), heap: { before: e.before, after } });
-        process.stderr.write(`  ${kind} N=${n} ${e.lib}: ${stats(e.rounds).median.toFixed(4)} ms/frame${e.check ? ` (max diff ${e.check.maxDiff.toExponential(1)})` : ''}\n`);
-        await call(e.page, 'dispose');
-      }
+      await call(page, 'dispose');
     }
   }
   return rows;
@@ -380,20 +347,14 @@ async function main(): Promise<void> {
   const { server, url } = await serve();
   const browser = await puppeteer.launch({ headless: true, args: LAUNCH_ARGS, protocolTimeout: 0 });
   try {
+    const page = await browser.newPage();
     const errors: string[] = [];
-    // One page per library (Kinema's also serves the soak): each loads in a renderer of its own.
-    const pages = new Map<Lib, Page>();
-    for (const lib of ['kinema', ...LIBS.filter((l) => l !== 'kinema')] as Lib[]) {
-      const p = await browser.newPage();
-      p.on('pageerror', (e) => errors.push(String(e)));
-      p.on('console', (m) => {
-        if (m.type() === 'error') errors.push(m.text());
-      });
-      await p.goto(url);
-      await p.waitForFunction(() => 'kinemaBench' in globalThis && (globalThis as unknown as { crossOriginIsolated: boolean }).crossOriginIsolated === true, { timeout: 60_000 });
-      pages.set(lib, p);
-    }
-    const page = pages.get('kinema') as Page;
+    page.on('pageerror', (e) => errors.push(String(e)));
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    await page.goto(url);
+    await page.waitForFunction(() => 'kinemaBench' in globalThis && (globalThis as unknown as { crossOriginIsolated: boolean }).crossOriginIsolated === true, { timeout: 60_000 });
     const version = await browser.version();
     const meta = {
       date: new Date().toISOString(),
@@ -406,7 +367,7 @@ async function main(): Promise<void> {
       framesPerRound: Object.fromEntries(SIZES.map((n) => [n, framesPerRound(n)])),
       tolerance: TOLERANCE,
       warmUpMs: WARM_MS,
-      measure: 'script time per frame: performance.now() around a round of update calls / frames (no rendering); each library in its own page, rounds taken in turn across libraries, each after a loop of untimed frames; median over rounds, min-max spread',
+      measure: 'script time per frame: performance.now() around a round of update calls / frames (no rendering); median over rounds, min-max spread',
       versions: { gsap: '3.15.1', animejs: '4.5.0', motion: '15.0.2', three: '0.187.0' },
     };
     if (soak) {
@@ -417,7 +378,7 @@ async function main(): Promise<void> {
       const rows: Row[] = [];
       for (let r = 0; r < runs; r++) {
         process.stderr.write(`run ${r + 1} of ${runs}\n`);
-        rows.push(...(await suite(pages, r)));
+        rows.push(...(await suite(page, r)));
       }
       const file = `${root}bench/browser-results.json`;
       const part = { date: meta.date, loadAverage: meta.loadAverage, loadAverageAtEnd: loadavg(), cases: CASES, sizes: SIZES, libs: LIBS, runs, seconds: (Date.now() - t0) / 1000 };
