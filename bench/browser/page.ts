@@ -331,7 +331,7 @@ const api = {
    * each round in ms (one `performance.now()` pair around each round's update calls, divided by the
    * frames the round ran). The budget keeps the slow peers at N = 10^5 to seconds, not minutes.
    */
-  time(warm: number, rounds: number, frames: number, budgetMs: number, warmMs = 0): number[] {
+  time(warm: number, rounds: number, frames: number, budgetMs: number, warmMs = 0, minRoundMs = 0): number[] {
     const w = current as Workload;
     let k = 0;
     const w0 = performance.now();
@@ -342,16 +342,19 @@ const api = {
     const out: number[] = [];
     for (let r = 0; r < rounds; r++) {
       // Each round starts at the start of a loop (its frames are whole loops when it is not cut
-      // short by the budget), so rounds compare the same frames.
+      // short by the budget), so rounds compare the same frames. A round lasts at least
+      // `minRoundMs` (more whole loops), so every library's rounds span the same stretch of time,
+      // and the median of a fast library is not taken inside one slow spell of the machine.
       k = Math.ceil(k / LOOP) * LOOP;
       const t0 = performance.now();
       let f = 0;
       let t1 = t0;
-      while (f < frames) {
+      for (;;) {
         w.update(k++);
         f++;
         t1 = performance.now();
         if (t1 - t0 >= budgetMs) break;
+        if (f >= frames && k % LOOP === 0 && t1 - t0 >= minRoundMs) break;
       }
       out.push((t1 - t0) / f);
     }

@@ -72,6 +72,12 @@ const SIZES: number[] = arg('--sizes')?.split(',').map(Number) ?? [1_000, 10_000
 const ROUNDS = quick ? 3 : 7;
 /** Longest warm-up and longest round of one workload (ms): a round stops after the frame that passes it. */
 const BUDGET_MS = 400;
+/**
+ * Shortest timed round (ms): a round runs more whole loops until it lasts this long, so each
+ * library's 7 rounds span about 2 s and its median is not taken inside one slow spell of a shared
+ * machine (spells of a few seconds, in which the same loop runs about 1.6× slower).
+ */
+const MIN_ROUND_MS = quick ? 50 : 250;
 /** Shortest warm-up of one workload (ms), whatever its frame count (the same for every library). */
 const WARM_MS = quick ? 300 : 1000;
 
@@ -233,7 +239,7 @@ async function suite(page: Page, run: number): Promise<Row[]> {
         }
         const frames = framesPerRound(n);
         const before = await heapAfterGc(page);
-        const rounds = await call(page, 'time', Math.max(2 * frames, 30), ROUNDS, frames, BUDGET_MS, WARM_MS);
+        const rounds = await call(page, 'time', Math.max(2 * frames, 30), ROUNDS, frames, BUDGET_MS, WARM_MS, MIN_ROUND_MS);
         const after = await heapAfterGc(page);
         if (profile) await profileRounds(page, `${kind}-${n}-${lib}`, frames);
         rows.push({ run, case: kind, n, lib, setupMs, check, rounds, perFrameMs: stats(rounds), heap: { before, after } });
@@ -367,6 +373,7 @@ async function main(): Promise<void> {
       framesPerRound: Object.fromEntries(SIZES.map((n) => [n, framesPerRound(n)])),
       tolerance: TOLERANCE,
       warmUpMs: WARM_MS,
+      minRoundMs: MIN_ROUND_MS,
       measure: 'script time per frame: performance.now() around a round of update calls / frames (no rendering); median over rounds, min-max spread',
       versions: { gsap: '3.15.1', animejs: '4.5.0', motion: '15.0.2', three: '0.187.0' },
     };
@@ -381,7 +388,7 @@ async function main(): Promise<void> {
         rows.push(...(await suite(page, r)));
       }
       const file = `${root}bench/browser-results.json`;
-      const part = { date: meta.date, loadAverage: meta.loadAverage, loadAverageAtEnd: loadavg(), cases: CASES, sizes: SIZES, libs: LIBS, runs, seconds: (Date.now() - t0) / 1000 };
+      const part = { date: meta.date, loadAverage: meta.loadAverage, loadAverageAtEnd: loadavg(), cases: CASES, sizes: SIZES, libs: LIBS, runs, minRoundMs: MIN_ROUND_MS, seconds: (Date.now() - t0) / 1000 };
       let all = rows;
       let parts = [part];
       if (update && existsSync(file)) {
