@@ -398,10 +398,18 @@ async function main(): Promise<void> {
           const next = (x: Row): number => 1 + Math.max(-1, ...old.rows.filter((o) => o.case === x.case && o.n === x.n).map((o) => o.run));
           all = [...old.rows, ...rows.map((x) => ({ ...x, run: x.run + next(x) }))];
         } else all = [...old.rows.filter((x) => !measured(x)), ...rows];
-        // Parts that still have rows in the table (a part re-measured in full is dropped).
+        // Parts that still have rows in the table: a (case, N) belongs to the newest part that
+        // measured it (with --append, to every part that did), and a part left with none is dropped.
         const legacy = { ...old.meta, cases: [...new Set(old.rows.map((x) => x.case))], sizes: [...new Set(old.rows.map((x) => x.n))] };
-        const oldParts = (old.meta.parts ?? [legacy]).filter((p) => (p.cases ?? CASE_ORDER).some((c) => (p.sizes ?? []).some((n) => all.some((x) => x.case === c && x.n === n && !rows.includes(x)))));
-        parts = [...oldParts, part];
+        const covered = new Set(append ? [] : CASES.flatMap((c) => SIZES.map((n) => `${c} ${n}`)));
+        const kept: (typeof part)[] = [];
+        for (const p of [...(old.meta.parts ?? [legacy])].reverse()) {
+          const pairs = (p.cases ?? CASE_ORDER).flatMap((c) => (p.sizes ?? []).map((n) => `${c} ${n}`));
+          const own = pairs.filter((k) => !covered.has(k) && all.some((x) => `${x.case} ${x.n}` === k));
+          if (own.length > 0) kept.unshift(p);
+          if (!append) for (const k of pairs) covered.add(k);
+        }
+        parts = [...kept, part];
       }
       const rs = ratios(all);
       writeFileSync(file, `${JSON.stringify({ meta: { ...meta, runs, seconds: part.seconds, loadAverageAtEnd: part.loadAverageAtEnd, parts }, ratios: rs, rows: all }, null, 2)}\n`);
