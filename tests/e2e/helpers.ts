@@ -124,10 +124,15 @@ export function compareImages(a: Buffer, b: Buffer): ImageDiff {
   return { differing, total, same: differing <= PIXEL_BUDGET * total, sizeMismatch: null, diffPng: PNG.sync.write(diff) };
 }
 
-/** Writes `images` to `__output__/<name>.<key>.png`, for a failure to be looked at. */
-export function keepImages(name: string, images: Record<string, Buffer>): void {
+/** Writes `images` to `__output__/<name>.<key>.png`, for a failure to be looked at; returns each key's path. */
+export function keepImages<K extends string>(name: string, images: Record<K, Buffer>): Record<K, string> {
   mkdirSync(OUTPUT_DIR, { recursive: true });
-  for (const [key, png] of Object.entries(images)) writeFileSync(join(OUTPUT_DIR, `${name}.${key}.png`), png);
+  const paths = {} as Record<K, string>;
+  for (const key of Object.keys(images) as K[]) {
+    paths[key] = join(OUTPUT_DIR, `${name}.${key}.png`);
+    writeFileSync(paths[key], images[key]);
+  }
+  return paths;
 }
 
 /** The mean colour of a PNG as `rgba(r, g, b, a)`, rounded (for failure messages). */
@@ -168,13 +173,10 @@ export function checkReference(png: Buffer, name: string): ReferenceCheck {
   }
   const result = compareImages(png, readFileSync(reference));
   if (result.same) return { ok: true, message: `${name}: ${result.differing} of ${result.total} pixels differ` };
-  mkdirSync(OUTPUT_DIR, { recursive: true });
-  const actual = join(OUTPUT_DIR, `${name}.actual.png`);
-  writeFileSync(actual, png);
+  const { actual } = keepImages(name, { actual: png });
   let detail = `size ${result.sizeMismatch ?? ''}`;
   if (result.diffPng !== null) {
-    const diff = join(OUTPUT_DIR, `${name}.diff.png`);
-    writeFileSync(diff, result.diffPng);
+    const { diff } = keepImages(name, { diff: result.diffPng });
     const percent = ((100 * result.differing) / result.total).toFixed(3);
     detail = `${result.differing} of ${result.total} pixels (${percent} %, budget ${100 * PIXEL_BUDGET} %) differ; diff: ${diff}`;
   }

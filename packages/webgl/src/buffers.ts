@@ -188,11 +188,18 @@ const SETTLED_END = 1;
 const MOVING = 2;
 const SHARED = 4;
 
+/** The elements `[from, to)` of an array that a live group writes, and that group's states. */
+interface WrittenRange {
+  readonly from: number;
+  readonly to: number;
+  readonly states: WeakRef<Uint8Array>;
+}
+
 /**
  * The element ranges bound by each live group, per written array: groups whose ranges overlap are
  * SHARED. Held weakly (a dropped timeline's groups leave the list at the next bind).
  */
-const writers = /* @__PURE__ */ new WeakMap<object, { readonly from: number; readonly to: number; readonly states: WeakRef<Uint8Array> }[]>();
+const writers = /* @__PURE__ */ new WeakMap<object, WrittenRange[]>();
 
 /**
  * The settled states of `n` items of a group writing elements `[from, to)` of `array`, marked
@@ -200,7 +207,7 @@ const writers = /* @__PURE__ */ new WeakMap<object, { readonly from: number; rea
  */
 function statesOf(array: object, from: number, to: number, n: number): Uint8Array {
   const S = new Uint8Array(n).fill(MOVING);
-  const live: { readonly from: number; readonly to: number; readonly states: WeakRef<Uint8Array> }[] = [];
+  const live: WrittenRange[] = [];
   for (const other of writers.get(array) ?? []) {
     const T = other.states.deref();
     if (T === undefined) continue;
